@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.16)
+project(lightnav VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(LIGHTNAV_BUILD_TESTS "Build the gtest suites" ON)
+option(LIGHTNAV_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(LIGHTNAV_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(LIGHTNAV_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# --- dependencies (Debian 12 packages, see scripts/setup.sh) ---------------------------------------
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(box2d REQUIRED)
+find_package(mrpt-config REQUIRED)
+find_package(mrpt-poses REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(LightnavModule)
+
+# Modules, in the one direction their dependencies point (DESIGN.md).
+add_subdirectory(modules/common)
+add_subdirectory(modules/world)
+add_subdirectory(modules/sim)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/modules/render/CMakeLists.txt)
+  add_subdirectory(modules/render)
+endif()
+add_subdirectory(modules/planning)
+add_subdirectory(modules/nav)
+add_subdirectory(modules/report)
+add_subdirectory(apps/lightnav)
+
+if(LIGHTNAV_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(LIGHTNAV_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,23 @@
+#pragma once
+// Output files are written under a temporary name in the same directory and renamed into place when
+// complete, so a reader (or an interrupted run) never sees a half-written file.
+#include <string>
+
+namespace lightnav {
+
+// Writes `content` to `path` atomically. Throws Error naming the path on failure.
+void writeFileAtomically(const std::string& path, const std::string& content);
+
+// The temporary name writeFileAtomically and other writers use for `path` ("<path>.tmp-<pid>").
+std::string temporaryPathFor(const std::string& path);
+
+// Renames a completed temporary file onto `path`. Throws Error on failure.
+void commitTemporaryFile(const std::string& tmpPath, const std::string& path);
+
+// Creates a directory and its parents (mkdir -p). Throws Error naming the path on failure.
+void makeDirectories(const std::string& path);
+
+// Joins two path parts with one '/'.
+std::string joinPath(const std::string& dir, const std::string& name);
+
+}  // namespace lightnav

@@ -1,0 +1,61 @@
+#pragma once
+// Small 2D geometry value types and helpers (SI units, radians, world frame x right / y up).
+// MRPT poses are used at module boundaries that need them; these are for the hot inner loops.
+#include <array>
+#include <cmath>
+#include <vector>
+
+namespace lightnav {
+
+constexpr double kPi = 3.14159265358979323846;
+inline double deg2rad(double d) { return d * kPi / 180.0; }
+inline double rad2deg(double r) { return r * 180.0 / kPi; }
+
+// Wraps an angle to (-pi, pi].
+inline double wrapToPi(double a) {
+  a = std::fmod(a + kPi, 2.0 * kPi);
+  if (a < 0) a += 2.0 * kPi;
+  return a - kPi;
+}
+
+struct Vec2 {
+  double x = 0, y = 0;
+  Vec2 operator+(const Vec2& o) const { return {x + o.x, y + o.y}; }
+  Vec2 operator-(const Vec2& o) const { return {x - o.x, y - o.y}; }
+  Vec2 operator*(double s) const { return {x * s, y * s}; }
+  double dot(const Vec2& o) const { return x * o.x + y * o.y; }
+  double cross(const Vec2& o) const { return x * o.y - y * o.x; }
+  double norm() const { return std::hypot(x, y); }
+};
+
+// A planar pose: position (m) and heading theta (rad, counter-clockwise from +x).
+struct Pose2 {
+  double x = 0, y = 0, theta = 0;
+  Vec2 position() const { return {x, y}; }
+};
+
+// An oriented rectangle: centre (m), full length along its yaw axis and width across it (m).
+struct OrientedRect {
+  Vec2 center;
+  double length = 0, width = 0, yaw = 0;
+  std::array<Vec2, 4> corners() const;  // counter-clockwise
+};
+
+struct Circle {
+  Vec2 center;
+  double radius = 0;
+};
+
+// Distance from point p to segment [a, b].
+double pointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b);
+
+// True if p lies inside (or on) the rectangle.
+bool rectContains(const OrientedRect& r, const Vec2& p);
+
+// Distance from p to the rectangle (0 inside).
+double pointRectDistance(const Vec2& p, const OrientedRect& r);
+
+// Length of a polyline.
+double polylineLength(const std::vector<Vec2>& pts);
+
+}  // namespace lightnav

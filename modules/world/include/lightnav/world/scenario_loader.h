@@ -1,0 +1,30 @@
+#pragma once
+// Loads a scenario INI file strictly (DESIGN.md "Scenario INI"): unknown sections or keys are errors
+// with a did-you-mean hint; values are type-, count- and range-checked; the scene is checked for sense
+// (start and targets inside the room and clear of obstacles by the car's safe radius, obstacles inside
+// the room). Every failure throws lightnav::Error "FILE: [section] key: what (expected ...)".
+#include <string>
+#include <vector>
+
+#include "lightnav/world/scenario.h"
+
+namespace lightnav::world {
+
+// One "--set SECTION.KEY=VALUE" override.
+struct ConfigOverride {
+  std::string section, key, value;
+};
+// Parses "SECTION.KEY=VALUE" (the section may contain dots: the key is after the last one).
+ConfigOverride parseOverride(const std::string& text);
+
+// The sections a scenario may hold besides [obstacle.NAME] and [target.NAME]; algorithm sections are
+// read by their modules' options structs.
+const std::vector<std::string>& knownScenarioSections();
+
+Scenario loadScenario(const std::string& path, const std::vector<ConfigOverride>& overrides = {});
+Scenario scenarioFromConfig(const Config& config);
+
+// Semantic checks (called by the loaders; public for generators of scenarios).
+void validateScenario(const Scenario& s);
+
+}  // namespace lightnav::world
