@@ -1,6 +1,7 @@
 #include "lightnav/common/geometry.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace lightnav {
 
@@ -31,6 +32,32 @@ double pointRectDistance(const Vec2& p, const OrientedRect& r) {
   const double lx = std::abs(c * d.x + s * d.y) - r.length / 2;
   const double ly = std::abs(-s * d.x + c * d.y) - r.width / 2;
   return std::hypot(std::max(lx, 0.0), std::max(ly, 0.0));
+}
+
+double rectRectDistance(const OrientedRect& a, const OrientedRect& b) {
+  const auto ca = a.corners(), cb = b.corners();
+  // Convex polygons overlap iff a corner of one lies inside the other or two edges cross; when they
+  // are apart, the distance is attained between a corner of one and an edge of the other.
+  for (const auto& p : ca)
+    if (rectContains(b, p)) return 0.0;
+  for (const auto& p : cb)
+    if (rectContains(a, p)) return 0.0;
+  double d = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 4; ++i) {
+    const Vec2 a0 = ca[i], a1 = ca[(i + 1) % 4];
+    for (int j = 0; j < 4; ++j) {
+      const Vec2 b0 = cb[j], b1 = cb[(j + 1) % 4];
+      const double d1 = (a1 - a0).cross(b0 - a0), d2 = (a1 - a0).cross(b1 - a0);
+      const double d3 = (b1 - b0).cross(a0 - b0), d4 = (b1 - b0).cross(a1 - b0);
+      if (((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0))) return 0.0;  // edges cross
+      d = std::min({d, pointSegmentDistance(a0, b0, b1), pointSegmentDistance(b0, a0, a1)});
+    }
+  }
+  return d;
+}
+
+double rectCircleDistance(const OrientedRect& r, const Circle& c) {
+  return std::max(0.0, pointRectDistance(c.center, r) - c.radius);
 }
 
 double polylineLength(const std::vector<Vec2>& pts) {

@@ -55,6 +55,12 @@ bool rectContains(const OrientedRect& r, const Vec2& p);
 // Distance from p to the rectangle (0 inside).
 double pointRectDistance(const Vec2& p, const OrientedRect& r);
 
+// Exact distance between two rectangles (0 when they touch or overlap).
+double rectRectDistance(const OrientedRect& a, const OrientedRect& b);
+
+// Exact distance between a rectangle and a disc (0 when they touch or overlap).
+double rectCircleDistance(const OrientedRect& r, const Circle& c);
+
 // Length of a polyline.
 double polylineLength(const std::vector<Vec2>& pts);
 

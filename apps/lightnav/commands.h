@@ -1,0 +1,12 @@
+#pragma once
+// The subcommands of `lightnav`. Each takes its arguments after the subcommand name and returns the
+// process exit code (0 success, 3 run finished without reaching the goal); bad input throws Error.
+#include <string>
+#include <vector>
+
+namespace lightnav::cli {
+
+int runCommand(const std::vector<std::string>& args);
+int planCommand(const std::vector<std::string>& args);
+
+}  // namespace lightnav::cli

@@ -1,0 +1,55 @@
+// lightnav: the command-line program. Thin: parses, calls the modules, prints.
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "lightnav/common/error.h"
+#include "lightnav/common/text.h"
+
+namespace {
+
+const char* kUsage =
+    "usage: lightnav SUBCOMMAND [args]\n"
+    "  run SCENARIO.ini [--target NAME|all] [--planner P] [--seed N] [--out DIR] [--set SEC.KEY=VAL]...\n"
+    "        drive the simulated car to a target; writes metrics.json, trajectory.csv, plan.csv, trajectory.png\n"
+    "  plan SCENARIO.ini [--target NAME] [--planner P] [--out DIR]\n"
+    "        global plan only, no simulation\n"
+    "  --help | --version;  lightnav SUBCOMMAND --help\n"
+    "Exit codes: 0 success, 3 run finished without reaching the goal, 2 bad input, 1 internal failure.\n";
+
+// The first line of an exception message: MRPT exceptions carry multi-line backtraces.
+std::string firstLine(const std::string& s) { return s.substr(0, s.find('\n')); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  try {
+    if (args.empty()) {
+      std::cerr << kUsage;
+      return 2;
+    }
+    const std::string cmd = args.front();
+    const std::vector<std::string> rest(args.begin() + 1, args.end());
+    if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+      std::cout << kUsage;
+      return 0;
+    }
+    if (cmd == "--version") {
+      std::cout << "lightnav " << LIGHTNAV_VERSION << "\n";
+      return 0;
+    }
+    if (cmd == "run") return lightnav::cli::runCommand(rest);
+    if (cmd == "plan") return lightnav::cli::planCommand(rest);
+    throw lightnav::Error("unknown subcommand '" + cmd + "'" + lightnav::didYouMeanHint(cmd, {"run", "plan"}) +
+                          " (see lightnav --help)");
+  } catch (const lightnav::Error& e) {
+    std::cerr << "lightnav: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "lightnav: internal error: " << firstLine(e.what()) << "\n";
+    return 1;
+  }
+}

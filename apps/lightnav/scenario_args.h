@@ -1,0 +1,21 @@
+#pragma once
+// The scenario a subcommand works on: the INI file plus the command line's overrides
+// (--set SECTION.KEY=VALUE, and the shorthands --planner, --localization, --local-planner, --seed),
+// fully validated, algorithm sections included, before anything runs or is written.
+#include <string>
+#include <vector>
+
+#include "cli_args.h"
+#include "lightnav/world/scenario.h"
+
+namespace lightnav::cli {
+
+// The option specs the scenario loader understands (subcommands add their own).
+std::vector<OptionSpec> scenarioOptionSpecs();
+
+world::Scenario loadScenarioFromArgs(const std::string& path, const Args& args);
+
+// The targets named by --target (a name, or "all"); the first target when absent.
+std::vector<std::string> selectTargets(const world::Scenario& s, const Args& args);
+
+}  // namespace lightnav::cli

@@ -1,0 +1,3 @@
+lightnav_add_module(nav
+  SOURCES src/simulated_car.cpp src/navigator.cpp src/run_metrics.cpp src/scenario_run.cpp
+  PUBLIC_DEPS lightnav::planning lightnav::sim)

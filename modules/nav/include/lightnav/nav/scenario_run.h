@@ -1,0 +1,40 @@
+#pragma once
+// One `lightnav run`: plans the global reference for a target, then drives the simulated car with
+// the planner's controller (local_planner = none) until the goal, a collision, a stall or the time
+// limit, recording ground truth and metrics.
+#include <string>
+#include <vector>
+
+#include "lightnav/nav/run_metrics.h"
+#include "lightnav/planning/problem.h"
+#include "lightnav/world/scenario.h"
+
+namespace lightnav::nav {
+
+struct RunResult {
+  std::string scenario, target, planner, localization, local_planner;
+  bool goal_reached = false;
+  std::string reason;          // goal | collision | timeout | deadlock | lost
+  int collisions = 0;
+  double time_to_goal_s = 0;   // NaN when the goal was not reached
+  double path_length_m = 0;
+  double min_clearance_m = 0;  // over every physics step
+  double min_h = 0;            // over every control cycle and SRP circle
+  OmegaStats omega;
+  int fallback_cycles = 0;     // cycles where the controller's QP was infeasible
+  double plan_time_ms = 0;     // global plan (wall clock)
+  double wall_time_s = 0;      // the whole drive (wall clock)
+  double sim_time_s = 0;
+  double real_time_factor = 0; // sim_time_s / wall_time_s
+
+  planning::PlanningProblem problem;
+  planning::PlanResult plan;
+  std::vector<Circle> srp_circles;
+  std::vector<RunSample> trajectory;
+};
+
+// Runs `scenario` toward target `target_name` (which must exist). Throws lightnav::Error for bad
+// algorithm options, or an option combination this build cannot run.
+RunResult runScenario(const world::Scenario& scenario, const std::string& target_name);
+
+}  // namespace lightnav::nav

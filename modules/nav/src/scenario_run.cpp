@@ -1,0 +1,95 @@
+#include "lightnav/nav/scenario_run.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "lightnav/common/error.h"
+#include "lightnav/nav/navigator.h"
+#include "lightnav/nav/simulated_car.h"
+#include "lightnav/planning/planner_registry.h"
+#include "lightnav/planning/scenario_problem.h"
+#include "lightnav/planning/srp.h"
+#include "lightnav/sim/simulator.h"
+
+namespace lightnav::nav {
+namespace {
+
+void requireSupported(const world::Scenario& s) {
+  if (s.run.localization != "truth")
+    s.config.fail("run", "localization", "'" + s.run.localization + "' is not available in this build yet (expected truth)");
+  if (s.run.local_planner != "none")
+    s.config.fail("run", "local_planner", "'" + s.run.local_planner + "' is not available in this build yet (expected none)");
+}
+
+const char* toString(NavStatus st) {
+  switch (st) {
+    case NavStatus::GoalReached: return "goal";
+    case NavStatus::Deadlock: return "deadlock";
+    case NavStatus::Timeout: return "timeout";
+    case NavStatus::Running: break;
+  }
+  return "timeout";
+}
+
+}  // namespace
+
+RunResult runScenario(const world::Scenario& s, const std::string& target_name) {
+  requireSupported(s);
+  const world::Target* target = s.findTarget(target_name);
+  if (!target) throw Error(s.source + ": no target '" + target_name + "'");
+
+  RunResult r;
+  r.scenario = s.name;
+  r.target = target_name;
+  r.planner = s.run.planner;
+  r.localization = s.run.localization;
+  r.local_planner = s.run.local_planner;
+  r.problem = planning::problemFromScenario(s, *target);
+  r.srp_circles = planning::srpCircles(r.problem.obstacles, r.problem.vehicle.safe_radius);
+
+  auto planner = planning::makePlanner(s.run.planner, s.config);
+  r.plan = planner->plan(r.problem);
+  r.plan_time_ms = r.plan.plan_time_ms;
+  auto controller = planner->makeController(r.problem, r.plan);
+
+  sim::Simulator simulator(s);
+  SimulatedCar car(simulator, 1.0 / s.run.physics_rate_hz);
+  r.min_clearance_m = simulator.clearance();
+  car.setStepObserver([&](const sim::Simulator& sm) { r.min_clearance_m = std::min(r.min_clearance_m, sm.clearance()); });
+  Navigator nav(car, *controller, r.problem, {1.0 / s.run.control_rate_hz, s.run.max_time});
+
+  r.min_h = std::numeric_limits<double>::infinity();
+  const auto t0 = std::chrono::steady_clock::now();
+  NavStatus status = NavStatus::Running;
+  bool collided = false;
+  while (status == NavStatus::Running) {
+    status = nav.cycle();
+    const CycleRecord& c = nav.last();
+    const double h = planning::minSrpBarrier(r.srp_circles, c.state.pose.position());
+    r.min_h = std::min(r.min_h, h);
+    r.fallback_cycles += c.fallback ? 1 : 0;
+    r.trajectory.push_back({c.state.t, c.state.pose, c.v, c.omega, h, simulator.clearance()});
+    if (simulator.collisionCount() > 0 && s.run.stop_on_collision && status == NavStatus::Running) {
+      collided = true;
+      car.stop();
+      const Pose2 p = simulator.carPose();
+      const double hh = planning::minSrpBarrier(r.srp_circles, p.position());
+      r.min_h = std::min(r.min_h, hh);
+      r.trajectory.push_back({simulator.time(), p, 0.0, 0.0, hh, simulator.clearance()});
+      break;
+    }
+  }
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.sim_time_s = simulator.time();
+  r.real_time_factor = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
+  r.collisions = simulator.collisionCount();
+  r.goal_reached = status == NavStatus::GoalReached && !collided;
+  r.reason = collided ? "collision" : toString(status);
+  r.time_to_goal_s = r.goal_reached ? simulator.time() : std::numeric_limits<double>::quiet_NaN();
+  r.path_length_m = drivenPathLength(r.trajectory);
+  r.omega = omegaStats(r.trajectory);
+  return r;
+}
+
+}  // namespace lightnav::nav

@@ -1,0 +1,48 @@
+#pragma once
+// Parameters of the CLF-CBF-QP-SRP planner, section [planner.cbf] (docs/scenario-format.md).
+// The paper's QP (eq. 23):
+//   min_{u, delta}  1/2 u'Hu + p delta^2 + (u - u_l)'Q(u - u_l)
+//   s.t.  L_f V + L_g V u + K(V) <= delta          (CLF, relaxed)
+//         L_f h_i + L_g h_i u + alpha(h_i) >= 0    (CBF per SRP circle, hard)
+//         u_min <= u <= u_max
+// with V = e P e', K(V) = clf_rate sqrt(V) (or clf_rate V), alpha(h) = cbf_rate h.
+#include <string>
+
+#include "lightnav/common/config.h"
+
+namespace lightnav::planning {
+
+struct CbfOptions {
+  double dt = 0.05;            // rollout step of the global plan (s)
+  // CLF matrix P = [[p1, 0, p2], [0, p3, p4], [p2, p4, p5]] (eq. 15), must be positive definite.
+  double p1 = 1.0, p2 = 0.0, p3 = 1.0, p4 = 0.0, p5 = 1.0;
+  // The class-K function of the CLF condition: "linear" K(V) = clf_rate V, or "sqrt"
+  // K(V) = clf_rate sqrt(V), which asks for a distance decrease at a constant rate and keeps the QP's
+  // heading gain well scaled far from the target (a linear K makes it grow with V: bang-bang omega).
+  std::string clf_class_k = "sqrt";
+  double clf_rate = 1.0;       // linear: 1/s; sqrt: m/s (sqrt(V) is about the distance to the target)
+  double cbf_rate = 1.0;       // alpha(h) = cbf_rate * h (1/s)
+  double h_v = 1.0, h_omega = 0.2;   // H = diag(h_v, h_omega): control effort weights
+  double q_v = 0.5, q_omega = 0.5;   // Q = diag(q_v, q_omega): smoothness weights against u_l
+  double relax_weight = 50.0;  // p: weight of the CLF relaxation delta^2
+  // Heading error reference: "bearing" (the direction to the target, whose dependence on x, y enters
+  // L_g V) or "fixed" (the paper's literal e with a fixed theta_t; deadlocks behind obstacles).
+  std::string heading_reference = "bearing";
+  // Where the CBFs are evaluated: "center" (the paper's literal h_i: constrains v only, deadlocks in
+  // front of obstacles), "lookahead" (a point `lookahead` ahead of the centre, so omega enters L_g h),
+  // or "both" (centre and look-ahead point; deadlocks too: kept for the study).
+  std::string barrier_point = "lookahead";
+  double lookahead = 0.15;     // (m)
+  // Grow the look-ahead point's circles (and wall margins) by `lookahead`: then |p - o| >= r_i + l
+  // implies |c - o| >= r_i, so the paper's h_i at the centre stays >= 0 (forward invariance kept).
+  bool lookahead_inflate = true;
+  bool walls = true;           // keep the room walls out with half-plane CBFs
+  double obstacle_range = 2.0; // SRP circles whose boundary is within this of the car enter the QP (m)
+  std::string solver = "active_set";  // active_set | ipopt
+  double final_turn_gain = 1.5;  // in-place turn to a target heading: omega = gain * error (1/s)
+
+  // Reads and validates [planner.cbf] (unknown keys are errors).
+  static CbfOptions load(const Config& config);
+};
+
+}  // namespace lightnav::planning

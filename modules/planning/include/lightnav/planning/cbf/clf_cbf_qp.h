@@ -1,0 +1,39 @@
+#pragma once
+// One step of the CLF-CBF-QP-SRP controller: builds the paper's QP (eq. 23) at a state, solves it
+// with the configured solver, and applies a defined safe fallback when it is infeasible.
+#include <memory>
+#include <vector>
+
+#include "lightnav/planning/cbf/cbf_options.h"
+#include "lightnav/planning/cbf/clf_cbf_terms.h"
+#include "lightnav/planning/planner.h"
+#include "lightnav/planning/qp/qp_problem.h"
+#include "lightnav/planning/srp.h"
+
+namespace lightnav::planning {
+
+// Builds the QP in z = (v, omega, delta) at state s with the previous command u_last.
+QpProblem buildClfCbfQp(const CbfOptions& o, const LieTerm& clf, const std::vector<LieTerm>& barriers,
+                        const VehicleLimits& limits, double last_v, double last_omega);
+
+std::unique_ptr<QpSolver> makeQpSolver(const std::string& name);
+
+class ClfCbfController : public Controller {
+ public:
+  ClfCbfController(const CbfOptions& options, const PlanningProblem& problem);
+  ControlOutput compute(const ControlInput& in) override;
+  // The barriers that entered the last QP (for diagnostics and tests).
+  const std::vector<LieTerm>& lastBarriers() const { return barriers_; }
+
+ private:
+  void collectBarriers(const Pose2& s);
+  CbfOptions o_;
+  PlanningProblem problem_;
+  CircleIndex index_;
+  std::optional<double> fixed_heading_;
+  std::unique_ptr<QpSolver> solver_;
+  std::vector<LieTerm> barriers_;
+  std::vector<int> near_;
+};
+
+}  // namespace lightnav::planning

@@ -1,0 +1,41 @@
+#pragma once
+// The global-planner interface. A planner turns a PlanningProblem into a reference trajectory and,
+// for runs without a local planner, provides the feedback controller that drives the car directly
+// (for cbf: the CLF-CBF-QP evaluated online at the current state).
+// Adding a planner: one new source file implementing GlobalPlanner and one line in planner_registry.cpp.
+#include <memory>
+#include <string>
+
+#include "lightnav/planning/problem.h"
+
+namespace lightnav::planning {
+
+struct ControlInput {
+  double t = 0;                 // (s)
+  Pose2 pose;                   // the state the controller acts on
+  double last_v = 0, last_omega = 0;  // the previous command (m/s, rad/s)
+};
+
+struct ControlOutput {
+  double v = 0, omega = 0;      // command (m/s, rad/s)
+  bool fallback = false;        // the nominal law was infeasible; a safe fallback was applied
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  virtual ControlOutput compute(const ControlInput& in) = 0;
+};
+
+class GlobalPlanner {
+ public:
+  virtual ~GlobalPlanner() = default;
+  virtual std::string name() const = 0;
+  // Plans from problem.start to problem.goal. Never throws for an unreachable goal: the status says.
+  virtual PlanResult plan(const PlanningProblem& problem) = 0;
+  // A controller that drives toward the goal from any state, given the plan made for this problem.
+  virtual std::unique_ptr<Controller> makeController(const PlanningProblem& problem,
+                                                     const PlanResult& plan) = 0;
+};
+
+}  // namespace lightnav::planning

@@ -1,0 +1,39 @@
+// The paper's global planner: the trajectory is the rollout of the CLF-CBF-QP-SRP controller on the
+// unicycle model from start to target at a fixed dt (section III.D-E).
+#include <chrono>
+
+#include "lightnav/planning/cbf/clf_cbf_qp.h"
+#include "lightnav/planning/planner.h"
+#include "lightnav/planning/rollout.h"
+
+namespace lightnav::planning {
+namespace {
+
+class CbfPlanner : public GlobalPlanner {
+ public:
+  explicit CbfPlanner(const CbfOptions& o) : o_(o) {}
+  std::string name() const override { return "cbf"; }
+
+  PlanResult plan(const PlanningProblem& problem) override {
+    const auto t0 = std::chrono::steady_clock::now();
+    ClfCbfController controller(o_, problem);
+    PlanResult r = rollout(controller, problem, RolloutOptions{o_.dt});
+    r.plan_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+  }
+
+  std::unique_ptr<Controller> makeController(const PlanningProblem& problem, const PlanResult&) override {
+    return std::make_unique<ClfCbfController>(o_, problem);
+  }
+
+ private:
+  CbfOptions o_;
+};
+
+}  // namespace
+
+std::unique_ptr<GlobalPlanner> makeCbfPlanner(const Config& config) {
+  return std::make_unique<CbfPlanner>(CbfOptions::load(config));
+}
+
+}  // namespace lightnav::planning

@@ -1,0 +1,34 @@
+#include "lightnav/planning/problem.h"
+
+#include <cmath>
+
+namespace lightnav::planning {
+
+const char* toString(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::Reached: return "goal";
+    case PlanStatus::Deadlock: return "deadlock";
+    case PlanStatus::Timeout: return "timeout";
+    case PlanStatus::Infeasible: return "infeasible";
+    case PlanStatus::Failed: return "failed";
+  }
+  return "failed";
+}
+
+double PlanResult::pathLength() const {
+  double L = 0;
+  for (std::size_t i = 1; i < trajectory.size(); ++i)
+    L += (trajectory[i].pose.position() - trajectory[i - 1].pose.position()).norm();
+  return L;
+}
+
+bool goalPositionReached(const PlanningProblem& p, const Pose2& pose) {
+  return (pose.position() - p.goal).norm() <= p.goal_tolerance;
+}
+
+bool goalReached(const PlanningProblem& p, const Pose2& pose) {
+  if (!goalPositionReached(p, pose)) return false;
+  return !p.goal_yaw || std::abs(wrapToPi(*p.goal_yaw - pose.theta)) <= p.goal_yaw_tolerance;
+}
+
+}  // namespace lightnav::planning

@@ -1,0 +1,24 @@
+#pragma once
+// The files of one run (DESIGN.md "Command line"): metrics.json, trajectory.csv, plan.csv and
+// trajectory.png, each written atomically (temporary name, then rename).
+#include <string>
+
+#include "lightnav/nav/scenario_run.h"
+#include "lightnav/planning/problem.h"
+#include "lightnav/world/scenario.h"
+
+namespace lightnav::report {
+
+// metrics.json. Timing fields (plan_time_ms, wall_time_s, real_time_factor) are the only ones that
+// differ between two runs of the same scenario and seed.
+std::string metricsJson(const nav::RunResult& r, std::uint64_t seed);
+std::string trajectoryCsv(const nav::RunResult& r);
+std::string planCsv(const planning::PlanResult& plan);
+// The top-view figure of a run (plan and driven path), or of a plan alone when `run` is null.
+std::string trajectoryPng(const world::Scenario& s, const planning::PlanningProblem& problem,
+                          const planning::PlanResult& plan, const std::vector<Circle>& srp,
+                          const nav::RunResult* run, const std::string& title);
+
+void writeRunOutputs(const std::string& dir, const world::Scenario& s, const nav::RunResult& r);
+
+}  // namespace lightnav::report

@@ -1,0 +1,84 @@
+#include "lightnav/report/run_outputs.h"
+
+#include "lightnav/common/atomic_file.h"
+#include "lightnav/common/csv_writer.h"
+#include "lightnav/common/json_writer.h"
+#include "lightnav/report/top_view.h"
+
+namespace lightnav::report {
+
+std::string metricsJson(const nav::RunResult& r, std::uint64_t seed) {
+  JsonObject j;
+  j.add("scenario", r.scenario)
+      .add("target", r.target)
+      .add("planner", r.planner)
+      .add("localization", r.localization)
+      .add("local_planner", r.local_planner)
+      .add("seed", (long long)seed)
+      .add("goal_reached", r.goal_reached)
+      .add("reason", r.reason)
+      .add("collisions", r.collisions)
+      .add("time_to_goal_s", r.time_to_goal_s)
+      .add("path_length_m", r.path_length_m)
+      .add("plan_length_m", r.plan.pathLength())
+      .add("plan_status", std::string(planning::toString(r.plan.status)))
+      .add("min_clearance_m", r.min_clearance_m)
+      .add("min_h", r.min_h)
+      .add("omega_sign_changes", r.omega.sign_changes)
+      .add("max_abs_omega", r.omega.max_abs)
+      .add("rms_omega_rate", r.omega.rms_rate)
+      .add("fallback_cycles", r.fallback_cycles)
+      .add("sim_time_s", r.sim_time_s)
+      .add("plan_time_ms", r.plan_time_ms)
+      .add("wall_time_s", r.wall_time_s)
+      .add("real_time_factor", r.real_time_factor);
+  return j.str();
+}
+
+std::string trajectoryCsv(const nav::RunResult& r) {
+  CsvTable t({"t", "x", "y", "theta", "v", "omega", "min_h", "clearance"});
+  for (const auto& s : r.trajectory)
+    t.row().cell(s.t).cell(s.pose.x).cell(s.pose.y).cell(s.pose.theta).cell(s.v).cell(s.omega).cell(s.min_h).cell(s.clearance);
+  return t.str();
+}
+
+std::string planCsv(const planning::PlanResult& plan) {
+  CsvTable t({"t", "x", "y", "theta", "v", "omega"});
+  for (const auto& s : plan.trajectory)
+    t.row().cell(s.t).cell(s.pose.x).cell(s.pose.y).cell(s.pose.theta).cell(s.v).cell(s.omega);
+  return t.str();
+}
+
+std::string trajectoryPng(const world::Scenario& s, const planning::PlanningProblem& problem,
+                          const planning::PlanResult& plan, const std::vector<Circle>& srp,
+                          const nav::RunResult* run, const std::string& title) {
+  TopView view(s);
+  view.drawTitle(title);
+  view.drawObstacles(s);
+  view.drawCircles(srp, {230, 140, 40}, "SRP safety circle (r_s + r_O)");
+  std::vector<Vec2> planned;
+  for (const auto& p : plan.trajectory) planned.push_back(p.pose.position());
+  view.drawPath(planned, {40, 90, 220}, 2, "global plan", run != nullptr);
+  if (run) {
+    std::vector<Vec2> driven;
+    for (const auto& p : run->trajectory) driven.push_back(p.pose.position());
+    view.drawPath(driven, {200, 30, 30}, 2, "driven (truth)");
+    if (!run->trajectory.empty()) view.drawCar(run->trajectory.back().pose, s.car.length, s.car.width, {200, 30, 30});
+  }
+  view.drawCar(problem.start, s.car.length, s.car.width, {20, 140, 20});
+  view.drawMarker(problem.start.position(), {20, 140, 20}, "start");
+  view.drawMarker(problem.goal, {170, 0, 170}, "target");
+  return view.encodePng();
+}
+
+void writeRunOutputs(const std::string& dir, const world::Scenario& s, const nav::RunResult& r) {
+  makeDirectories(dir);
+  const std::string title = s.name + "  target " + r.target + "  planner " + r.planner + "  reason " + r.reason;
+  // The figure and tables first, metrics.json last: its presence marks a complete output folder.
+  writeFileAtomically(joinPath(dir, "trajectory.png"), trajectoryPng(s, r.problem, r.plan, r.srp_circles, &r, title));
+  writeFileAtomically(joinPath(dir, "trajectory.csv"), trajectoryCsv(r));
+  writeFileAtomically(joinPath(dir, "plan.csv"), planCsv(r.plan));
+  writeFileAtomically(joinPath(dir, "metrics.json"), metricsJson(r, s.seed));
+}
+
+}  // namespace lightnav::report
