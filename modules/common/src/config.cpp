@@ -248,7 +248,13 @@ std::vector<double> ConfigSection::requiredNumbers(const std::string& key, std::
                                                    std::size_t maxCount, const std::string& meaning,
                                                    const NumberRule& rule) {
   read_.push_back(key);
-  if (!has(key)) fail(key, "missing (required: " + meaning + ")");
+  if (!has(key)) {
+    // A misspelt required key is better reported as the typo it is.
+    for (const auto& k : cfg_.keys(name_))
+      if (std::find(read_.begin(), read_.end(), k) == read_.end() && closestMatch(k, {key}) == key)
+        fail(k, "unknown key (did you mean '" + key + "'?)");
+    fail(key, "missing (required: " + meaning + ")");
+  }
   return parseNumbers(key, cfg_.value(name_, key), minCount, maxCount, meaning, rule);
 }
 

@@ -66,8 +66,6 @@ Obstacle readObstacle(ConfigSection sec) {
   o.name = suffixAfter(sec.name(), kObstaclePrefix);
   const std::string shape = sec.choice("shape", "box", {"table", "box", "cylinder"});
   o.shape = shape == "table" ? ObstacleShape::Table : shape == "box" ? ObstacleShape::Box : ObstacleShape::Cylinder;
-  const auto c = sec.requiredNumbers("center", 2, 2, "x y in metres");
-  o.center = {c[0], c[1]};
   const auto size = sec.numbers("size", {1.0, 1.0, 0.75}, 3, 3, "length width height in metres",
                                 NumberRule::positiveValue());
   o.length = size[0];
@@ -85,7 +83,15 @@ Obstacle readObstacle(ConfigSection sec) {
   o.speed = sec.number("speed", 0.0, NumberRule::atLeast(0));
   if (!o.path.empty() && o.speed <= 0) sec.fail("speed", "missing or 0 for an obstacle with a path (expected > 0 m/s)");
   if (o.path.empty() && o.speed > 0) sec.fail("speed", "set but there is no path (expected a path = x1 y1 x2 y2 ...)");
-  if (!o.path.empty()) o.center = o.path.front();
+  // A moving obstacle starts at its first waypoint; a static one needs a centre.
+  if (o.path.empty()) {
+    const auto c = sec.requiredNumbers("center", 2, 2, "x y in metres");
+    o.center = {c[0], c[1]};
+  } else {
+    if (sec.has("center")) sec.fail("center", "set for a moving obstacle (expected no center: it starts at the first path point)");
+    sec.text("center", "");
+    o.center = o.path.front();
+  }
   sec.rejectUnreadKeys();
   return o;
 }

@@ -108,6 +108,10 @@ IpoptQpSolver::IpoptQpSolver(const IpoptQpOptions& options) : impl_(std::make_un
   o.SetIntegerValue("print_level", 0);
   o.SetStringValue("sb", "yes");  // no banner
   o.SetNumericValue("tol", options.tol);
+  // Ipopt's "acceptable" exit (tol 1e-6 by default) would end a hard solve early and loosely.
+  o.SetNumericValue("acceptable_tol", options.tol);
+  o.SetNumericValue("acceptable_constr_viol_tol", options.tol);
+  o.SetNumericValue("constr_viol_tol", options.tol);
   o.SetIntegerValue("max_iter", options.max_iter);
   o.SetStringValue("hessian_constant", "yes");
   o.SetStringValue("jac_c_constant", "yes");
@@ -130,6 +134,10 @@ QpSolution IpoptQpSolver::solve(const QpProblem& problem) {
   const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = impl_->app->Statistics();
   if (IsValid(stats)) sol.iterations = stats->IterationCount();
   if (st == Ipopt::Solve_Succeeded || st == Ipopt::Solved_To_Acceptable_Level) {
+    sol.status = QpStatus::Optimal;
+    impl_->last = sol.z;
+  } else if (st == Ipopt::Search_Direction_Becomes_Too_Small && problem.maxViolation(sol.z) <= 1e-9) {
+    // At a tight tol Ipopt can stall at the optimum itself: a feasible point there is the answer.
     sol.status = QpStatus::Optimal;
     impl_->last = sol.z;
   } else if (st == Ipopt::Infeasible_Problem_Detected || st == Ipopt::Restoration_Failed ||

@@ -14,7 +14,7 @@ inline double rad2deg(double r) { return r * 180.0 / kPi; }
 // Wraps an angle to (-pi, pi].
 inline double wrapToPi(double a) {
   a = std::fmod(a + kPi, 2.0 * kPi);
-  if (a < 0) a += 2.0 * kPi;
+  if (a <= 0) a += 2.0 * kPi;
   return a - kPi;
 }
 

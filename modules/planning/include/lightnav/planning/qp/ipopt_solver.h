@@ -10,8 +10,8 @@
 namespace lightnav::planning {
 
 struct IpoptQpOptions {
-  double tol = 1e-10;         // Ipopt "tol"
-  int max_iter = 200;         // Ipopt "max_iter"
+  double tol = 1e-13;         // Ipopt "tol": tight, so degenerate optima (a bound barely inactive) agree to 1e-6
+  int max_iter = 500;         // Ipopt "max_iter"
   bool warm_start = true;     // start from the previous solution when sizes match
 };
 

@@ -1,0 +1,1 @@
+lightnav_add_test(test_sim SOURCES test_simulator.cpp DEPS lightnav::sim)

@@ -1,0 +1,85 @@
+// The Box2D simulator: unicycle kinematics (the paper's eq. 1), contacts and exact clearance.
+#include <gtest/gtest.h>
+
+#include "lightnav/common/config.h"
+#include "lightnav/sim/simulator.h"
+#include "lightnav/world/scenario_loader.h"
+
+using namespace lightnav;
+
+namespace {
+
+world::Scenario scenarioFrom(const std::string& extra, const std::string& start = "0 0 0") {
+  const std::string text = "[room]\nsize = 10 10\n[car]\nstart = " + start + "\n[target.a]\npose = 4 4\n" + extra;
+  return world::scenarioFromConfig(Config::fromText(text, "test.ini"));
+}
+
+void drive(sim::Simulator& s, double v, double w, double seconds, double dt = 0.01) {
+  s.setCommand(v, w);
+  const int n = int(std::lround(seconds / dt));
+  for (int i = 0; i < n; ++i) s.step(dt);
+}
+
+}  // namespace
+
+TEST(Simulator, StraightLineAlongHeading) {
+  sim::Simulator s(scenarioFrom("", "-2 -1 30"));
+  drive(s, 0.5, 0.0, 4.0);
+  const Pose2 p = s.carPose();
+  EXPECT_NEAR(p.x, -2 + 2.0 * std::cos(deg2rad(30)), 2e-3);
+  EXPECT_NEAR(p.y, -1 + 2.0 * std::sin(deg2rad(30)), 2e-3);
+  EXPECT_NEAR(p.theta, deg2rad(30), 1e-4);
+  EXPECT_NEAR(s.carSpeed(), 0.5, 1e-4);
+  EXPECT_EQ(s.collisionCount(), 0);
+  EXPECT_NEAR(s.time(), 4.0, 1e-9);
+}
+
+TEST(Simulator, TurnInPlaceAndCircleRadius) {
+  sim::Simulator s(scenarioFrom(""));
+  drive(s, 0.0, 1.0, kPi / 2);
+  EXPECT_NEAR(s.carPose().theta, kPi / 2, 2e-3);
+  EXPECT_NEAR(s.carPose().position().norm(), 0.0, 1e-4);
+  // v / omega = 0.6 m: after a half turn the car is one diameter away.
+  sim::Simulator c(scenarioFrom(""));
+  drive(c, 0.3, 0.5, kPi / 0.5, 0.005);
+  EXPECT_NEAR(c.carPose().position().norm(), 1.2, 5e-3);
+}
+
+TEST(Simulator, WallContactIsACollisionAndStopsTheCar) {
+  sim::Simulator s(scenarioFrom("", "4 0 0"));  // 1 m from the east wall, heading east
+  double clearanceAtFirstContact = -1;
+  s.setCommand(0.5, 0.0);
+  for (int i = 0; i < 400; ++i) {
+    s.step(0.01);
+    if (s.collisionCount() > 0 && clearanceAtFirstContact < 0) clearanceAtFirstContact = s.clearance();
+  }
+  EXPECT_GE(s.collisionCount(), 1);
+  EXPECT_GE(clearanceAtFirstContact, 0.0);
+  EXPECT_LE(clearanceAtFirstContact, 0.01);  // contact begins when the true shapes touch
+  EXPECT_LE(s.carPose().x + 0.15, 5.0 + 0.01);  // the wall holds
+}
+
+TEST(Simulator, TableBlocksOverItsWholeFootprint) {
+  sim::Simulator s(scenarioFrom("[obstacle.t]\nshape = table\ncenter = 2 0\nsize = 1 1 0.75\n"));
+  EXPECT_NEAR(s.clearance(), 2 - 0.5 - 0.15, 1e-6);  // exact: front of car to near edge of the table
+  drive(s, 0.5, 0.0, 6.0);
+  EXPECT_GE(s.collisionCount(), 1);
+  EXPECT_LT(s.carPose().x, 1.5);  // never under the table
+}
+
+TEST(Simulator, ClearanceIsExactForRotatedShapes) {
+  const auto sc = scenarioFrom("[obstacle.c]\nshape = cylinder\ncenter = 0 2\nsize = 0.6 0.6 1\n", "0 0 90");
+  sim::Simulator s(sc);
+  EXPECT_NEAR(s.clearance(), 2 - 0.3 - 0.15, 1e-6);
+  EXPECT_NEAR(sim::carClearance(sc, {0, 0, 0}, 0), 2 - 0.3 - 0.10, 1e-9);  // sideways: half the width
+}
+
+TEST(Simulator, MovingObstacleFollowsItsPath) {
+  const auto sc = scenarioFrom("[obstacle.m]\nshape = box\nsize = 0.4 0.4 0.5\npath = -3 3 3 3\nspeed = 0.5\n");
+  sim::Simulator s(sc);
+  drive(s, 0.0, 0.0, 4.0);
+  const auto fp = s.obstacleFootprints();
+  ASSERT_EQ(fp.size(), 1u);
+  EXPECT_NEAR(fp[0].center.x, -1.0, 1e-9);
+  EXPECT_NEAR(sc.obstacles[0].centerAt(14.0).x, 2.0, 1e-9);  // 7 m: back from the end after 6 m
+}

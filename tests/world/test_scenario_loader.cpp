@@ -1,0 +1,75 @@
+// Scenario loading: the paper room as DESIGN.md describes it, defaults, overrides and the checks.
+#include <gtest/gtest.h>
+
+#include "lightnav/common/error.h"
+#include "lightnav/world/scenario_loader.h"
+
+using namespace lightnav;
+
+namespace {
+const std::string kPaperRoom = std::string(LIGHTNAV_SOURCE_DIR) + "/scenarios/paper_room.ini";
+
+std::string loadError(const std::string& text) {
+  try {
+    world::scenarioFromConfig(Config::fromText(text, "t.ini"));
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+const std::string kMinimal = "[room]\nsize = 6 4\n[car]\nstart = 0 0 0\n[target.a]\npose = 2 1\n";
+}  // namespace
+
+TEST(ScenarioLoader, PaperRoomMatchesTheDesign) {
+  const world::Scenario s = world::loadScenario(kPaperRoom);
+  EXPECT_EQ(s.name, "paper_room");
+  EXPECT_DOUBLE_EQ(s.room.size_x, 10);
+  ASSERT_EQ(s.obstacles.size(), 9u);
+  for (const auto& o : s.obstacles) {
+    EXPECT_EQ(o.shape, world::ObstacleShape::Table);
+    EXPECT_DOUBLE_EQ(o.length, 1.0);
+    EXPECT_TRUE(std::abs(o.center.x) == 3 || o.center.x == 0);
+    EXPECT_TRUE(std::abs(o.center.y) == 3 || o.center.y == 0);
+  }
+  ASSERT_EQ(s.targets.size(), 4u);
+  EXPECT_EQ(s.targets[0].name, "t0");
+  EXPECT_DOUBLE_EQ(s.targets[1].position.x, 1.5);
+  EXPECT_DOUBLE_EQ(s.targets[1].position.y, -1.5);
+  EXPECT_DOUBLE_EQ(s.car.start.x, -4);
+  EXPECT_NEAR(s.car.start.theta, kPi / 4, 1e-12);
+}
+
+TEST(ScenarioLoader, DefaultsAndOverrides) {
+  const world::Scenario s = world::scenarioFromConfig(Config::fromText(kMinimal, "t.ini"));
+  EXPECT_DOUBLE_EQ(s.car.safe_radius, 0.25);
+  EXPECT_EQ(s.camera.width, 640);
+  EXPECT_EQ(s.run.planner, "cbf");
+  Config c = Config::fromText(kMinimal, "t.ini");
+  const auto o = world::parseOverride("car.v_max=0.3");
+  c.set(o.section, o.key, o.value);
+  EXPECT_DOUBLE_EQ(world::scenarioFromConfig(c).car.v_max, 0.3);
+  const auto dotted = world::parseOverride("planner.cbf.dt = 0.02");
+  EXPECT_EQ(dotted.section, "planner.cbf");
+  EXPECT_EQ(dotted.key, "dt");
+  EXPECT_EQ(dotted.value, "0.02");
+  EXPECT_THROW(world::parseOverride("nodot=1"), Error);
+}
+
+TEST(ScenarioLoader, SemanticChecksNameSectionAndKey) {
+  EXPECT_NE(loadError(kMinimal + "[obstacle.b]\ncenter = 0 0\n").find("[car] start: (0, 0) is inside obstacle 'b'"), std::string::npos);
+  EXPECT_NE(loadError(kMinimal + "[target.far]\npose = 9 0\n").find("[target.far] pose"), std::string::npos);
+  EXPECT_NE(loadError(kMinimal + "[obstacle.b]\ncenter = 2.9 -1.5\n").find("reaches outside the room"), std::string::npos);
+  EXPECT_NE(loadError("[room]\nsize = 6 4\n[car]\nstart = 0 0 0\n").find("no target"), std::string::npos);
+  EXPECT_NE(loadError(kMinimal + "[car]\n").find("appears twice"), std::string::npos);
+  EXPECT_NE(loadError(kMinimal + "[obstacle.m]\ncenter = -2 1\nsize = .3 .3 .3\npath = -2 1 2 1\n").find("[obstacle.m] speed"), std::string::npos);
+}
+
+TEST(ScenarioLoader, MovingObstacleShuttlesBackAndForth) {
+  world::Obstacle o;
+  o.path = {{0, 0}, {2, 0}, {2, 1}};
+  o.speed = 1.0;
+  EXPECT_NEAR(o.centerAt(1.0).x, 1.0, 1e-12);
+  EXPECT_NEAR(o.centerAt(2.5).y, 0.5, 1e-12);
+  EXPECT_NEAR(o.centerAt(3.5).y, 0.5, 1e-12);  // on its way back
+  EXPECT_NEAR(o.centerAt(6.0).x, 0.0, 1e-12);  // back at the start
+}
