@@ -35,6 +35,12 @@ world::Scenario loadScenarioFromArgs(const std::string& path, const Args& args) 
   }
   world::Scenario s = world::loadScenario(path, overrides);
   planning::validatePlannerSections(s.config);
+  // Sections whose algorithms are not in this build yet: any key there would be silently ignored.
+  for (const char* name : {"planner.apf", "planner.voronoi", "vslam", "teb", "mapping"}) {
+    bool registered = false;
+    for (const auto& p : planning::plannerNames()) registered |= ("planner." + p) == name;
+    if (!registered) s.config.section(name).rejectUnreadKeys();
+  }
   return s;
 }
 

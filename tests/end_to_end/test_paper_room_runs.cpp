@@ -3,6 +3,7 @@
 // SRP circles, and byte-identical outputs for the same scenario and seed.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <sstream>
 
 #include "cli_runner.h"
@@ -16,6 +17,23 @@ using namespace lightnav::testutil;
 
 namespace {
 const std::string kRoom = std::string(LIGHTNAV_SOURCE_DIR) + "/scenarios/paper_room.ini";
+
+// (x, y) columns 2 and 3 of a trajectory.csv / plan.csv.
+std::vector<Vec2> positions(const std::string& csv) {
+  std::vector<Vec2> pts;
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::istringstream f(line);
+    std::string t, x, y;
+    std::getline(f, t, ',');
+    std::getline(f, x, ',');
+    std::getline(f, y, ',');
+    pts.push_back({std::stod(x), std::stod(y)});
+  }
+  return pts;
+}
 
 // metrics.json without the wall-clock fields, which legitimately differ between runs.
 std::string withoutTimings(const std::string& json) {
@@ -50,6 +68,15 @@ TEST(PaperRoom, AllFourTargetsWithTrueLocalisation) {
     for (const char* f : {"trajectory.csv", "plan.csv", "trajectory.png"}) EXPECT_TRUE(pathExists(out + "/" + f)) << f;
     EXPECT_EQ(readFile(out + "/trajectory.csv").rfind("t,x,y,theta,v,omega,min_h,clearance\n", 0), 0u);
     EXPECT_EQ(readFile(out + "/trajectory.png").substr(1, 3), "PNG");
+    // The car, driven by the same QP at its true state, follows the global plan closely.
+    const auto plan = positions(readFile(out + "/plan.csv")), driven = positions(readFile(out + "/trajectory.csv"));
+    double worst = 0;
+    for (const auto& p : driven) {
+      double d = INFINITY;
+      for (const auto& q : plan) d = std::min(d, (p - q).norm());
+      worst = std::max(worst, d);
+    }
+    EXPECT_LT(worst, 0.05) << t;
   }
 }
 

@@ -56,15 +56,15 @@ std::string trajectoryPng(const world::Scenario& s, const planning::PlanningProb
   view.drawTitle(title);
   view.drawObstacles(s);
   view.drawCircles(srp, {230, 140, 40}, "SRP safety circle (r_s + r_O)");
-  std::vector<Vec2> planned;
-  for (const auto& p : plan.trajectory) planned.push_back(p.pose.position());
-  view.drawPath(planned, {40, 90, 220}, 2, "global plan", run != nullptr);
-  if (run) {
+  if (run) {  // the driven path first, so the (dashed) plan stays visible on top of it
     std::vector<Vec2> driven;
     for (const auto& p : run->trajectory) driven.push_back(p.pose.position());
-    view.drawPath(driven, {200, 30, 30}, 2, "driven (truth)");
+    view.drawPath(driven, {200, 30, 30}, 3, "driven (truth)");
     if (!run->trajectory.empty()) view.drawCar(run->trajectory.back().pose, s.car.length, s.car.width, {200, 30, 30});
   }
+  std::vector<Vec2> planned;
+  for (const auto& p : plan.trajectory) planned.push_back(p.pose.position());
+  view.drawPath(planned, {40, 90, 220}, run ? 1 : 2, "global plan", run != nullptr);
   view.drawCar(problem.start, s.car.length, s.car.width, {20, 140, 20});
   view.drawMarker(problem.start.position(), {20, 140, 20}, "start");
   view.drawMarker(problem.goal, {170, 0, 170}, "target");

@@ -118,7 +118,7 @@ void TopView::drawMarker(const Vec2& p, Rgb colour, const std::string& label) {
   Impl& im = *impl_;
   const cv::Point c = im.px(p);
   cv::drawMarker(im.img, c, bgr(colour), cv::MARKER_TILTED_CROSS, 14, 3, cv::LINE_AA);
-  cv::putText(im.img, label, {c.x + 8, c.y - 8}, cv::FONT_HERSHEY_SIMPLEX, 0.5, bgr(colour), 1, cv::LINE_AA);
+  cv::putText(im.img, label, {c.x + 10, c.y + 22}, cv::FONT_HERSHEY_SIMPLEX, 0.5, bgr(colour), 1, cv::LINE_AA);
 }
 
 void TopView::drawTitle(const std::string& title) {

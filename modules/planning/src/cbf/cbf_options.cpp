@@ -28,6 +28,7 @@ CbfOptions CbfOptions::load(const Config& config) {
   o.h_omega = s.number("h_omega", o.h_omega, pos);
   o.q_v = s.number("q_v", o.q_v, NumberRule::atLeast(0));
   o.q_omega = s.number("q_omega", o.q_omega, NumberRule::atLeast(0));
+  o.turn_bias = s.number("turn_bias", o.turn_bias, NumberRule::between(-0.5, 0.5));
   o.relax_weight = s.number("relax_weight", o.relax_weight, pos);
   o.heading_reference = s.choice("heading_reference", o.heading_reference, {"bearing", "fixed"});
   o.barrier_point = s.choice("barrier_point", o.barrier_point, {"center", "lookahead", "both"});

@@ -15,7 +15,7 @@ QpProblem buildClfCbfQp(const CbfOptions& o, const LieTerm& clf, const std::vect
   qp.G[0] = o.h_v + 2 * o.q_v;
   qp.G[4] = o.h_omega + 2 * o.q_omega;
   qp.G[8] = 2 * o.relax_weight;
-  qp.c = {-2 * o.q_v * last_v, -2 * o.q_omega * last_omega, 0.0};
+  qp.c = {-2 * o.q_v * last_v, -2 * o.q_omega * last_omega - qp.G[4] * o.turn_bias, 0.0};
   // CLF: L_g V u + K(V) <= delta
   const double K = o.clf_class_k == "sqrt" ? o.clf_rate * std::sqrt(std::max(clf.value, 0.0)) : o.clf_rate * clf.value;
   qp.addRow({clf.lg_v, clf.lg_omega, -1.0}, -K);

@@ -24,6 +24,10 @@ struct CbfOptions {
   double cbf_rate = 1.0;       // alpha(h) = cbf_rate * h (1/s)
   double h_v = 1.0, h_omega = 0.2;   // H = diag(h_v, h_omega): control effort weights
   double q_v = 0.5, q_omega = 0.5;   // Q = diag(q_v, q_omega): smoothness weights against u_l
+  // A small preferred turn rate: in a symmetric approach (an obstacle dead ahead of a target behind
+  // it) the QP has no reason to pick a side, and float noise would pick one; the bias makes it
+  // deterministic and the same in the plan and in the driven run ("keep right" when negative).
+  double turn_bias = -0.02;    // (rad/s)
   double relax_weight = 50.0;  // p: weight of the CLF relaxation delta^2
   // Heading error reference: "bearing" (the direction to the target, whose dependence on x, y enters
   // L_g V) or "fixed" (the paper's literal e with a fixed theta_t; deadlocks behind obstacles).

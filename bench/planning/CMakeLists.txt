@@ -1,0 +1,1 @@
+lightnav_add_bench(bench_planning SOURCES bench_cbf_plan.cpp DEPS lightnav::planning)

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# The whole test suite on a fresh Debian 12 machine: installs the dependencies, builds and runs every
+# test, then builds again with AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/) and runs
+# the suite there too. Tests that need ../shared/data skip with a message when it is absent.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+echo "== release build and tests"
+bash scripts/build.sh build -DLIGHTNAV_BUILD_TESTS=ON -DLIGHTNAV_BUILD_BENCH=ON
+(cd build && ctest --output-on-failure -j"$(nproc)")
+echo "== sanitizer build (address, undefined) and tests"
+bash scripts/build.sh build-asan -DLIGHTNAV_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DLIGHTNAV_BUILD_TESTS=ON -DLIGHTNAV_BUILD_BENCH=OFF
+(cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --output-on-failure -j"$(nproc)")
