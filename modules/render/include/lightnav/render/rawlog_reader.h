@@ -1,0 +1,45 @@
+#pragma once
+// Streams the observations of an MRPT rawlog one at a time, without loading the file: both rawlog
+// formats (observations-only, and actions + sensory frames, whose observations come out one by one),
+// gzip-compressed or plain. Images stored outside the file are looked up in "<dir>/<name>_Images"
+// next to it (MRPT's layout; this sets MRPT's global image path base).
+//
+// A damaged file never surfaces as an MRPT exception dump: a truncated or corrupt file (an object
+// cut short, an unknown class, bad gzip data or a gzip stream that ends early) throws lightnav::Error
+//   "FILE: corrupt or truncated rawlog at object N (byte B of the uncompressed stream) (expected ...)"
+#include <cstddef>
+#include <memory>
+#include <string>
+
+namespace mrpt::obs {
+class CObservation;
+class CObservation3DRangeScan;
+}  // namespace mrpt::obs
+
+namespace lightnav::render {
+
+class RawlogReader {
+ public:
+  // Opens `path`. Throws lightnav::Error if it does not exist, is not a regular file, is empty or
+  // cannot be read.
+  explicit RawlogReader(const std::string& path);
+  ~RawlogReader();
+  RawlogReader(RawlogReader&&) noexcept;
+  RawlogReader& operator=(RawlogReader&&) noexcept;
+
+  // The next observation, or nullptr at the end of the file. Actions (odometry increments of the
+  // actions + sensory frames format) and other non-observation objects are skipped and counted.
+  std::shared_ptr<mrpt::obs::CObservation> next();
+  // The next CObservation3DRangeScan, skipping every other observation; nullptr at the end.
+  std::shared_ptr<mrpt::obs::CObservation3DRangeScan> nextRangeScan();
+
+  const std::string& path() const;
+  std::size_t objectsRead() const;     // top-level objects read from the file so far
+  std::size_t skippedObjects() const;  // of which actions and other non-observations
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lightnav::render

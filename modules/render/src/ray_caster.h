@@ -1,0 +1,50 @@
+#pragma once
+// Visibility: for every pixel, the nearest surface its ray meets and the z-depth of the hit.
+//
+// The room is a box the camera is inside, so every ray leaves it through exactly one face: three
+// slab distances and a minimum. Obstacles are drawn over that, each only over the screen rectangle
+// its bounding box projects to (clipped at the camera's near plane), nearest first so that hidden
+// ones fail the bounding-box test early. Rays are intersected analytically in the obstacle's own
+// frame (boxes are axis-aligned there; cylinders are vertical), so depth is exact to float precision.
+#include <cstdint>
+#include <vector>
+
+#include "scene.h"
+#include "view.h"
+
+namespace lightnav::render::detail {
+
+class RayCaster {
+ public:
+  // Prepares the view at time t (moving obstacles at their pose at t): obstacles in front of the
+  // camera, their screen rectangles, nearest first.
+  void prepare(const Scene& scene, const PixelRays& rays, const View& view, double t);
+  // Fills one row: depth (m, z-depth of the nearest hit) and surface (its surface id) per pixel.
+  // Rows are independent (the renderer casts them one at a time, while the row is in cache).
+  void castRow(int r, const PixelRays& rays, const View& view, float* depthRow, std::uint32_t* surfaceRow) const;
+
+ private:
+  // A solid prepared for one frame: the camera in the solid's frame, box bounds relative to it.
+  struct Slabs {
+    float lo[3], hi[3];  // box corner coordinates minus the camera position (local frame)
+  };
+  struct PreparedSolid {
+    const Solid* solid = nullptr;
+    Vec3f origin, right, down, forward;  // camera in the solid's local frame
+    int c0 = 0, c1 = -1, r0 = 0, r1 = -1;  // screen rectangle (inclusive)
+    float distance2 = 0;
+    std::size_t firstSlab = 0;  // bounds, then per group: group bounds, then its parts
+  };
+  void castRoomRow(int r, const PixelRays& rays, const View& view, float* depthRow, std::uint32_t* surfaceRow) const;
+  bool prepareSolid(const Solid& solid, const PixelRays& rays, const View& view, double t, PreparedSolid& out);
+  void castSolidRow(const PreparedSolid& p, int r, const PixelRays& rays, float* depthRow, std::uint32_t* surfaceRow) const;
+  // The exact test of one ray (direction d in the solid's frame) that meets the solid's bounds
+  // nearer than `depth`: keeps the nearest hit of its parts in depth and surface.
+  void intersectPixel(const PreparedSolid& p, const Vec3f& d, float& depth, std::uint32_t& surface) const;
+
+  const Scene* scene_ = nullptr;
+  std::vector<PreparedSolid> prepared_;
+  std::vector<Slabs> slabs_;
+};
+
+}  // namespace lightnav::render::detail

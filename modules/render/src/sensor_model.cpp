@@ -1,0 +1,91 @@
+#include "sensor_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+#include "gaussian_table.h"
+
+namespace lightnav::render::detail {
+
+SensorModel::SensorModel(const RenderOptions& options, int width)
+    : options_(options), width_(width), normals_(static_cast<std::size_t>(width)), lost_(static_cast<std::size_t>(width)), millimetres_(static_cast<std::size_t>(width)) {
+  const std::vector<double> q = normalQuantiles(256);
+  for (int i = 0; i < 256; ++i) imageNoise_[i] = std::int16_t(std::lround(options.image_noise * q[i]));
+}
+
+void SensorModel::depthRow(int r, const float* trueDepth, int height, Random rng, std::uint16_t* out) {
+  const int W = width_;
+  const float* row = trueDepth + std::size_t(r) * W;
+  // lost[c] != 0: no depth at pixel c. 32-bit lanes throughout so that the loops vectorise.
+  std::uint32_t* lost = lost_.data();
+  std::fill(lost, lost + W, 0u);
+  if (options_.edge_invalidation) {
+    // A pixel is lost where the true depth jumps by more than edge_jump * z to a 4-neighbour.
+    const float jump = float(options_.edge_jump);
+    auto markJumps = [&](const float* other, int from, int to) {
+      for (int c = from; c < to; ++c) lost[c] |= std::abs(row[c] - other[c]) > jump * row[c] ? 1u : 0u;
+    };
+    if (r > 0) markJumps(row - W, 0, W);
+    if (r + 1 < height) markJumps(row + W, 0, W);
+    markJumps(row - 1, 1, W);      // left neighbour
+    markJumps(row + 1, 0, W - 1);  // right neighbour
+  }
+  const float minDepth = float(options_.min_depth), maxDepth = float(options_.max_depth);
+  // Every pixel draws its noise, valid or not, so a row's stream does not depend on the scene.
+  const bool noisy = options_.noise && options_.depth_noise > 0;
+  const float k = noisy ? float(options_.depth_noise) : 0.f;
+  float* n = normals_.data();
+  if (noisy) fillStandardNormals(rng, n, W);
+  else std::fill(n, n + W, 0.f);
+  std::int32_t* mm = millimetres_.data();
+  for (int c = 0; c < W; ++c) {
+    const float z = row[c] + k * row[c] * row[c] * n[c];
+    const bool ok = (lost[c] == 0) & (z >= minDepth) & (z <= maxDepth);
+    // max_depth <= 65.535 m keeps the rounded value inside uint16.
+    mm[c] = ok ? std::int32_t(z * 1000.f + 0.5f) : 0;
+  }
+  for (int c = 0; c < W; ++c) out[c] = std::uint16_t(mm[c]);
+}
+
+void SensorModel::colourRow(const std::uint32_t* rgb, Random rng, std::uint8_t* out) {
+  // Packed pixels to R, G, B bytes: a 4-byte store per pixel, each overwriting the byte past the
+  // previous one; the last pixel is written byte by byte so nothing lands beyond the row.
+  const int W = width_;
+  for (int c = 0; c + 1 < W; ++c) std::memcpy(out + 3 * c, &rgb[c], 4);
+  out[3 * (W - 1) + 0] = std::uint8_t(rgb[W - 1]);
+  out[3 * (W - 1) + 1] = std::uint8_t(rgb[W - 1] >> 8);
+  out[3 * (W - 1) + 2] = std::uint8_t(rgb[W - 1] >> 16);
+  if (!(options_.noise && options_.image_noise > 0)) return;
+  // Eight channels per random word: one byte picks each channel's noise.
+  const int n = 3 * W;
+  int i = 0;
+#if defined(__SSE2__)
+  const __m128i zero = _mm_setzero_si128();
+  for (; i + 8 <= n; i += 8) {
+    const std::uint64_t bits = rng.nextU64();
+    __m128i noise = _mm_cvtsi32_si128(imageNoise_[bits & 255u]);
+    noise = _mm_insert_epi16(noise, imageNoise_[(bits >> 8) & 255u], 1);
+    noise = _mm_insert_epi16(noise, imageNoise_[(bits >> 16) & 255u], 2);
+    noise = _mm_insert_epi16(noise, imageNoise_[(bits >> 24) & 255u], 3);
+    noise = _mm_insert_epi16(noise, imageNoise_[(bits >> 32) & 255u], 4);
+    noise = _mm_insert_epi16(noise, imageNoise_[(bits >> 40) & 255u], 5);
+    noise = _mm_insert_epi16(noise, imageNoise_[(bits >> 48) & 255u], 6);
+    noise = _mm_insert_epi16(noise, imageNoise_[(bits >> 56) & 255u], 7);
+    __m128i* p = reinterpret_cast<__m128i*>(out + i);
+    const __m128i values = _mm_add_epi16(_mm_unpacklo_epi8(_mm_loadl_epi64(p), zero), noise);
+    _mm_storel_epi64(p, _mm_packus_epi16(values, values));  // saturates to [0, 255]
+  }
+#endif
+  for (; i < n; i += 8) {
+    std::uint64_t bits = rng.nextU64();
+    for (int k = i; k < std::min(n, i + 8); ++k, bits >>= 8)
+      out[k] = std::uint8_t(std::clamp(int(out[k]) + imageNoise_[bits & 255u], 0, 255));
+  }
+}
+
+}  // namespace lightnav::render::detail

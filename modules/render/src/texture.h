@@ -1,0 +1,112 @@
+#pragma once
+// A mip-mapped RGBA8 texture with power-of-two sides, sampled bilinearly with wrap-around. The
+// sampler is inline: it runs once per pixel in the shading loop and dominates the renderer's cost,
+// so it works in fixed point: 7-bit sub-texel weights, channels in 16-bit SIMD lanes, and each texel
+// row stored with a copy of its first texel at the end so that the two texels of a row that a
+// bilinear sample blends are adjacent (one 64-bit load per row).
+#include <algorithm>
+#include <cstdint>
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace lightnav::render::detail {
+
+// An RGB image, 3 bytes per texel, row-major (what the decoration painters produce).
+struct RgbImage {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> data;
+};
+
+class Texture {
+ public:
+  Texture() = default;
+  // Builds the texture and its mip chain (2x2 box filter down to 1x1). The image's sides must be
+  // powers of two (throws std::invalid_argument otherwise).
+  explicit Texture(const RgbImage& image);
+
+  int width() const { return levels_.empty() ? 0 : levels_[0].widthMask + 1; }
+  int height() const { return levels_.empty() ? 0 : levels_[0].heightMask + 1; }
+  int levelCount() const { return int(levels_.size()); }
+
+  // Bilinear sample of mip level `level` (clamped to the chain) at level-0 texel coordinates given
+  // in fixed point with 7 fractional bits (u128 = u * 128, v128 = v * 128), times `shade` (256 = 1,
+  // at most 256): packed R | G << 8 | B << 16. Texel (i, j) of level 0 covers [i, i+1) x [j, j+1);
+  // coordinates wrap around.
+  //
+  // `sharpness16` / 16 >= 1 steepens the blend between texels (weights pushed away from 1/2 by
+  // that factor, clamped): with the magnification as sharpness, a texture seen from very close
+  // keeps edges one pixel wide instead of smearing each over many pixels; 16 is plain bilinear.
+  std::uint32_t sampleShaded(int u128, int v128, int level, int sharpness16, std::uint32_t shade) const {
+    level = level < 0 ? 0 : (level >= int(levels_.size()) ? int(levels_.size()) - 1 : level);
+    const Level& L = levels_[std::size_t(level)];
+    // This level's fixed-point coordinates (arithmetic shifts: floor), minus half a texel so that
+    // texel centres blend.
+    const int X = (u128 >> level) - 64, Y = (v128 >> level) - 64;
+    const int x0 = (X >> 7) & L.widthMask;
+    const int y0 = (Y >> 7) & L.heightMask, y1 = ((Y >> 7) + 1) & L.heightMask;
+    const std::uint32_t* row0 = texels_.data() + L.offset + std::size_t(y0) * L.stride + x0;
+    const std::uint32_t* row1 = texels_.data() + L.offset + std::size_t(y1) * L.stride + x0;
+    const int wx = std::clamp(64 + ((((X & 127) - 64) * sharpness16) >> 4), 0, 127);
+    const int wy = std::clamp(64 + ((((Y & 127) - 64) * sharpness16) >> 4), 0, 127);
+#if defined(__SSE2__)
+    // Channels of texels (x0, x0 + 1) of both rows as 16-bit lanes; differences times 7-bit weights
+    // fit in signed 16 bits. A weight times 0x10001 broadcasts with one shuffle.
+    const __m128i zero = _mm_setzero_si128();
+    const __m128i top = _mm_unpacklo_epi8(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(row0)), zero);
+    const __m128i bottom = _mm_unpacklo_epi8(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(row1)), zero);
+    const __m128i wy8 = _mm_shuffle_epi32(_mm_cvtsi32_si128(wy * 0x10001), 0);
+    const __m128i wx8 = _mm_shuffle_epi32(_mm_cvtsi32_si128(wx * 0x10001), 0);
+    const __m128i shade8 = _mm_shuffle_epi32(_mm_cvtsi32_si128(int(shade * 0x10001u)), 0);
+    __m128i h = _mm_add_epi16(top, _mm_srai_epi16(_mm_mullo_epi16(_mm_sub_epi16(bottom, top), wy8), 7));
+    h = _mm_add_epi16(h, _mm_srai_epi16(_mm_mullo_epi16(_mm_sub_epi16(_mm_srli_si128(h, 8), h), wx8), 7));
+    h = _mm_srli_epi16(_mm_mullo_epi16(h, shade8), 8);
+    return std::uint32_t(_mm_cvtsi128_si32(_mm_packus_epi16(h, h)));
+#else
+    std::uint32_t out = 0;
+    for (int s = 0; s < 24; s += 8) {
+      const int a = int((row0[0] >> s) & 255u), b = int((row0[1] >> s) & 255u);
+      const int c = int((row1[0] >> s) & 255u), d = int((row1[1] >> s) & 255u);
+      const int left = a + (((c - a) * wy) >> 7), right = b + (((d - b) * wy) >> 7);
+      const int v = left + (((right - left) * wx) >> 7);
+      out |= ((std::uint32_t(v) * shade) >> 8) << s;
+    }
+    return out;
+#endif
+  }
+
+ private:
+  struct Level {
+    int widthMask = 0, heightMask = 0;  // width - 1, height - 1
+    std::uint32_t stride = 0;           // texels per stored row: width + 1
+    std::size_t offset = 0;             // first texel in texels_
+  };
+  std::vector<Level> levels_;
+  std::vector<std::uint32_t> texels_;  // R | G << 8 | B << 16, all levels one after the other
+};
+
+// The sharpness (times 16) for a pixel footprint of f level-0 texels, given f^2: the magnification
+// 1/f when magnifying (f < 1), capped at 64, else 1.
+inline int sharpness16ForSquared(float footprintSquared) {
+  if (!(footprintSquared < 1.f)) return 16;
+  const float magnification = 1.f / std::sqrt(std::max(footprintSquared, 1.f / 4096.f));
+  return int(16.f * magnification);
+}
+
+// The mip level whose texels best match a pixel footprint of f level-0 texels, given f^2:
+// round(log2 f) = floor(log2(2 f^2) / 2), read from the float's exponent (no libm call); 0 when
+// magnifying.
+inline int mipLevelForSquared(float footprintSquared) {
+  const float twice = 2.f * footprintSquared;
+  if (!(twice >= 4.f)) return 0;
+  std::uint32_t bits;
+  static_assert(sizeof(bits) == sizeof(twice));
+  std::memcpy(&bits, &twice, sizeof(bits));
+  return (int((bits >> 23) & 255u) - 127) >> 1;
+}
+
+}  // namespace lightnav::render::detail
