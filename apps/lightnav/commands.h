@@ -8,5 +8,8 @@ namespace lightnav::cli {
 
 int runCommand(const std::vector<std::string>& args);
 int planCommand(const std::vector<std::string>& args);
+int benchCommand(const std::vector<std::string>& args);
+int benchMergeCommand(const std::vector<std::string>& args);
+int generateCommand(const std::vector<std::string>& args);
 
 }  // namespace lightnav::cli

@@ -16,6 +16,10 @@ const char* kUsage =
     "        drive the simulated car to a target; writes metrics.json, trajectory.csv, plan.csv, trajectory.png\n"
     "  plan SCENARIO.ini [--target NAME] [--planner P] [--out DIR]\n"
     "        global plan only, no simulation\n"
+    "  bench SCENARIO.ini... [--planners cbf,apf,voronoi] [--targets all] [--repeat N] [--random N --seed S\n"
+    "        [--tables K]] [--shard i/N] [--out DIR]     the comparison study: bench.csv, bench.md, compare.png\n"
+    "  bench-merge SHARD_DIR... --out DIR               join the outputs of bench --shard runs\n"
+    "  generate --random N [--seed S] [--tables K] --out DIR   write generated rooms as scenario files\n"
     "  --help | --version;  lightnav SUBCOMMAND --help\n"
     "Exit codes: 0 success, 3 run finished without reaching the goal, 2 bad input, 1 internal failure.\n";
 
@@ -43,7 +47,11 @@ int main(int argc, char** argv) {
     }
     if (cmd == "run") return lightnav::cli::runCommand(rest);
     if (cmd == "plan") return lightnav::cli::planCommand(rest);
-    throw lightnav::Error("unknown subcommand '" + cmd + "'" + lightnav::didYouMeanHint(cmd, {"run", "plan"}) +
+    if (cmd == "bench") return lightnav::cli::benchCommand(rest);
+    if (cmd == "bench-merge") return lightnav::cli::benchMergeCommand(rest);
+    if (cmd == "generate") return lightnav::cli::generateCommand(rest);
+    throw lightnav::Error("unknown subcommand '" + cmd + "'" +
+                          lightnav::didYouMeanHint(cmd, {"run", "plan", "bench", "bench-merge", "generate"}) +
                           " (see lightnav --help)");
   } catch (const lightnav::Error& e) {
     std::cerr << "lightnav: error: " << e.what() << "\n";

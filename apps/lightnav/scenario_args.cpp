@@ -4,6 +4,7 @@
 #include "lightnav/common/text.h"
 #include "lightnav/planning/planner_registry.h"
 #include "lightnav/world/scenario_loader.h"
+#include "lightnav/world/scenario_writer.h"
 
 namespace lightnav::cli {
 
@@ -18,22 +19,9 @@ std::vector<OptionSpec> scenarioOptionSpecs() {
   };
 }
 
-world::Scenario loadScenarioFromArgs(const std::string& path, const Args& args) {
-  std::vector<world::ConfigOverride> overrides;
-  for (const auto& s : args.values("set")) overrides.push_back(world::parseOverride(s));
-  const std::pair<const char*, world::ConfigOverride> shorthands[] = {
-      {"planner", {"run", "planner", ""}},
-      {"localization", {"run", "localization", ""}},
-      {"local-planner", {"run", "local_planner", ""}},
-      {"seed", {"scenario", "seed", ""}},
-  };
-  for (auto [flag, o] : shorthands) {
-    if (const auto v = args.value(flag)) {
-      o.value = *v;
-      overrides.push_back(o);
-    }
-  }
-  world::Scenario s = world::loadScenario(path, overrides);
+namespace {
+// Validates the algorithm sections of a loaded scenario.
+void validateAlgorithmSections(const world::Scenario& s) {
   planning::validatePlannerSections(s.config);
   // Sections whose algorithms are not in this build yet: any key there would be silently ignored.
   for (const char* name : {"planner.apf", "planner.voronoi", "vslam", "teb", "mapping"}) {
@@ -41,6 +29,39 @@ world::Scenario loadScenarioFromArgs(const std::string& path, const Args& args) 
     for (const auto& p : planning::plannerNames()) registered |= ("planner." + p) == name;
     if (!registered) s.config.section(name).rejectUnreadKeys();
   }
+}
+}  // namespace
+
+world::Scenario withOverrides(const world::Scenario& s, const Args& args) {
+  if (args.values("set").empty()) return s;
+  Config cfg = Config::fromText(world::scenarioToIni(s), s.source);
+  for (const auto& o : args.values("set")) {
+    const auto ov = world::parseOverride(o);
+    cfg.set(ov.section, ov.key, ov.value);
+  }
+  world::Scenario out = world::scenarioFromConfig(cfg);
+  validateAlgorithmSections(out);
+  return out;
+}
+
+world::Scenario loadScenarioFromArgs(const std::string& path, const Args& args, bool shorthands) {
+  std::vector<world::ConfigOverride> overrides;
+  for (const auto& s : args.values("set")) overrides.push_back(world::parseOverride(s));
+  const std::pair<const char*, world::ConfigOverride> shorthandFlags[] = {
+      {"planner", {"run", "planner", ""}},
+      {"localization", {"run", "localization", ""}},
+      {"local-planner", {"run", "local_planner", ""}},
+      {"seed", {"scenario", "seed", ""}},
+  };
+  for (auto [flag, o] : shorthandFlags) {
+    if (!shorthands) break;
+    if (const auto v = args.value(flag)) {
+      o.value = *v;
+      overrides.push_back(o);
+    }
+  }
+  world::Scenario s = world::loadScenario(path, overrides);
+  validateAlgorithmSections(s);
   return s;
 }
 

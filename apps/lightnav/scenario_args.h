@@ -13,7 +13,11 @@ namespace lightnav::cli {
 // The option specs the scenario loader understands (subcommands add their own).
 std::vector<OptionSpec> scenarioOptionSpecs();
 
-world::Scenario loadScenarioFromArgs(const std::string& path, const Args& args);
+// `shorthands`: also apply --planner, --localization, --local-planner and --seed (run, plan).
+world::Scenario loadScenarioFromArgs(const std::string& path, const Args& args, bool shorthands = true);
+
+// `s` with the --set overrides of `args` applied and everything validated again (for generated rooms).
+world::Scenario withOverrides(const world::Scenario& s, const Args& args);
 
 // The targets named by --target (a name, or "all"); the first target when absent.
 std::vector<std::string> selectTargets(const world::Scenario& s, const Args& args);

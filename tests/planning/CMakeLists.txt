@@ -1,3 +1,3 @@
 lightnav_add_test(test_planning
-  SOURCES test_clf_cbf_terms.cpp test_qp_solvers.cpp test_cbf_planner.cpp test_srp.cpp tangent_graph.cpp
+  SOURCES test_clf_cbf_terms.cpp test_qp_solvers.cpp test_cbf_planner.cpp test_srp.cpp test_grid_route.cpp tangent_graph.cpp
   DEPS lightnav::planning)

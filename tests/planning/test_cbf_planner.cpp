@@ -87,10 +87,16 @@ TEST(CbfPlanner, IpoptSolverGivesTheSamePlan) {
   EXPECT_NEAR((a.trajectory.back().pose.position() - b.trajectory.back().pose.position()).norm(), 0.0, 0.02);
 }
 
-TEST(CbfPlanner, ForwardInvarianceInRandomRooms) {
+// 60 random rooms of 9 rectangles (overlaps allowed, so pockets occur): every rollout keeps every
+// h_i >= 0 and stays in the room, guided or not; the sub-goal guide resolves most deadlocks of the
+// purely local controller (measured: 50 of 60 reached guided, 27 of 60 unguided; some goals here
+// sit in pockets of overlapping obstacles).
+TEST(CbfPlanner, ForwardInvarianceInRandomRoomsAndTheGuideResolvesDeadlocks) {
   Random rng(17);
-  int reached = 0;
+  int reachedGuided = 0, reachedLocal = 0;
   const int rooms = 60;
+  Config local;
+  local.set("planner.cbf", "guide", "none");
   for (int k = 0; k < rooms; ++k) {
     PlanningProblem p;
     p.room = {-5, 5, -5, 5};
@@ -104,16 +110,15 @@ TEST(CbfPlanner, ForwardInvarianceInRandomRooms) {
       p.obstacles.push_back({r, false});
     }
     const auto circles = srpCircles(p.obstacles, p.vehicle.safe_radius);
-    auto planner = makePlanner("cbf", Config());
-    const PlanResult r = planner->plan(p);
-    reached += r.reached() ? 1 : 0;
-    EXPECT_GE(minBarrierAlong(r, circles), 0.0) << "room " << k;
-    EXPECT_TRUE(insideRoomMargin(r, p.room, p.vehicle.safe_radius)) << "room " << k;
+    for (const bool guided : {true, false}) {
+      const PlanResult r = makePlanner("cbf", guided ? Config() : local)->plan(p);
+      (guided ? reachedGuided : reachedLocal) += r.reached() ? 1 : 0;
+      EXPECT_GE(minBarrierAlong(r, circles), 0.0) << "room " << k;
+      EXPECT_TRUE(insideRoomMargin(r, p.room, p.vehicle.safe_radius)) << "room " << k;
+    }
   }
-  // Safety must not come from standing still: a good share of the rooms is solved. The controller
-  // is local and stalls in traps of overlapping circles (measured: 27 of these 60 rooms reached);
-  // sub-goal deadlock resolution for arbitrary rooms is the random-room study's work.
-  EXPECT_GE(reached, rooms / 3);
+  EXPECT_GE(reachedGuided, 45);
+  EXPECT_GE(reachedGuided, reachedLocal + 15);
 }
 
 TEST(CbfController, InfeasibleStateGetsTheSafeFallbackNeverNaN) {

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -52,6 +53,17 @@ void makeDirectories(const std::string& path) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
     throw Error(path + ": cannot create directory: a file of that name exists");
+}
+
+std::string readWholeFile(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) throw Error(path + ": cannot open: no such file");
+  if (!S_ISREG(st.st_mode)) throw Error(path + ": cannot open: not a regular file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot open: permission denied or unreadable");
+  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw Error(path + ": cannot read");
+  return content;
 }
 
 std::string joinPath(const std::string& dir, const std::string& name) {

@@ -3,10 +3,9 @@
 #include <mrpt/config/CConfigFileMemory.h>
 
 #include <algorithm>
-#include <fstream>
 #include <sstream>
-#include <sys/stat.h>
 
+#include "lightnav/common/atomic_file.h"
 #include "lightnav/common/error.h"
 #include "lightnav/common/text.h"
 
@@ -52,16 +51,7 @@ bool looksBinary(const std::string& text) {
 
 Config::Config() : impl_(std::make_shared<Impl>()) {}
 
-Config Config::fromFile(const std::string& path) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) throw Error(path + ": cannot open: no such file");
-  if (!S_ISREG(st.st_mode)) throw Error(path + ": cannot open: not a regular file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open: permission denied or unreadable");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return fromText(ss.str(), path);
-}
+Config Config::fromFile(const std::string& path) { return fromText(readWholeFile(path), path); }
 
 Config Config::fromText(const std::string& text, const std::string& source) {
   Config cfg;

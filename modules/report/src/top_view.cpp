@@ -17,6 +17,7 @@ struct TopView::Impl {
   double scale;
   double minX, maxY;
   int margin = 40, titleH = 30, legendW = 290;
+  bool legendShown = true;
   struct LegendEntry {
     std::string label;
     Rgb colour;
@@ -27,6 +28,7 @@ struct TopView::Impl {
   cv::Point px(const Vec2& p) const {
     return {int(std::lround(margin + (p.x - minX) * scale)), int(std::lround(titleH + margin + (maxY - p.y) * scale))};
   }
+  void drawLegend(cv::Mat& out) const;
   void addLegend(const std::string& label, Rgb c, bool dashed) {
     if (!label.empty()) legend.push_back({label, c, dashed});
   }
@@ -121,6 +123,15 @@ void TopView::drawMarker(const Vec2& p, Rgb colour, const std::string& label) {
   cv::putText(im.img, label, {c.x + 10, c.y + 22}, cv::FONT_HERSHEY_SIMPLEX, 0.5, bgr(colour), 1, cv::LINE_AA);
 }
 
+void TopView::showLegend(bool show) {
+  Impl& im = *impl_;
+  if (show == im.legendShown) return;
+  const int w = im.img.cols + (show ? im.legendW : -im.legendW);
+  im.img = im.img(cv::Rect(0, 0, std::min(w, im.img.cols), im.img.rows)).clone();
+  if (show) cv::copyMakeBorder(im.img, im.img, 0, 0, 0, im.legendW, cv::BORDER_CONSTANT, cv::Scalar(255, 255, 255));
+  im.legendShown = show;
+}
+
 void TopView::drawTitle(const std::string& title) {
   Impl& im = *impl_;
   cv::putText(im.img, title, {im.margin, 26}, cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(20, 20, 20), 1, cv::LINE_AA);
@@ -129,6 +140,14 @@ void TopView::drawTitle(const std::string& title) {
 std::string TopView::encodePng() const {
   const Impl& im = *impl_;
   cv::Mat out = im.img.clone();
+  if (im.legendShown) im.drawLegend(out);
+  std::vector<unsigned char> buf;
+  if (!cv::imencode(".png", out, buf)) throw Error("cannot encode PNG");
+  return std::string(buf.begin(), buf.end());
+}
+
+void TopView::Impl::drawLegend(cv::Mat& out) const {
+  const Impl& im = *this;
   // Legend to the right of the room.
   const int x0 = out.cols - im.legendW + 10;
   int y = im.titleH + im.margin + 10;
@@ -146,9 +165,6 @@ std::string TopView::encodePng() const {
   const int sy = out.rows - 14;
   cv::line(out, {x0, sy}, {x0 + int(im.scale), sy}, cv::Scalar(0, 0, 0), 2);
   cv::putText(out, "1 m", {x0 + int(im.scale) + 6, sy + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  std::vector<unsigned char> buf;
-  if (!cv::imencode(".png", out, buf)) throw Error("cannot encode PNG");
-  return std::string(buf.begin(), buf.end());
 }
 
 }  // namespace lightnav::report

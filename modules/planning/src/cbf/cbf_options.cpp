@@ -39,6 +39,10 @@ CbfOptions CbfOptions::load(const Config& config) {
   o.walls = s.flag("walls", o.walls);
   o.obstacle_range = s.number("obstacle_range", o.obstacle_range, pos);
   o.solver = s.choice("solver", o.solver, {"active_set", "ipopt"});
+  o.guide = s.choice("guide", o.guide, {"grid", "none"});
+  o.guide_resolution = s.number("guide_resolution", o.guide_resolution, NumberRule::between(0.01, 1.0));
+  o.guide_margin = s.number("guide_margin", o.guide_margin, NumberRule::between(0, 2));
+  o.guide_lookahead = s.number("guide_lookahead", o.guide_lookahead, NumberRule::between(0.1, 10));
   o.final_turn_gain = s.number("final_turn_gain", o.final_turn_gain, pos);
   s.rejectUnreadKeys();
   return o;

@@ -35,6 +35,21 @@ ClfCbfController::ClfCbfController(const CbfOptions& options, const PlanningProb
     : o_(options), problem_(problem),
       index_(srpCircles(problem.obstacles, problem.vehicle.safe_radius), std::max(1.0, options.obstacle_range)),
       solver_(makeQpSolver(options.solver)) {
+  if (o_.guide == "grid") {
+    // The route keeps the clearance the look-ahead barrier needs, plus a margin, so it is drivable.
+    const double grow = (o_.barrier_point != "center" && o_.lookahead_inflate ? o_.lookahead : 0.0) + o_.guide_margin;
+    GridRouteRequest req;
+    req.start = problem.start.position();
+    req.goal = problem.goal;
+    for (Circle c : index_.circles()) {
+      c.radius += grow;
+      req.circles.push_back(c);
+    }
+    req.room = problem.room;
+    req.wall_margin = problem.vehicle.safe_radius + grow;
+    req.resolution = o_.guide_resolution;
+    if (auto route = gridRoute(req)) carrot_ = RouteCarrot(std::move(*route));
+  }
   if (o_.heading_reference == "fixed") {
     // The paper's literal e: a fixed target heading (the target's, else the start's bearing to it).
     const Vec2 d = problem.goal - problem.start.position();
@@ -64,6 +79,11 @@ void ClfCbfController::collectBarriers(const Pose2& s) {
   }
 }
 
+QpSolution ClfCbfController::solveAt(const Pose2& s, const Vec2& aim, const ControlInput& in, double branch) {
+  const LieTerm clf = evaluateClf(o_, s, aim, fixed_heading_, branch);
+  return solver_->solve(buildClfCbfQp(o_, clf, barriers_, problem_.vehicle, in.last_v, in.last_omega));
+}
+
 ControlOutput ClfCbfController::compute(const ControlInput& in) {
   ControlOutput out;
   const VehicleLimits& lim = problem_.vehicle;
@@ -76,9 +96,20 @@ ControlOutput ClfCbfController::compute(const ControlInput& in) {
     return out;
   }
   collectBarriers(in.pose);
-  const LieTerm clf = evaluateClf(o_, in.pose, problem_.goal, fixed_heading_);
-  const QpProblem qp = buildClfCbfQp(o_, clf, barriers_, lim, in.last_v, in.last_omega);
-  const QpSolution sol = solver_->solve(qp);
+  const Vec2 aim = carrot_.empty() ? problem_.goal : carrot_.carrot(in.pose.position(), o_.guide_lookahead);
+  const double e = clfHeadingError(in.pose, aim, fixed_heading_);
+  if (std::abs(e) < kPi / 2) branch_ = 0.0;  // facing the target again: the usual short way round
+  QpSolution sol = solveAt(in.pose, aim, in, branch_);
+  if (branch_ == 0.0 && std::abs(e) > 2 * kPi / 3 && sol.ok()) {
+    // Facing away, a heading error near +-pi has two ways round. If a barrier blocks the short one
+    // (the QP barely turns), take the other and keep it until the car faces the target.
+    const double other = e > 0 ? -2 * kPi : 2 * kPi;
+    const QpSolution alt = solveAt(in.pose, aim, in, other);
+    if (alt.ok() && std::abs(alt.z[1]) > std::abs(sol.z[1]) + 0.1 * lim.omega_max) {
+      sol = alt;
+      branch_ = other;
+    }
+  }
   if (sol.ok() && std::isfinite(sol.z[0]) && std::isfinite(sol.z[1])) {
     out.v = std::clamp(sol.z[0], lim.v_min, lim.v_max);
     out.omega = std::clamp(sol.z[1], -lim.omega_max, lim.omega_max);

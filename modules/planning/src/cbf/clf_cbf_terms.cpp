@@ -4,12 +4,18 @@
 
 namespace lightnav::planning {
 
-LieTerm evaluateClf(const CbfOptions& o, const Pose2& s, const Vec2& goal, std::optional<double> fixed_heading) {
+double clfHeadingError(const Pose2& s, const Vec2& goal, std::optional<double> fixed_heading) {
+  const double dx = goal.x - s.x, dy = goal.y - s.y;
+  if (fixed_heading) return wrapToPi(s.theta - *fixed_heading);
+  return dx * dx + dy * dy > 1e-18 ? wrapToPi(s.theta - std::atan2(dy, dx)) : 0.0;
+}
+
+LieTerm evaluateClf(const CbfOptions& o, const Pose2& s, const Vec2& goal, std::optional<double> fixed_heading,
+                    double branch) {
   const double dx = goal.x - s.x, dy = goal.y - s.y;
   const double rho2 = dx * dx + dy * dy;
   const bool bearing = !fixed_heading.has_value();
-  const double ref = bearing ? (rho2 > 1e-18 ? std::atan2(dy, dx) : s.theta) : *fixed_heading;
-  const double e[3] = {s.x - goal.x, s.y - goal.y, wrapToPi(s.theta - ref)};
+  const double e[3] = {s.x - goal.x, s.y - goal.y, clfHeadingError(s, goal, fixed_heading) + branch};
   // P e with P = [[p1, 0, p2], [0, p3, p4], [p2, p4, p5]].
   const double Pe[3] = {o.p1 * e[0] + o.p2 * e[2], o.p3 * e[1] + o.p4 * e[2],
                         o.p2 * e[0] + o.p4 * e[1] + o.p5 * e[2]};

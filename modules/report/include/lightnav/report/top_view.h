@@ -28,6 +28,7 @@ class TopView {
   void drawCar(const Pose2& pose, double length, double width, Rgb colour);
   void drawMarker(const Vec2& p, Rgb colour, const std::string& label);
   void drawTitle(const std::string& title);
+  void showLegend(bool show);  // on by default; off drops the legend column (for panel grids)
   std::string encodePng() const;  // the finished figure, legend included
 
  private:

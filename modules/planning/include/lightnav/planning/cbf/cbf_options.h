@@ -43,6 +43,13 @@ struct CbfOptions {
   bool walls = true;           // keep the room walls out with half-plane CBFs
   double obstacle_range = 2.0; // SRP circles whose boundary is within this of the car enter the QP (m)
   std::string solver = "active_set";  // active_set | ipopt
+  // Sub-goals: "grid" steers the CLF toward a point `guide_lookahead` ahead on an A* route around the
+  // circles (grown by the look-ahead inflation plus `guide_margin`), which resolves deadlocks in front
+  // of obstacle clusters; "none" aims the CLF straight at the target (the paper's).
+  std::string guide = "grid";
+  double guide_resolution = 0.1;  // route grid cell (m)
+  double guide_margin = 0.1;      // extra clearance of the route beyond the grown circles (m)
+  double guide_lookahead = 1.0;   // distance of the sub-goal ahead along the route (m)
   double final_turn_gain = 1.5;  // in-place turn to a target heading: omega = gain * error (1/s)
 
   // Reads and validates [planner.cbf] (unknown keys are errors).

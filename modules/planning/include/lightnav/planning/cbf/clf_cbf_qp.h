@@ -6,6 +6,7 @@
 
 #include "lightnav/planning/cbf/cbf_options.h"
 #include "lightnav/planning/cbf/clf_cbf_terms.h"
+#include "lightnav/planning/grid_route.h"
 #include "lightnav/planning/planner.h"
 #include "lightnav/planning/qp/qp_problem.h"
 #include "lightnav/planning/srp.h"
@@ -24,9 +25,12 @@ class ClfCbfController : public Controller {
   ControlOutput compute(const ControlInput& in) override;
   // The barriers that entered the last QP (for diagnostics and tests).
   const std::vector<LieTerm>& lastBarriers() const { return barriers_; }
+  // The sub-goal route (empty with guide = none, or when no route was found).
+  const std::vector<Vec2>& guideRoute() const { return carrot_.route(); }
 
  private:
   void collectBarriers(const Pose2& s);
+  QpSolution solveAt(const Pose2& s, const Vec2& aim, const ControlInput& in, double branch);
   CbfOptions o_;
   PlanningProblem problem_;
   CircleIndex index_;
@@ -34,6 +38,10 @@ class ClfCbfController : public Controller {
   std::unique_ptr<QpSolver> solver_;
   std::vector<LieTerm> barriers_;
   std::vector<int> near_;
+  // Which way round the heading error is measured while the car faces away from the target (0 or
+  // +-2 pi): when a barrier blocks the turn the CLF asks for, the car commits to turning the other way.
+  double branch_ = 0.0;
+  RouteCarrot carrot_;
 };
 
 }  // namespace lightnav::planning

@@ -16,9 +16,14 @@ struct LieTerm {
   double lg_v = 0, lg_omega = 0;
 };
 
-// The CLF V = e P e' with e = (x - x_t, y - y_t, wrap(theta - theta_ref)); theta_ref is the bearing to
-// the goal (heading_reference = bearing) or the fixed `fixed_heading`.
-LieTerm evaluateClf(const CbfOptions& o, const Pose2& s, const Vec2& goal, std::optional<double> fixed_heading);
+// The CLF V = e P e' with e = (x - x_t, y - y_t, wrap(theta - theta_ref) + branch); theta_ref is the
+// bearing to the goal (heading_reference = bearing) or the fixed `fixed_heading`. `branch` (0 or
+// +-2 pi) picks which way round a heading error near +-pi is measured.
+LieTerm evaluateClf(const CbfOptions& o, const Pose2& s, const Vec2& goal, std::optional<double> fixed_heading,
+                    double branch = 0.0);
+
+// The wrapped heading error wrap(theta - theta_ref) that evaluateClf uses (before the branch).
+double clfHeadingError(const Pose2& s, const Vec2& goal, std::optional<double> fixed_heading);
 
 // The point `offset` ahead of the car's centre along its heading.
 Vec2 barrierPoint(const Pose2& s, double offset);

@@ -1,0 +1,171 @@
+// lightnav bench: the comparison study over scenarios x targets x planners x repeats, optionally on
+// generated random rooms and split into shards; and bench-merge, which joins shard outputs.
+#include <algorithm>
+#include <iostream>
+#include <set>
+
+#include "cli_args.h"
+#include "commands.h"
+#include "lightnav/common/atomic_file.h"
+#include "lightnav/common/error.h"
+#include "lightnav/common/text.h"
+#include "lightnav/nav/bench_runner.h"
+#include "lightnav/planning/planner_registry.h"
+#include "lightnav/report/bench_report.h"
+#include "lightnav/world/scenario_writer.h"
+#include "output_dir.h"
+#include "progress_bar.h"
+#include "random_rooms_args.h"
+#include "scenario_args.h"
+
+namespace lightnav::cli {
+namespace {
+
+std::vector<std::string> commaList(const std::string& s) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : s + ",") {
+    if (c == ',') {
+      if (!trim(cur).empty()) out.push_back(trim(cur));
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  return out;
+}
+
+nav::Shard parseShard(const std::string& s) {
+  const auto slash = s.find('/');
+  const auto i = slash == std::string::npos ? std::nullopt : parseInteger(s.substr(0, slash));
+  const auto n = slash == std::string::npos ? std::nullopt : parseInteger(s.substr(slash + 1));
+  if (!i || !n || *n < 1 || *i < 0 || *i >= *n)
+    throw Error("bench: --shard " + s + ": malformed (expected i/N with 0 <= i < N, e.g. 0/4)");
+  return {int(*i), int(*n)};
+}
+
+std::vector<std::string> selectPlanners(const Args& args) {
+  const auto names = planning::plannerNames();
+  const auto list = commaList(args.value("planners").value_or(""));
+  if (list.empty()) return names;
+  for (const auto& p : list) {
+    if (std::find(names.begin(), names.end(), p) == names.end()) {
+      std::string all;
+      for (const auto& n : names) all += (all.empty() ? "" : ",") + n;
+      throw Error("bench: --planners " + p + ": not available" + didYouMeanHint(p, names) + " (expected a list of " + all + ")");
+    }
+  }
+  return list;
+}
+
+}  // namespace
+
+int benchCommand(const std::vector<std::string>& argv) {
+  std::vector<OptionSpec> specs = {
+      {"planners", true, false, "comma-separated planners (default: all registered)"},
+      {"targets", true, false, "'all' (default) or comma-separated target names"},
+      {"repeat", true, false, "N runs of each job, for timing statistics (default 1)"},
+      {"shard", true, false, "i/N: run only jobs with job % N == i (merge with bench-merge)"},
+      {"out", true, false, "DIR for bench.csv, bench.md, compare.png (default runs/bench)"},
+      {"set", true, true, "SECTION.KEY=VALUE applied to every scenario (repeatable)"},
+      {"help", false, false, "show this help"},
+  };
+  for (const auto& s : randomRoomOptionSpecs()) specs.push_back(s);
+  const Args args(argv, "bench", specs);
+  if (args.has("help")) {
+    std::cout << "usage: lightnav bench [SCENARIO.ini...] [options]\n"
+                 "Runs every scenario x target x planner x repeat and writes bench.csv (one row per run),\n"
+                 "bench.md (summary: success, collisions, path length, oscillation, smoothness, clearance,\n"
+                 "median and p90 plan time) and compare.png (one panel per planner and target of the first\n"
+                 "scenario). --random N adds N generated rooms (their INI files go to DIR/scenarios/).\n\n"
+              << optionsHelp(specs);
+    return 0;
+  }
+  const auto repeats = parseInteger(args.value("repeat").value_or("1"));
+  if (!repeats || *repeats < 1 || *repeats > 100000) throw Error("bench: --repeat " + args.value("repeat").value_or("") + ": expected a whole number >= 1");
+  const nav::Shard shard = parseShard(args.value("shard").value_or("0/1"));
+  const std::vector<std::string> planners = selectPlanners(args);
+  const std::vector<std::string> targets = commaList(args.value("targets").value_or("all"));
+  const std::string out = args.value("out").value_or("runs/bench");
+  checkOutputDirUsable(out);
+
+  std::vector<world::Scenario> scenarios;
+  for (const auto& path : args.positional()) scenarios.push_back(loadScenarioFromArgs(path, args, /*shorthands=*/false));
+  std::vector<world::Scenario> generated = randomRoomsFromArgs(args, "bench");
+  for (auto& g : generated) g = withOverrides(g, args);
+  scenarios.insert(scenarios.end(), generated.begin(), generated.end());
+  if (scenarios.empty()) throw Error("bench: no scenario (expected SCENARIO.ini files and/or --random N)");
+  const auto jobs = nav::benchJobs(scenarios, planners, targets, int(*repeats));
+
+  std::vector<nav::BenchJob> mine;
+  for (const auto& j : jobs)
+    if (shard.owns(j)) mine.push_back(j);
+  std::vector<nav::BenchRow> rows;
+  std::vector<report::ComparePanel> panels;
+  {
+    ProgressBar bar(mine.size());
+    for (std::size_t k = 0; k < mine.size(); ++k) {
+      const auto& j = mine[k];
+      bar.update(k, scenarios[j.scenario].name + " " + j.target + " " + j.planner);
+      nav::RunResult r = nav::runBenchJob(scenarios[j.scenario], j);
+      rows.push_back(nav::benchRow(j, r));
+      if (j.scenario == 0 && j.repeat == 0) panels.push_back({j.planner, j.target, std::move(r)});
+    }
+    bar.update(mine.size(), "done");
+  }
+
+  makeDirectories(out);
+  if (!generated.empty()) {
+    makeDirectories(joinPath(out, "scenarios"));
+    for (const auto& s : generated) writeFileAtomically(joinPath(out, "scenarios/" + s.name + ".ini"), world::scenarioToIni(s));
+  }
+  if (shard.count == 1 && !panels.empty()) {
+    std::vector<std::string> firstTargets;
+    for (const auto& p : panels)
+      if (std::find(firstTargets.begin(), firstTargets.end(), p.target) == firstTargets.end()) firstTargets.push_back(p.target);
+    if (firstTargets.size() <= 8)
+      writeFileAtomically(joinPath(out, "compare.png"), report::compareFigure(scenarios[0], planners, firstTargets, panels));
+  }
+  writeFileAtomically(joinPath(out, "bench.md"), report::benchMarkdown(rows));
+  writeFileAtomically(joinPath(out, "bench.csv"), report::benchCsv(rows));
+  int ok = 0;
+  for (const auto& r : rows) ok += r.goal_reached ? 1 : 0;
+  std::cerr << "lightnav: bench: " << rows.size() << " runs (shard " << shard.index << "/" << shard.count << " of " << jobs.size()
+            << " jobs), " << ok << " reached the goal -> " << out << "\n";
+  return 0;
+}
+
+int benchMergeCommand(const std::vector<std::string>& argv) {
+  const std::vector<OptionSpec> specs = {
+      {"out", true, false, "DIR for the merged bench.csv and bench.md (required)"},
+      {"help", false, false, "show this help"},
+  };
+  const Args args(argv, "bench-merge", specs);
+  if (args.has("help")) {
+    std::cout << "usage: lightnav bench-merge SHARD_DIR... --out DIR\n"
+                 "Joins the bench.csv of each shard (lightnav bench --shard i/N) into one, in job order,\n"
+                 "and writes its bench.md. Every job must appear exactly once.\n\n"
+              << optionsHelp(specs);
+    return 0;
+  }
+  if (args.positional().empty()) throw Error("bench-merge: expected one or more shard folders");
+  const auto out = args.value("out");
+  if (!out) throw Error("bench-merge: --out DIR is required");
+  checkOutputDirUsable(*out);
+  std::vector<nav::BenchRow> rows;
+  for (const auto& dir : args.positional()) {
+    const std::string path = joinPath(dir, "bench.csv");
+    const auto part = report::parseBenchCsv(readWholeFile(path), path);
+    rows.insert(rows.end(), part.begin(), part.end());
+  }
+  std::sort(rows.begin(), rows.end(), [](const nav::BenchRow& a, const nav::BenchRow& b) { return a.job < b.job; });
+  for (std::size_t i = 1; i < rows.size(); ++i)
+    if (rows[i].job == rows[i - 1].job) throw Error("bench-merge: job " + std::to_string(rows[i].job) + " appears in more than one shard");
+  makeDirectories(*out);
+  writeFileAtomically(joinPath(*out, "bench.md"), report::benchMarkdown(rows));
+  writeFileAtomically(joinPath(*out, "bench.csv"), report::benchCsv(rows));
+  std::cerr << "lightnav: bench-merge: " << rows.size() << " rows from " << args.positional().size() << " shard(s) -> " << *out << "\n";
+  return 0;
+}
+
+}  // namespace lightnav::cli

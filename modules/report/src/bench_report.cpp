@@ -1,0 +1,196 @@
+#include "lightnav/report/bench_report.h"
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include "lightnav/common/csv_writer.h"
+#include "lightnav/common/error.h"
+#include "lightnav/common/text.h"
+#include "lightnav/planning/srp.h"
+#include "lightnav/report/top_view.h"
+
+namespace lightnav::report {
+namespace {
+
+const std::vector<std::string> kColumns = {"job", "scenario", "target", "planner", "repeat", "goal_reached", "reason",
+                                           "collisions", "time_to_goal_s", "path_length_m", "omega_sign_changes",
+                                           "max_abs_omega", "rms_omega_rate", "min_clearance_m", "min_h", "plan_time_ms"};
+
+std::string fmt(double v, int decimals) {
+  if (!std::isfinite(v)) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+double median(std::vector<double> v) { return percentile(std::move(v), 0.5); }
+
+// The summary of a group of rows (one table line).
+std::string summaryLine(const std::string& label, const std::vector<const nav::BenchRow*>& rows) {
+  int ok = 0, collisions = 0;
+  std::vector<double> len, osc, rms, plan;
+  double minClear = INFINITY;
+  for (const auto* r : rows) {
+    ok += r->goal_reached ? 1 : 0;
+    collisions += r->collisions;
+    if (r->goal_reached) len.push_back(r->path_length_m);
+    osc.push_back(r->omega_sign_changes);
+    rms.push_back(r->rms_omega_rate);
+    plan.push_back(r->plan_time_ms);
+    minClear = std::min(minClear, r->min_clearance_m);
+  }
+  return "| " + label + " | " + std::to_string(ok) + "/" + std::to_string(rows.size()) + " | " + std::to_string(collisions) +
+         " | " + fmt(median(len), 2) + " | " + fmt(median(osc), 0) + " | " + fmt(median(rms), 2) + " | " + fmt(minClear, 3) +
+         " | " + fmt(median(plan), 2) + " | " + fmt(percentile(plan, 0.9), 2) + " |\n";
+}
+
+const char* kHeader =
+    " | success | collisions | path length (m, median of successes) | omega sign changes (median) | "
+    "rms d omega/dt (rad/s^2, median) | min clearance (m) | plan time median (ms) | plan time p90 (ms) |\n";
+
+}  // namespace
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const std::size_t rank = std::size_t(std::ceil(p * double(v.size())));
+  return v[std::min(v.size() - 1, rank == 0 ? 0 : rank - 1)];
+}
+
+std::string benchCsv(const std::vector<nav::BenchRow>& rows) {
+  CsvTable t(kColumns);
+  for (const auto& r : rows) {
+    t.row().cell(double(r.job)).cell(r.scenario).cell(r.target).cell(r.planner).cell(double(r.repeat)).cell(r.goal_reached)
+        .cell(r.reason).cell(double(r.collisions)).cell(r.time_to_goal_s).cell(r.path_length_m).cell(double(r.omega_sign_changes))
+        .cell(r.max_abs_omega).cell(r.rms_omega_rate).cell(r.min_clearance_m).cell(r.min_h).cell(r.plan_time_ms);
+  }
+  return t.str();
+}
+
+std::vector<nav::BenchRow> parseBenchCsv(const std::string& text, const std::string& source) {
+  std::istringstream in(text);
+  std::string line;
+  int lineNo = 1;
+  if (!std::getline(in, line)) throw Error(source + ": empty file (expected a bench.csv header)");
+  std::string header;
+  for (std::size_t i = 0; i < kColumns.size(); ++i) header += (i ? "," : "") + kColumns[i];
+  if (trim(line) != header) throw Error(source + ":1: not a lightnav bench.csv header (expected " + header + ")");
+  std::vector<nav::BenchRow> rows;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (trim(line).empty()) continue;
+    std::vector<std::string> f;
+    std::string cell;
+    std::istringstream ls(line);
+    while (std::getline(ls, cell, ',')) f.push_back(cell);
+    const std::string where = source + ":" + std::to_string(lineNo) + ": ";
+    if (f.size() != kColumns.size())
+      throw Error(where + "expected " + std::to_string(kColumns.size()) + " fields, got " + std::to_string(f.size()));
+    auto number = [&](std::size_t i) {
+      if (f[i] == "nan") return std::nan("");
+      const auto v = parseDouble(f[i]);
+      if (!v) throw Error(where + kColumns[i] + ": '" + f[i] + "' is not a number");
+      return *v;
+    };
+    auto boolean = [&](std::size_t i) {
+      if (f[i] != "true" && f[i] != "false") throw Error(where + kColumns[i] + ": '" + f[i] + "' is not true or false");
+      return f[i] == "true";
+    };
+    nav::BenchRow r;
+    r.job = std::size_t(number(0));
+    r.scenario = f[1];
+    r.target = f[2];
+    r.planner = f[3];
+    r.repeat = int(number(4));
+    r.goal_reached = boolean(5);
+    r.reason = f[6];
+    r.collisions = int(number(7));
+    r.time_to_goal_s = number(8);
+    r.path_length_m = number(9);
+    r.omega_sign_changes = int(number(10));
+    r.max_abs_omega = number(11);
+    r.rms_omega_rate = number(12);
+    r.min_clearance_m = number(13);
+    r.min_h = number(14);
+    r.plan_time_ms = number(15);
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+std::string benchMarkdown(const std::vector<nav::BenchRow>& rows) {
+  std::vector<std::string> planners, scenarios;
+  for (const auto& r : rows) {
+    if (std::find(planners.begin(), planners.end(), r.planner) == planners.end()) planners.push_back(r.planner);
+    if (std::find(scenarios.begin(), scenarios.end(), r.scenario) == scenarios.end()) scenarios.push_back(r.scenario);
+  }
+  std::string md = "# lightnav bench\n\n" + std::to_string(rows.size()) + " runs over " + std::to_string(scenarios.size()) +
+                   " scenario(s). Success: goal reached without collision. Plan time: wall clock of the global plan.\n\n";
+  md += "## Per planner\n\n| planner" + std::string(kHeader) + "|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& p : planners) {
+    std::vector<const nav::BenchRow*> g;
+    for (const auto& r : rows)
+      if (r.planner == p) g.push_back(&r);
+    md += summaryLine(p, g);
+  }
+  // Per scenario, target and planner, when the study is small enough to read that way.
+  std::map<std::string, std::vector<const nav::BenchRow*>> groups;
+  std::vector<std::string> order;
+  for (const auto& r : rows) {
+    const std::string key = r.scenario + " | " + r.target + " | " + r.planner;
+    if (!groups.count(key)) order.push_back(key);
+    groups[key].push_back(&r);
+  }
+  if (order.size() <= 60) {
+    md += "\n## Per scenario, target and planner\n\n| scenario | target | planner" + std::string(kHeader) +
+          "|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& k : order) md += summaryLine(k, groups[k]);
+  }
+  return md;
+}
+
+std::string compareFigure(const world::Scenario& scenario, const std::vector<std::string>& planners,
+                          const std::vector<std::string>& targets, const std::vector<ComparePanel>& panels) {
+  const double scale = std::clamp(420.0 / std::max(scenario.room.size_x, scenario.room.size_y), 2.0, 60.0);
+  std::vector<cv::Mat> rowsImg;
+  for (const auto& p : planners) {
+    std::vector<cv::Mat> cols;
+    for (const auto& t : targets) {
+      TopView view(scenario, scale);
+      view.showLegend(false);
+      const ComparePanel* panel = nullptr;
+      for (const auto& c : panels)
+        if (c.planner == p && c.target == t) panel = &c;
+      view.drawObstacles(scenario);
+      if (panel) {
+        const auto& r = panel->run;
+        view.drawTitle(p + " -> " + t + ": " + (r.goal_reached ? "goal" : r.reason) + ", " + fmt(r.path_length_m, 2) + " m, " +
+                       std::to_string(r.omega.sign_changes) + " osc.");
+        view.drawCircles(r.srp_circles, {230, 140, 40}, "");
+        std::vector<Vec2> driven;
+        for (const auto& s : r.trajectory) driven.push_back(s.pose.position());
+        view.drawPath(driven, {200, 30, 30}, 2, "");
+        view.drawMarker(r.problem.start.position(), {20, 140, 20}, "");
+        view.drawMarker(r.problem.goal, {170, 0, 170}, t);
+      }
+      const std::string png = view.encodePng();
+      cols.push_back(cv::imdecode(std::vector<unsigned char>(png.begin(), png.end()), cv::IMREAD_COLOR));
+    }
+    cv::Mat row;
+    cv::hconcat(cols, row);
+    rowsImg.push_back(row);
+  }
+  cv::Mat all;
+  cv::vconcat(rowsImg, all);
+  std::vector<unsigned char> buf;
+  cv::imencode(".png", all, buf);
+  return std::string(buf.begin(), buf.end());
+}
+
+}  // namespace lightnav::report
