@@ -1,0 +1,79 @@
+// lightnav bench / bench-merge / generate through the CLI: the study's files, sharding that merges
+// back into the unsharded rows, and generated rooms reproducible from their files.
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "cli_runner.h"
+
+using namespace lightnav::testutil;
+
+namespace {
+const std::string kRoom = std::string(LIGHTNAV_SOURCE_DIR) + "/scenarios/paper_room.ini";
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  std::string l;
+  while (std::getline(in, l)) out.push_back(l);
+  return out;
+}
+
+// bench.csv rows without the last column (plan_time_ms: wall clock).
+std::vector<std::string> rowsWithoutTiming(const std::string& csv) {
+  std::vector<std::string> out;
+  for (const auto& l : lines(csv)) out.push_back(l.substr(0, l.rfind(',')));
+  return out;
+}
+}  // namespace
+
+TEST(Bench, PaperRoomStudyWritesItsFiles) {
+  const std::string dir = scratchDir("bench") + "/b";
+  const CliResult r = runLightnav("bench " + kRoom + " --planners cbf --targets all --repeat 2 --out " + dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto csv = lines(readFile(dir + "/bench.csv"));
+  ASSERT_EQ(csv.size(), 1u + 4 * 2);
+  EXPECT_EQ(csv[0].rfind("job,scenario,target,planner,repeat,goal_reached,reason,collisions,", 0), 0u);
+  for (std::size_t i = 1; i < csv.size(); ++i) EXPECT_NE(csv[i].find(",cbf,"), std::string::npos);
+  const std::string md = readFile(dir + "/bench.md");
+  for (const char* t : {"| paper_room | t0 | cbf | 2/2 | 0 |", "| paper_room | t3 | cbf | 2/2 | 0 |", "| cbf | 8/8 | 0 |"})
+    EXPECT_NE(md.find(t), std::string::npos) << t << "\n" << md;
+  EXPECT_EQ(readFile(dir + "/compare.png").substr(1, 3), "PNG");
+}
+
+TEST(Bench, ShardsMergeIntoTheUnshardedRows) {
+  const std::string dir = scratchDir("shards");
+  const std::string common = " --random 6 --seed 3 --planners cbf";
+  ASSERT_EQ(runLightnav("bench" + common + " --out " + dir + "/all").exit_code, 0);
+  for (int i = 0; i < 3; ++i)
+    ASSERT_EQ(runLightnav("bench" + common + " --shard " + std::to_string(i) + "/3 --out " + dir + "/s" + std::to_string(i)).exit_code, 0);
+  const CliResult m = runLightnav("bench-merge " + dir + "/s0 " + dir + "/s1 " + dir + "/s2 --out " + dir + "/merged");
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  const auto all = rowsWithoutTiming(readFile(dir + "/all/bench.csv"));
+  EXPECT_EQ(all.size(), 7u);
+  EXPECT_EQ(rowsWithoutTiming(readFile(dir + "/merged/bench.csv")), all);
+  // A shard given twice is refused, as is a damaged file.
+  EXPECT_EQ(runLightnav("bench-merge " + dir + "/s0 " + dir + "/s0 --out " + dir + "/dup").exit_code, 2);
+  EXPECT_EQ(runLightnav("bench --random 2 --shard 3/3 --out " + dir + "/bad").exit_code, 2);
+  EXPECT_FALSE(pathExists(dir + "/dup"));
+  EXPECT_FALSE(pathExists(dir + "/bad"));
+}
+
+TEST(Bench, GeneratedRoomRunsTheSameFromItsFile) {
+  const std::string dir = scratchDir("generate");
+  ASSERT_EQ(runLightnav("generate --random 2 --seed 9 --out " + dir + "/rooms").exit_code, 0);
+  ASSERT_EQ(runLightnav("bench --random 2 --seed 9 --planners cbf --out " + dir + "/b").exit_code, 0);
+  // The bench wrote the same files it ran.
+  EXPECT_EQ(readFile(dir + "/rooms/random_9_1.ini"), readFile(dir + "/b/scenarios/random_9_1.ini"));
+  const CliResult r = runLightnav("run " + dir + "/rooms/random_9_1.ini --out " + dir + "/run");
+  ASSERT_NE(r.exit_code, 2) << r.err;
+  auto m = readFlatJson(dir + "/run/metrics.json");
+  const auto rows = lines(readFile(dir + "/b/bench.csv"));
+  ASSERT_EQ(rows.size(), 3u);
+  // Row of room 1: path_length_m is column 10.
+  std::vector<std::string> f;
+  std::istringstream in(rows[2]);
+  for (std::string c; std::getline(in, c, ',');) f.push_back(c);
+  EXPECT_EQ(f[1], "random_9_1");
+  EXPECT_NEAR(std::stod(f[9]), std::stod(m["path_length_m"]), 1e-6);
+}
