@@ -30,10 +30,10 @@ mrpt::img::TCamera cameraOf(const PinholeIntrinsics& k) {
 }  // namespace
 
 void toObservation(const RgbdFrame& frame, mrpt::obs::CObservation3DRangeScan& obs, const std::string& sensorLabel,
-                   double maxRange) {
+                   double maxRange, double epoch) {
   const int W = frame.width(), H = frame.height();
   obs.sensorLabel = sensorLabel;
-  obs.timestamp = mrpt::Clock::fromDouble(frame.timestamp);
+  obs.timestamp = mrpt::Clock::fromDouble(epoch + frame.timestamp);
   obs.sensorPose = toCPose3D(frame.sensor_on_car);
   obs.maxRange = float(maxRange);
 
@@ -60,13 +60,13 @@ void toObservation(const RgbdFrame& frame, mrpt::obs::CObservation3DRangeScan& o
 }
 
 std::shared_ptr<mrpt::obs::CObservation3DRangeScan> makeObservation(const RgbdFrame& frame, const std::string& sensorLabel,
-                                                                    double maxRange) {
+                                                                    double maxRange, double epoch) {
   auto obs = std::make_shared<mrpt::obs::CObservation3DRangeScan>();
-  toObservation(frame, *obs, sensorLabel, maxRange);
+  toObservation(frame, *obs, sensorLabel, maxRange, epoch);
   return obs;
 }
 
-RgbdFrame frameFromObservation(const mrpt::obs::CObservation3DRangeScan& obs, const std::string& context) {
+RgbdFrame frameFromObservation(const mrpt::obs::CObservation3DRangeScan& obs, const std::string& context, double epoch) {
   try {
     obs.load();  // externally stored range and intensity images
   } catch (const std::exception&) {
@@ -83,7 +83,7 @@ RgbdFrame frameFromObservation(const mrpt::obs::CObservation3DRangeScan& obs, co
   f.intrinsics.fy = obs.cameraParams.fy();
   f.intrinsics.cx = obs.cameraParams.cx();
   f.intrinsics.cy = obs.cameraParams.cy();
-  f.timestamp = mrpt::Clock::toDouble(obs.timestamp);
+  f.timestamp = mrpt::Clock::toDouble(obs.timestamp) - epoch;
   f.sensor_on_car = fromCPose3D(obs.sensorPose);
   f.sensor_in_world = f.sensor_on_car;
 

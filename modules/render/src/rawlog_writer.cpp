@@ -23,6 +23,7 @@ struct RawlogWriter::Impl {
   detail::GzFileStream file;
   std::size_t count = 0;
   bool open = false;
+  double epoch = kSimulationEpoch;  // UNIX time of simulated time 0
 
   // Drops the temporary file: no partial rawlog is ever left under either name.
   void discard() {
@@ -33,8 +34,9 @@ struct RawlogWriter::Impl {
   }
 };
 
-RawlogWriter::RawlogWriter(const std::string& path, int compressionLevel) : impl_(std::make_unique<Impl>()) {
+RawlogWriter::RawlogWriter(const std::string& path, int compressionLevel, double epoch) : impl_(std::make_unique<Impl>()) {
   impl_->path = path;
+  impl_->epoch = epoch;
   impl_->temporaryPath = temporaryPathFor(path);
   if (compressionLevel < 0 || compressionLevel > 9)
     throw Error(path + ": gzip compression level " + std::to_string(compressionLevel) + " (expected 0 to 9)");
@@ -69,7 +71,7 @@ void RawlogWriter::write(const mrpt::obs::CObservation& observation) {
 
 void RawlogWriter::writeFrame(const RgbdFrame& frame, const std::string& sensorLabel, double maxRange) {
   mrpt::obs::CObservation3DRangeScan obs;
-  toObservation(frame, obs, sensorLabel, maxRange);
+  toObservation(frame, obs, sensorLabel, maxRange, impl_->epoch);
   write(obs);
 }
 
@@ -77,7 +79,7 @@ void RawlogWriter::writeOdometry(double timestamp, const Pose2& odometry, double
                                  const std::string& sensorLabel) {
   mrpt::obs::CObservationOdometry obs;
   obs.sensorLabel = sensorLabel;
-  obs.timestamp = mrpt::Clock::fromDouble(timestamp);
+  obs.timestamp = mrpt::Clock::fromDouble(impl_->epoch + timestamp);
   obs.odometry = mrpt::poses::CPose2D(odometry.x, odometry.y, odometry.theta);
   obs.hasVelocities = true;
   obs.velocityLocal = mrpt::math::TTwist2D(v, 0, omega);
@@ -87,7 +89,7 @@ void RawlogWriter::writeOdometry(double timestamp, const Pose2& odometry, double
 void RawlogWriter::writeGroundTruth(double timestamp, const Pose2& truePose, const std::string& sensorLabel) {
   mrpt::obs::CObservationRobotPose obs;
   obs.sensorLabel = sensorLabel;
-  obs.timestamp = mrpt::Clock::fromDouble(timestamp);
+  obs.timestamp = mrpt::Clock::fromDouble(impl_->epoch + timestamp);
   obs.pose.mean = mrpt::poses::CPose3D(truePose.x, truePose.y, 0, truePose.theta, 0, 0);
   obs.pose.cov.setZero();
   write(obs);

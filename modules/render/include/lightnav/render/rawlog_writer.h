@@ -3,7 +3,8 @@
 // RawLogViewer): RGB-D frames as CObservation3DRangeScan, odometry as CObservationOdometry, ground
 // truth as CObservationRobotPose, or any other observation. The file is written to a temporary name
 // and renamed onto its path by close(); if close() is never reached (an error, an exception) the
-// temporary file is removed and no partial rawlog is left behind.
+// temporary file is removed and no partial rawlog is left behind. Timestamps (s) are simulated
+// time, stored as the UNIX time epoch + t (kSimulationEpoch by default, see mrpt_observation.h).
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -24,7 +25,7 @@ inline const char* const kDefaultGroundTruthSensorLabel = "GROUND_TRUTH";
 class RawlogWriter {
  public:
   // compressionLevel: gzip level 0..9 (1: fastest). Throws lightnav::Error if the file cannot be created.
-  explicit RawlogWriter(const std::string& path, int compressionLevel = 1);
+  explicit RawlogWriter(const std::string& path, int compressionLevel = 1, double epoch = kSimulationEpoch);
   ~RawlogWriter();
   RawlogWriter(RawlogWriter&&) noexcept;
   RawlogWriter& operator=(RawlogWriter&&) noexcept;
