@@ -50,6 +50,22 @@ CircleIndex::CircleIndex(std::vector<Circle> circles, double cell_size)
   }
 }
 
+bool CircleIndex::covers(const Vec2& p) const {
+  if (circles_.empty()) return false;
+  const int x0 = std::max(0, int(std::floor((p.x - max_radius_ - ox_) / cell_)));
+  const int x1 = std::min(nx_ - 1, int(std::floor((p.x + max_radius_ - ox_) / cell_)));
+  const int y0 = std::max(0, int(std::floor((p.y - max_radius_ - oy_) / cell_)));
+  const int y1 = std::min(ny_ - 1, int(std::floor((p.y + max_radius_ - oy_) / cell_)));
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x)
+      for (int i : cells_[std::size_t(y) * std::size_t(nx_) + std::size_t(x)]) {
+        const Circle& c = circles_[std::size_t(i)];
+        const Vec2 d = p - c.center;
+        if (d.dot(d) < c.radius * c.radius) return true;
+      }
+  return false;
+}
+
 void CircleIndex::near(const Vec2& p, double range, std::vector<int>& out) const {
   out.clear();
   if (circles_.empty()) return;

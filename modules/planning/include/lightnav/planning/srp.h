@@ -33,6 +33,8 @@ class CircleIndex {
   CircleIndex(std::vector<Circle> circles, double cell_size);
   // Indices of circles whose boundary is within `range` of p.
   void near(const Vec2& p, double range, std::vector<int>& out) const;
+  // True if p lies strictly inside some circle (a point query, no allocation).
+  bool covers(const Vec2& p) const;
   const std::vector<Circle>& circles() const { return circles_; }
 
  private:
