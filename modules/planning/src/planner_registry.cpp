@@ -7,6 +7,7 @@ namespace lightnav::planning {
 
 // Each planner's factory lives in its own source file.
 std::unique_ptr<GlobalPlanner> makeCbfPlanner(const Config& config);
+std::unique_ptr<GlobalPlanner> makeApfPlanner(const Config& config);
 
 namespace {
 struct Registration {
@@ -16,6 +17,7 @@ struct Registration {
 // One line per planner.
 const Registration kPlanners[] = {
     {"cbf", &makeCbfPlanner},
+    {"apf", &makeApfPlanner},
 };
 }  // namespace
 
