@@ -8,6 +8,7 @@ namespace lightnav::planning {
 // Each planner's factory lives in its own source file.
 std::unique_ptr<GlobalPlanner> makeCbfPlanner(const Config& config);
 std::unique_ptr<GlobalPlanner> makeApfPlanner(const Config& config);
+std::unique_ptr<GlobalPlanner> makeVoronoiPlanner(const Config& config);
 
 namespace {
 struct Registration {
@@ -18,6 +19,7 @@ struct Registration {
 const Registration kPlanners[] = {
     {"cbf", &makeCbfPlanner},
     {"apf", &makeApfPlanner},
+    {"voronoi", &makeVoronoiPlanner},
 };
 }  // namespace
 
