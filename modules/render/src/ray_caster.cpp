@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -15,6 +16,9 @@ namespace {
 constexpr float kMinHitDepth = 1e-5f;
 // Box corners nearer than this to the camera plane are clipped away before projecting (m).
 constexpr double kNearPlane = 1e-3;
+// The corner of an unused lane's box (relative to the camera, m): a point so far away that its slab
+// distances are huge or infinite, never a hit; finite, so no 0 * inf = NaN either.
+constexpr float kEmptyBoxCoordinate = 1e30f;
 
 // A zero direction component would give 0 * inf = NaN in the slab test; a tiny one gives the right
 // answer (the slab is never left along that axis).
@@ -43,12 +47,51 @@ inline std::uint32_t entryFace(const float lo[3], const float hi[3], float ix, f
 
 Vec3f toLocal(Vec3f v, float c, float s) { return {c * v.x + s * v.y, -s * v.x + c * v.y, v.z}; }
 
+// The nearest entry distance (> kMinHitDepth, < limit) of a ray into any of four boxes, and which
+// box; +inf if it meets none that near.
+template <class Slabs4>
+float nearestEntry(const Slabs4& b, float ix, float iy, float iz, float limit, int& lane) {
+  float tNear[4];
+  int hits = 0;
+#if defined(__SSE2__)
+  __m128 nearV = _mm_set1_ps(-1e30f), farV = _mm_set1_ps(1e30f);
+  const float inv[3] = {ix, iy, iz};
+  for (int a = 0; a < 3; ++a) {
+    const __m128 i = _mm_set1_ps(inv[a]);
+    const __m128 t1 = _mm_mul_ps(_mm_load_ps(b.lo[a]), i), t2 = _mm_mul_ps(_mm_load_ps(b.hi[a]), i);
+    nearV = _mm_max_ps(nearV, _mm_min_ps(t1, t2));
+    farV = _mm_min_ps(farV, _mm_max_ps(t1, t2));
+  }
+  const __m128 meets = _mm_and_ps(_mm_and_ps(_mm_cmple_ps(nearV, farV), _mm_cmpgt_ps(nearV, _mm_set1_ps(kMinHitDepth))),
+                                  _mm_cmplt_ps(nearV, _mm_set1_ps(limit)));
+  hits = _mm_movemask_ps(meets);
+  if (hits == 0) return std::numeric_limits<float>::infinity();  // the common case: a miss
+  _mm_storeu_ps(tNear, nearV);
+#else
+  for (int k = 0; k < 4; ++k) {
+    const float lo[3] = {b.lo[0][k], b.lo[1][k], b.lo[2][k]}, hi[3] = {b.hi[0][k], b.hi[1][k], b.hi[2][k]};
+    float tFar;
+    slab(lo, hi, ix, iy, iz, tNear[k], tFar);
+    if (tNear[k] <= tFar && tNear[k] > kMinHitDepth && tNear[k] < limit) hits |= 1 << k;
+  }
+#endif
+  float best = std::numeric_limits<float>::infinity();
+  lane = 0;
+  for (int k = 0; k < 4; ++k)
+    if ((hits >> k & 1) && tNear[k] < best) {
+      best = tNear[k];
+      lane = k;
+    }
+  return best;
+}
+
 }  // namespace
 
 void RayCaster::prepare(const Scene& scene, const PixelRays& rays, const View& view, double t) {
   scene_ = &scene;
   prepared_.clear();
   slabs_.clear();
+  slabs4_.clear();
   for (const auto& solid : scene.solids) {
     PreparedSolid p;
     if (prepareSolid(solid, rays, view, t, p)) prepared_.push_back(p);
@@ -138,11 +181,13 @@ bool RayCaster::prepareSolid(const Solid& solid, const PixelRays& rays, const Vi
   p.r1 = int(std::min(double(rays.height - 1), std::ceil(std::min(vMax, 1e9)) + 1));
   if (p.c0 > p.c1 || p.r0 > p.r1) return false;
 
-  // Bounds, then each group's bounds followed by its parts, all relative to the camera.
+  // The solid's and its groups' bounds, and the groups' parts four by four, all relative to the
+  // camera.
+  const float o[3] = {p.origin.x, p.origin.y, p.origin.z};
   p.firstSlab = slabs_.size();
+  p.firstSlab4 = slabs4_.size();
   auto addSlab = [&](const AxisBox& box) {
     Slabs sl;
-    const float o[3] = {p.origin.x, p.origin.y, p.origin.z};
     for (int a = 0; a < 3; ++a) {
       sl.lo[a] = box.lo[a] - o[a];
       sl.hi[a] = box.hi[a] - o[a];
@@ -152,7 +197,17 @@ bool RayCaster::prepareSolid(const Solid& solid, const PixelRays& rays, const Vi
   addSlab(solid.bounds);
   for (const auto& g : solid.groups) {
     addSlab(g.bounds);
-    for (int k = 0; k < g.count; ++k) addSlab(solid.parts[g.first + k]);
+    for (int first = 0; first < g.count; first += 4) {
+      Slabs4 four;
+      for (int lane = 0; lane < 4; ++lane) {
+        const bool used = first + lane < g.count;
+        for (int a = 0; a < 3; ++a) {
+          four.lo[a][lane] = used ? solid.parts[g.first + first + lane].lo[a] - o[a] : kEmptyBoxCoordinate;
+          four.hi[a][lane] = used ? solid.parts[g.first + first + lane].hi[a] - o[a] : kEmptyBoxCoordinate;
+        }
+      }
+      slabs4_.push_back(four);
+    }
   }
   return true;
 }
@@ -190,26 +245,32 @@ void RayCaster::castSolidRow(const PreparedSolid& p, int r, const PixelRays& ray
       const __m128 meets = _mm_and_ps(_mm_and_ps(_mm_cmple_ps(tNear, tFar), _mm_cmpgt_ps(tFar, zero)),
                                       _mm_cmplt_ps(tNear, _mm_loadu_ps(zrow + c)));
       int lanes = _mm_movemask_ps(meets);
+      if (lanes == 0) continue;
+      alignas(16) float inv[3][4];
+      _mm_store_ps(inv[0], ix);
+      _mm_store_ps(inv[1], iy);
+      _mm_store_ps(inv[2], iz);
       while (lanes) {
         const int k = __builtin_ctz(unsigned(lanes));
         lanes &= lanes - 1;
-        intersectPixel(p, base + rays.xn[c + k] * p.right, zrow[c + k], srow[c + k]);
+        intersectPixel(p, base + rays.xn[c + k] * p.right, inv[0][k], inv[1][k], inv[2][k], zrow[c + k], srow[c + k]);
       }
     }
 #endif
     for (; c <= p.c1; ++c) {
       const Vec3f d = base + rays.xn[c] * p.right;
+      const float ix = 1.f / nonZero(d.x), iy = 1.f / nonZero(d.y), iz = 1.f / nonZero(d.z);
       float tNear, tFar;
-      slab(bounds.lo, bounds.hi, 1.f / nonZero(d.x), 1.f / nonZero(d.y), 1.f / nonZero(d.z), tNear, tFar);
-      if (tNear <= tFar && tFar > 0 && tNear < zrow[c]) intersectPixel(p, d, zrow[c], srow[c]);
+      slab(bounds.lo, bounds.hi, ix, iy, iz, tNear, tFar);
+      if (tNear <= tFar && tFar > 0 && tNear < zrow[c]) intersectPixel(p, d, ix, iy, iz, zrow[c], srow[c]);
     }
   }
 }
 
-void RayCaster::intersectPixel(const PreparedSolid& p, const Vec3f& d, float& depth, std::uint32_t& surface) const {
+void RayCaster::intersectPixel(const PreparedSolid& p, const Vec3f& d, float ix, float iy, float iz, float& depth,
+                               std::uint32_t& surface) const {
   const Solid& solid = *p.solid;
   const Slabs* sl = &slabs_[p.firstSlab];
-  const float ix = 1.f / nonZero(d.x), iy = 1.f / nonZero(d.y), iz = 1.f / nonZero(d.z);
   float best = depth;
   std::uint32_t bestSurface = surface;
   if (solid.cylinder) {
@@ -239,22 +300,33 @@ void RayCaster::intersectPixel(const PreparedSolid& p, const Vec3f& d, float& de
       }
     }
   } else {
-    float tNear, tFar;
-    std::size_t k = 1;
-    for (const auto& g : solid.groups) {
-      const Slabs& gs = sl[k];
+    const Slabs4* four = &slabs4_[p.firstSlab4];
+    for (std::size_t g = 0; g < solid.groups.size(); ++g) {
+      const Solid::Group& group = solid.groups[g];
+      const int chunks = (group.count + 3) / 4;
+      float tNear, tFar;
+      const Slabs& gs = sl[1 + g];
       slab(gs.lo, gs.hi, ix, iy, iz, tNear, tFar);
-      if (tNear <= tFar && tFar > 0 && tNear < best) {
-        for (int j = 0; j < g.count; ++j) {
-          const Slabs& ps = sl[k + 1 + j];
-          slab(ps.lo, ps.hi, ix, iy, iz, tNear, tFar);
-          if (tNear <= tFar && tNear > kMinHitDepth && tNear < best) {
-            best = tNear;
-            bestSurface = solid.firstSurface + 6u * std::uint32_t(g.first + j) + entryFace(ps.lo, ps.hi, ix, iy, iz);
+      if (group.count == 1) {  // a group of one box is its own bounds
+        if (tNear <= tFar && tNear > kMinHitDepth && tNear < best) {
+          best = tNear;
+          bestSurface = solid.firstSurface + 6u * std::uint32_t(group.first) + entryFace(gs.lo, gs.hi, ix, iy, iz);
+        }
+      } else if (tNear <= tFar && tFar > 0 && tNear < best) {
+        for (int chunk = 0; chunk < chunks; ++chunk) {
+          int lane;
+          const float t = nearestEntry(four[chunk], ix, iy, iz, best, lane);
+          if (t < best) {
+            best = t;
+            const Slabs4& b = four[chunk];
+            const float lo[3] = {b.lo[0][lane], b.lo[1][lane], b.lo[2][lane]};
+            const float hi[3] = {b.hi[0][lane], b.hi[1][lane], b.hi[2][lane]};
+            bestSurface = solid.firstSurface + 6u * std::uint32_t(group.first + 4 * chunk + lane) +
+                          entryFace(lo, hi, ix, iy, iz);
           }
         }
       }
-      k += 1 + g.count;
+      four += chunks;
     }
   }
   depth = best;

@@ -28,23 +28,33 @@ class RayCaster {
   struct Slabs {
     float lo[3], hi[3];  // box corner coordinates minus the camera position (local frame)
   };
+  // Four boxes side by side (lo[axis][box]) for one four-wide slab test; unused lanes hold an empty
+  // box far away that no ray meets.
+  struct Slabs4 {
+    alignas(16) float lo[3][4];
+    alignas(16) float hi[3][4];
+  };
   struct PreparedSolid {
     const Solid* solid = nullptr;
     Vec3f origin, right, down, forward;  // camera in the solid's local frame
     int c0 = 0, c1 = -1, r0 = 0, r1 = -1;  // screen rectangle (inclusive)
     float distance2 = 0;
-    std::size_t firstSlab = 0;  // bounds, then per group: group bounds, then its parts
+    std::size_t firstSlab = 0;   // in slabs_: the solid's bounds, then each group's bounds
+    std::size_t firstSlab4 = 0;  // in slabs4_: each group's parts, four per entry
   };
   void castRoomRow(int r, const PixelRays& rays, const View& view, float* depthRow, std::uint32_t* surfaceRow) const;
   bool prepareSolid(const Solid& solid, const PixelRays& rays, const View& view, double t, PreparedSolid& out);
   void castSolidRow(const PreparedSolid& p, int r, const PixelRays& rays, float* depthRow, std::uint32_t* surfaceRow) const;
-  // The exact test of one ray (direction d in the solid's frame) that meets the solid's bounds
-  // nearer than `depth`: keeps the nearest hit of its parts in depth and surface.
-  void intersectPixel(const PreparedSolid& p, const Vec3f& d, float& depth, std::uint32_t& surface) const;
+  // The exact test of one ray (direction d in the solid's frame, ix iy iz the inverses of its
+  // components) that meets the solid's bounds nearer than `depth`: keeps the nearest hit of its
+  // parts in depth and surface.
+  void intersectPixel(const PreparedSolid& p, const Vec3f& d, float ix, float iy, float iz, float& depth,
+                      std::uint32_t& surface) const;
 
   const Scene* scene_ = nullptr;
   std::vector<PreparedSolid> prepared_;
   std::vector<Slabs> slabs_;
+  std::vector<Slabs4> slabs4_;
 };
 
 }  // namespace lightnav::render::detail

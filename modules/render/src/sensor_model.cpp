@@ -23,17 +23,20 @@ void SensorModel::depthRow(int r, const float* trueDepth, int height, Random rng
   const float* row = trueDepth + std::size_t(r) * W;
   // lost[c] != 0: no depth at pixel c. 32-bit lanes throughout so that the loops vectorise.
   std::uint32_t* lost = lost_.data();
-  std::fill(lost, lost + W, 0u);
-  if (options_.edge_invalidation) {
-    // A pixel is lost where the true depth jumps by more than edge_jump * z to a 4-neighbour.
+  if (!options_.edge_invalidation) {
+    std::fill(lost, lost + W, 0u);
+  } else {
+    // A pixel is lost where the true depth jumps by more than edge_jump * z to a 4-neighbour. The
+    // rows above and below stand in for themselves at the image border, the pixel itself for a
+    // missing left or right neighbour; one pass, vectorised.
     const float jump = float(options_.edge_jump);
-    auto markJumps = [&](const float* other, int from, int to) {
-      for (int c = from; c < to; ++c) lost[c] |= std::abs(row[c] - other[c]) > jump * row[c] ? 1u : 0u;
-    };
-    if (r > 0) markJumps(row - W, 0, W);
-    if (r + 1 < height) markJumps(row + W, 0, W);
-    markJumps(row - 1, 1, W);      // left neighbour
-    markJumps(row + 1, 0, W - 1);  // right neighbour
+    const float* above = r > 0 ? row - W : row;
+    const float* below = r + 1 < height ? row + W : row;
+    auto jumps = [&](float z, float n) { return std::abs(z - n) > jump * z ? 1u : 0u; };
+    lost[0] = jumps(row[0], above[0]) | jumps(row[0], below[0]) | (W > 1 ? jumps(row[0], row[1]) : 0u);
+    for (int c = 1; c + 1 < W; ++c)
+      lost[c] = jumps(row[c], above[c]) | jumps(row[c], below[c]) | jumps(row[c], row[c - 1]) | jumps(row[c], row[c + 1]);
+    if (W > 1) lost[W - 1] = jumps(row[W - 1], above[W - 1]) | jumps(row[W - 1], below[W - 1]) | jumps(row[W - 1], row[W - 2]);
   }
   const float minDepth = float(options_.min_depth), maxDepth = float(options_.max_depth);
   // Every pixel draws its noise, valid or not, so a row's stream does not depend on the scene.

@@ -127,6 +127,7 @@ void SurfaceShader::shadePlaneRun(const Surface& s, const RowFrame& row, const V
   const __m128 len2 = _mm_set1_ps(row.length2), half = _mm_set1_ps(0.5f), fixed = _mm_set1_ps(128.f);
   const __m128 absMask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff)), minSlant = _mm_set1_ps(1e-6f);
   const __m128 one = _mm_set1_ps(1.f), sixteen = _mm_set1_ps(16.f), minFootprint2 = _mm_set1_ps(1.f / 4096.f);
+  const __m128i maxLevel = _mm_set1_epi32(texture.maxLevel());
   alignas(16) std::int32_t u128[4], v128[4], level[4], sharpness[4];
   for (; c + 4 <= c1; c += 4) {
     const __m128 t = _mm_loadu_ps(depthRow + c), xn = _mm_loadu_ps(xnRow + c);
@@ -140,16 +141,24 @@ void SurfaceShader::shadePlaneRun(const Surface& s, const RowFrame& row, const V
     const __m128i exponent = _mm_sub_epi32(
         _mm_and_si128(_mm_srli_epi32(_mm_castps_si128(_mm_add_ps(footprint2, footprint2)), 23), _mm_set1_epi32(255)),
         _mm_set1_epi32(127));
-    const __m128i lv = _mm_srai_epi32(exponent, 1);
-    _mm_store_si128(reinterpret_cast<__m128i*>(level), _mm_andnot_si128(_mm_srai_epi32(lv, 31), lv));
+    __m128i lv = _mm_srai_epi32(exponent, 1);
+    lv = _mm_andnot_si128(_mm_srai_epi32(lv, 31), lv);  // at least 0
+    const __m128i beyond = _mm_cmpgt_epi32(lv, maxLevel);  // at most the texture's last level
+    _mm_store_si128(reinterpret_cast<__m128i*>(level), _mm_or_si128(_mm_and_si128(beyond, maxLevel), _mm_andnot_si128(beyond, lv)));
     // Sharpness: 16 / f when magnifying (f^2 < 1, floored at 1/4096), else 16 (as sharpness16ForSquared).
     const __m128 magnifying = _mm_cmplt_ps(footprint2, one);
     const __m128 magnification = _mm_div_ps(one, _mm_sqrt_ps(_mm_max_ps(footprint2, minFootprint2)));
     const __m128 sharp = _mm_or_ps(_mm_and_ps(magnifying, _mm_mul_ps(sixteen, magnification)), _mm_andnot_ps(magnifying, sixteen));
-    _mm_store_si128(reinterpret_cast<__m128i*>(sharpness), _mm_cvttps_epi32(sharp));
-    _mm_store_si128(reinterpret_cast<__m128i*>(u128), _mm_cvttps_epi32(_mm_mul_ps(u, fixed)));
-    _mm_store_si128(reinterpret_cast<__m128i*>(v128), _mm_cvttps_epi32(_mm_mul_ps(v, fixed)));
-    for (int k = 0; k < 4; ++k) rgbRow[c + k] = texture.sampleShaded(u128[k], v128[k], level[k], sharpness[k], s.shade);
+    const __m128i sharpness4 = _mm_cvttps_epi32(sharp);
+    const __m128i u4 = _mm_cvttps_epi32(_mm_mul_ps(u, fixed)), v4 = _mm_cvttps_epi32(_mm_mul_ps(v, fixed));
+    if (level[0] == level[1] && level[0] == level[2] && level[0] == level[3]) {  // nearly always
+      texture.sample4Level(u4, v4, level[0], sharpness4, s.shade, rgbRow + c);
+      continue;
+    }
+    _mm_store_si128(reinterpret_cast<__m128i*>(sharpness), sharpness4);
+    _mm_store_si128(reinterpret_cast<__m128i*>(u128), u4);
+    _mm_store_si128(reinterpret_cast<__m128i*>(v128), v4);
+    for (int k = 0; k < 4; ++k) rgbRow[c + k] = texture.sampleLevel(u128[k], v128[k], level[k], sharpness[k], s.shade);
   }
 #endif
   for (; c < c1; ++c) {

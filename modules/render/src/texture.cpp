@@ -20,6 +20,7 @@ Texture::Texture(const RgbImage& image) {
     Level l;
     l.widthMask = w - 1;
     l.heightMask = h - 1;
+    l.widthShift = __builtin_ctz(unsigned(w));
     l.stride = std::uint32_t(w + 1);
     l.offset = total;
     levels_.push_back(l);

@@ -42,7 +42,56 @@ class Texture {
   // that factor, clamped): with the magnification as sharpness, a texture seen from very close
   // keeps edges one pixel wide instead of smearing each over many pixels; 16 is plain bilinear.
   std::uint32_t sampleShaded(int u128, int v128, int level, int sharpness16, std::uint32_t shade) const {
-    level = level < 0 ? 0 : (level >= int(levels_.size()) ? int(levels_.size()) - 1 : level);
+    return sampleLevel(u128, v128, level < 0 ? 0 : std::min(level, maxLevel()), sharpness16, shade);
+  }
+  int maxLevel() const { return int(levels_.size()) - 1; }
+
+#if defined(__SSE2__)
+  // Four samples of one level at once (as four sampleLevel calls): the addressing and the weights
+  // in SIMD, then the blends pixel by pixel. Coordinates and sharpness as four int32 lanes.
+  void sample4Level(__m128i u128, __m128i v128, int level, __m128i sharpness16, std::uint32_t shade,
+                    std::uint32_t* out) const {
+    const Level& L = levels_[std::size_t(level)];
+    const __m128i shift = _mm_cvtsi32_si128(level), half = _mm_set1_epi32(64), fraction = _mm_set1_epi32(127);
+    const __m128i X = _mm_sub_epi32(_mm_sra_epi32(u128, shift), half);
+    const __m128i Y = _mm_sub_epi32(_mm_sra_epi32(v128, shift), half);
+    const __m128i x0 = _mm_and_si128(_mm_srai_epi32(X, 7), _mm_set1_epi32(L.widthMask));
+    const __m128i yi = _mm_srai_epi32(Y, 7), heightMask = _mm_set1_epi32(L.heightMask);
+    const __m128i y0 = _mm_and_si128(yi, heightMask);
+    const __m128i y1 = _mm_and_si128(_mm_add_epi32(yi, _mm_set1_epi32(1)), heightMask);
+    // Row start y * (width + 1) = (y << widthShift) + y.
+    const __m128i widthShift = _mm_cvtsi32_si128(L.widthShift), base = _mm_add_epi32(x0, _mm_set1_epi32(int(L.offset)));
+    alignas(16) std::int32_t index0[4], index1[4], wx2[4], wy2[4];
+    _mm_store_si128(reinterpret_cast<__m128i*>(index0), _mm_add_epi32(base, _mm_add_epi32(_mm_sll_epi32(y0, widthShift), y0)));
+    _mm_store_si128(reinterpret_cast<__m128i*>(index1), _mm_add_epi32(base, _mm_add_epi32(_mm_sll_epi32(y1, widthShift), y1)));
+    // Weights, steepened: clamp(64 + ((w - 64) * sharpness16 >> 4), 0, 127); madd multiplies the
+    // low 16 bits of each lane (the high halves of sharpness16 are 0).
+    auto weight = [&](__m128i coordinate) {
+      const __m128i centred = _mm_sub_epi32(_mm_and_si128(coordinate, fraction), half);
+      __m128i w = _mm_add_epi32(_mm_srai_epi32(_mm_madd_epi16(centred, sharpness16), 4), half);
+      w = _mm_andnot_si128(_mm_cmplt_epi32(w, _mm_setzero_si128()), w);
+      const __m128i over = _mm_cmpgt_epi32(w, fraction);
+      w = _mm_or_si128(_mm_and_si128(over, fraction), _mm_andnot_si128(over, w));
+      return _mm_or_si128(w, _mm_slli_epi32(w, 16));  // two 16-bit copies, ready to broadcast
+    };
+    _mm_store_si128(reinterpret_cast<__m128i*>(wx2), weight(X));
+    _mm_store_si128(reinterpret_cast<__m128i*>(wy2), weight(Y));
+    const __m128i zero = _mm_setzero_si128();
+    const __m128i shade8 = _mm_shuffle_epi32(_mm_cvtsi32_si128(int(shade * 0x10001u)), 0);
+    const std::uint32_t* t = texels_.data();
+    for (int k = 0; k < 4; ++k) {
+      const __m128i top = _mm_unpacklo_epi8(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(t + index0[k])), zero);
+      const __m128i bottom = _mm_unpacklo_epi8(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(t + index1[k])), zero);
+      const __m128i wy8 = _mm_shuffle_epi32(_mm_cvtsi32_si128(wy2[k]), 0), wx8 = _mm_shuffle_epi32(_mm_cvtsi32_si128(wx2[k]), 0);
+      __m128i h = _mm_add_epi16(top, _mm_srai_epi16(_mm_mullo_epi16(_mm_sub_epi16(bottom, top), wy8), 7));
+      h = _mm_add_epi16(h, _mm_srai_epi16(_mm_mullo_epi16(_mm_sub_epi16(_mm_srli_si128(h, 8), h), wx8), 7));
+      h = _mm_srli_epi16(_mm_mullo_epi16(h, shade8), 8);
+      out[k] = std::uint32_t(_mm_cvtsi128_si32(_mm_packus_epi16(h, h)));
+    }
+  }
+#endif
+  // sampleShaded for a level already in [0, maxLevel()].
+  std::uint32_t sampleLevel(int u128, int v128, int level, int sharpness16, std::uint32_t shade) const {
     const Level& L = levels_[std::size_t(level)];
     // This level's fixed-point coordinates (arithmetic shifts: floor), minus half a texel so that
     // texel centres blend.
@@ -51,8 +100,11 @@ class Texture {
     const int y0 = (Y >> 7) & L.heightMask, y1 = ((Y >> 7) + 1) & L.heightMask;
     const std::uint32_t* row0 = texels_.data() + L.offset + std::size_t(y0) * L.stride + x0;
     const std::uint32_t* row1 = texels_.data() + L.offset + std::size_t(y1) * L.stride + x0;
-    const int wx = std::clamp(64 + ((((X & 127) - 64) * sharpness16) >> 4), 0, 127);
-    const int wy = std::clamp(64 + ((((Y & 127) - 64) * sharpness16) >> 4), 0, 127);
+    int wx = X & 127, wy = Y & 127;
+    if (sharpness16 != 16) {  // magnified: steepen the blend
+      wx = std::clamp(64 + (((wx - 64) * sharpness16) >> 4), 0, 127);
+      wy = std::clamp(64 + (((wy - 64) * sharpness16) >> 4), 0, 127);
+    }
 #if defined(__SSE2__)
     // Channels of texels (x0, x0 + 1) of both rows as 16-bit lanes; differences times 7-bit weights
     // fit in signed 16 bits. A weight times 0x10001 broadcasts with one shuffle.
@@ -82,6 +134,7 @@ class Texture {
  private:
   struct Level {
     int widthMask = 0, heightMask = 0;  // width - 1, height - 1
+    int widthShift = 0;                 // log2(width)
     std::uint32_t stride = 0;           // texels per stored row: width + 1
     std::size_t offset = 0;             // first texel in texels_
   };
