@@ -56,6 +56,20 @@ TEST(ObstacleGrid, RingOfWallsWithOneLabelPerSide) {
     for (int ix = 1; ix < 41; ++ix) EXPECT_FALSE(g.occupied(g.index(ix, iy))) << ix << " " << iy;
 }
 
+TEST(ObstacleGrid, ARoomNotAMultipleOfTheResolutionIsWalledWhereItsLastCellsOverhang) {
+  PlanningProblem p;
+  p.room = {-2.015, 2.015, -1.5, 1.5};  // 4.03 m wide: 41 inner columns at 0.1 m, the last overhanging
+  const ObstacleGrid g(p, 0.1);
+  ASSERT_EQ(g.width(), 43);
+  for (int iy = 1; iy + 1 < g.height(); ++iy)
+    for (int ix = 0; ix < g.width(); ++ix) {
+      const Vec2 c = g.cellCenter(ix, iy);
+      const double inside = std::min(c.x - p.room.min_x, p.room.max_x - c.x);
+      EXPECT_EQ(g.occupied(g.index(ix, iy)), inside < 0.05 - 1e-9) << ix << " " << iy;  // a face on a grid line: outer side only
+    }
+  EXPECT_EQ(g.label(g.index(41, 10)), 1);  // the overhanging column belongs to the right wall
+}
+
 TEST(ObstacleGrid, OccupiedCellsAreWithinHalfACellOfAFootprintAndCoverIt) {
   const PlanningProblem p = mixedRoom();
   const double res = 0.05;

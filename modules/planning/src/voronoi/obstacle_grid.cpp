@@ -58,8 +58,13 @@ void ObstacleGrid::cellOf(const Vec2& p, int& ix, int& iy) const {
 
 void ObstacleGrid::markWalls(const RoomBounds& b) {
   const double r = occupancyRadius(res_);
+  // Only the ring and the two cells inside it can be within half a cell of a wall face (the last
+  // inner row or column may overhang the room when its size is not a multiple of the resolution).
+  const int band = 3;
   for (int iy = 0; iy < ny_; ++iy)
     for (int ix = 0; ix < nx_; ++ix) {
+      const bool border_row = iy < band || iy >= ny_ - band;
+      if (!border_row && ix == band) ix = std::max(band, nx_ - band);  // skip the interior of the row
       const Vec2 c = cellCenter(ix, iy);
       const double d[kWallLabels] = {c.x - b.min_x, b.max_x - c.x, c.y - b.min_y, b.max_y - c.y};
       const int nearest = int(std::min_element(d, d + kWallLabels) - d);
