@@ -1,7 +1,7 @@
 // Renderer throughput: RGB-D frames per second at 640x480 on one core in the paper room, along a
 // drive that snakes through the corridors between the tables (so tables are seen near and far),
 // with the default sensor model (noise on). Target (DESIGN.md): >= 200 frames/s.
-//   bench_render --benchmark_filter=PaperRoom
+//   bench_render --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -56,6 +56,15 @@ BENCHMARK(BM_PaperRoom_640x480_Noise)->Unit(benchmark::kMillisecond)->MinTime(3.
 
 void BM_PaperRoom_640x480_Exact(benchmark::State& state) { renderDrive(state, render::RenderOptions::exact()); }
 BENCHMARK(BM_PaperRoom_640x480_Exact)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+// The optional parallelism ([render] threads = 2): both cores of the development machine, for the
+// record; the target above is for one core.
+void BM_PaperRoom_640x480_Noise_2Threads(benchmark::State& state) {
+  render::RenderOptions options;
+  options.threads = 2;
+  renderDrive(state, options);
+}
+BENCHMARK(BM_PaperRoom_640x480_Noise_2Threads)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 
 // The scene build (geometry and decoration textures), paid once per Renderer.
 void BM_PaperRoom_SceneBuild(benchmark::State& state) {

@@ -6,6 +6,7 @@ find_package(mrpt-serialization REQUIRED)
 find_package(mrpt-img REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
 
 lightnav_add_module(render
   SOURCES
@@ -16,7 +17,8 @@ lightnav_add_module(render
     src/gz_stream.cpp src/rawlog_writer.cpp src/rawlog_reader.cpp
   # mrpt::obs is public: the API hands out MRPT observations (forward-declared in the headers).
   PUBLIC_DEPS lightnav::world mrpt::obs
-  PRIVATE_DEPS mrpt::io mrpt::serialization mrpt::img opencv_core opencv_imgproc opencv_imgcodecs ZLIB::ZLIB)
+  PRIVATE_DEPS mrpt::io mrpt::serialization mrpt::img opencv_core opencv_imgproc opencv_imgcodecs ZLIB::ZLIB
+               Threads::Threads)
 # The per-pixel loops: without errno handling sqrt stays one instruction, and without trapping
 # semantics the compiler may if-convert (and so vectorise) loops with float-to-int conversions.
 # Neither changes any result: lightnav never reads errno or floating-point exception flags.

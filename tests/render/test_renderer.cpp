@@ -199,6 +199,19 @@ TEST(Renderer, SameSeedRendersByteIdenticalFramesAndOtherSeedsDiffer) {
   EXPECT_EQ(renderAt(s, RenderOptions::exact(), car, 1.0, 5).rgb, renderAt(s, RenderOptions::exact(), car, 1.0, 6).rgb);
 }
 
+TEST(Renderer, RendersTheSameFrameOnAnyNumberOfThreads) {
+  const world::Scenario s = world::loadScenario(test::paperRoomPath());
+  const Pose2 car{-4.2, -2.0, 0.5};
+  const RgbdFrame one = renderAt(s, RenderOptions{}, car, 0.5, 9);
+  for (int threads : {2, 3, 7}) {
+    RenderOptions o;
+    o.threads = threads;
+    const RgbdFrame f = renderAt(s, o, car, 0.5, 9);
+    EXPECT_EQ(f.rgb, one.rgb) << threads << " threads";
+    EXPECT_EQ(f.depth_mm, one.depth_mm) << threads << " threads";
+  }
+}
+
 TEST(SensorModel, DepthNoiseGrowsWithTheSquareOfDepth) {
   const world::Scenario s = scenarioFromText("");
   RenderOptions o;
@@ -313,7 +326,7 @@ TEST(Renderer, RejectsACameraOutsideTheRoom) {
 TEST(RenderOptions, LoadsAndValidatesTheRenderSection) {
   const Config cfg = Config::fromText(
       "[render]\nnoise = false\nmin_depth = 0.3\nmax_depth = 8\ndepth_noise = 0.002\n"
-      "edge_invalidation = false\nedge_jump = 0.1\nimage_noise = 3\n",
+      "edge_invalidation = false\nedge_jump = 0.1\nimage_noise = 3\nthreads = 2\n",
       "r.ini");
   const RenderOptions o = RenderOptions::fromConfig(cfg);
   EXPECT_FALSE(o.noise);
@@ -323,9 +336,11 @@ TEST(RenderOptions, LoadsAndValidatesTheRenderSection) {
   EXPECT_FALSE(o.edge_invalidation);
   EXPECT_DOUBLE_EQ(o.edge_jump, 0.1);
   EXPECT_DOUBLE_EQ(o.image_noise, 3);
+  EXPECT_EQ(o.threads, 2);
   const RenderOptions defaults = RenderOptions::fromConfig(Config::fromText("[scenario]\nname = x\n", "d.ini"));
   EXPECT_TRUE(defaults.noise);
   EXPECT_DOUBLE_EQ(defaults.max_depth, 10);
+  EXPECT_EQ(defaults.threads, 1);
 
   auto message = [](const std::string& text) {
     try {

@@ -24,6 +24,7 @@ RenderOptions RenderOptions::loadFrom(ConfigSection& sec) {
   o.edge_invalidation = sec.flag("edge_invalidation", o.edge_invalidation);
   o.edge_jump = sec.number("edge_jump", o.edge_jump, NumberRule::between(0.001, 1));
   o.image_noise = sec.number("image_noise", o.image_noise, NumberRule::between(0, 50));
+  o.threads = int(sec.integer("threads", o.threads, 0, 64));
   sec.rejectUnreadKeys();
   return o;
 }

@@ -1,7 +1,10 @@
 #include "lightnav/render/renderer.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "lightnav/common/random.h"
 #include "lightnav/common/text.h"
@@ -18,6 +21,14 @@ namespace {
 constexpr std::uint64_t kNoiseStream = 0x4e4f495345ULL;  // "NOISE": the frames' sensor noise
 }  // namespace
 
+// What one thread needs of its own to render rows: the sensor model's row buffers and a row of
+// shaded colour.
+struct RowWorker {
+  detail::SensorModel sensor;
+  std::vector<std::uint32_t> rgbRow;
+  RowWorker(const RenderOptions& o, int width) : sensor(o, width), rgbRow(std::size_t(width)) {}
+};
+
 struct Renderer::Impl {
   detail::Scene scene;
   PinholeIntrinsics intrinsics;
@@ -27,10 +38,9 @@ struct Renderer::Impl {
   Random noise;  // frame f draws from noise.split(f)
   detail::RayCaster caster;
   detail::SurfaceShader shader;
-  detail::SensorModel sensor;
+  std::vector<RowWorker> workers;         // one per thread
   std::vector<float> depth;               // true z-depth (m) per pixel
   std::vector<std::uint32_t> surface;     // surface id per pixel
-  std::vector<std::uint32_t> rgbRow;      // shaded colour of one row, packed
 
   Impl(const world::Scenario& s, const RenderOptions& o)
       : scene(detail::buildScene(s)),
@@ -39,10 +49,41 @@ struct Renderer::Impl {
         options(o),
         rays(intrinsics),
         noise(Random(s.seed).split(kNoiseStream)),
-        sensor(o, intrinsics.width),
         depth(std::size_t(intrinsics.width) * intrinsics.height),
-        surface(depth.size()),
-        rgbRow(std::size_t(intrinsics.width)) {}
+        surface(depth.size()) {
+    const int threads = o.threads > 0 ? o.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+    for (int i = 0; i < std::min(threads, intrinsics.height); ++i) workers.emplace_back(o, intrinsics.width);
+  }
+
+  struct Frame {  // what every row of one frame shares
+    const detail::View& view;
+    Random noise;
+    RgbdFrame& out;
+  };
+
+  void depthRow(RowWorker& w, const Frame& f, int r) {
+    const int W = intrinsics.width, H = intrinsics.height;
+    w.sensor.depthRow(r, depth.data(), H, f.noise.split(std::uint64_t(r)), &f.out.depth_mm[std::size_t(r) * W]);
+  }
+
+  // Rows [r0, r1), one by one so each row's buffers are used while they are in cache: cast,
+  // shade and colour row r, then the depth of row r - 1 (its edge test needs the rows above and
+  // below). The depth of a band's first and last rows needs rows of the neighbouring bands: it is
+  // left to the caller unless the band reaches the image border. Row r draws depth noise from
+  // stream r and image noise from stream H + r, whichever thread renders it.
+  void renderBand(RowWorker& w, const Frame& f, int r0, int r1) {
+    const int W = intrinsics.width, H = intrinsics.height;
+    for (int r = r0; r < r1; ++r) {
+      const std::size_t row = std::size_t(r) * W;
+      caster.castRow(r, rays, f.view, &depth[row], &surface[row]);
+      shader.shadeRow(r, rays, f.view, &depth[row], &surface[row], w.rgbRow.data());
+      w.sensor.colourRow(w.rgbRow.data(), f.noise.split(std::uint64_t(H + r)), &f.out.rgb[3 * row]);
+      const int q = r - 1;  // its neighbours are cast: q + 1 = r, and q - 1 if q is not the band's first row
+      if (q >= r0 && (q > r0 || q == 0)) depthRow(w, f, q);
+    }
+    const int last = r1 - 1;
+    if (r1 == H && (last > r0 || last == 0)) depthRow(w, f, last);
+  }
 
   void renderView(const Pose3& pose, double t, std::uint64_t frameIndex, RgbdFrame& out) {
     const world::Room& room = scene.room;
@@ -61,21 +102,21 @@ struct Renderer::Impl {
     out.sensor_in_world = pose;
     out.rgb.resize(std::size_t(W) * H * 3);
     out.depth_mm.resize(std::size_t(W) * H);
-    // Row by row, so each row's buffers are used while they are in cache; the depth of row r - 1
-    // follows the cast of row r (its edge test needs the rows above and below). Row r draws depth
-    // noise from stream r and image noise from stream H + r.
-    const Random frameNoise = noise.split(frameIndex);
-    auto depthRow = [&](int r) {
-      sensor.depthRow(r, depth.data(), H, frameNoise.split(std::uint64_t(r)), &out.depth_mm[std::size_t(r) * W]);
-    };
-    for (int r = 0; r < H; ++r) {
-      const std::size_t row = std::size_t(r) * W;
-      caster.castRow(r, rays, view, &depth[row], &surface[row]);
-      shader.shadeRow(r, rays, view, &depth[row], &surface[row], rgbRow.data());
-      sensor.colourRow(rgbRow.data(), frameNoise.split(std::uint64_t(H + r)), &out.rgb[3 * row]);
-      if (r > 0) depthRow(r - 1);
+    const Frame frame{view, noise.split(frameIndex), out};
+
+    // Bands of rows, one per worker; the calling thread renders the first.
+    const int bands = int(workers.size());
+    auto bandStart = [&](int b) { return b * H / bands; };
+    std::vector<std::thread> threads;
+    for (int b = 1; b < bands; ++b)
+      threads.emplace_back([&, b] { renderBand(workers[std::size_t(b)], frame, bandStart(b), bandStart(b + 1)); });
+    renderBand(workers[0], frame, bandStart(0), bandStart(1));
+    for (auto& th : threads) th.join();
+    // The rows along band boundaries, now that their neighbours exist.
+    for (int b = 1; b < bands; ++b) {
+      depthRow(workers[0], frame, bandStart(b) - 1);
+      depthRow(workers[0], frame, bandStart(b));
     }
-    depthRow(H - 1);
   }
 };
 

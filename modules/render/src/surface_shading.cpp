@@ -127,6 +127,7 @@ void SurfaceShader::shadePlaneRun(const Surface& s, const RowFrame& row, const V
   const __m128 len2 = _mm_set1_ps(row.length2), half = _mm_set1_ps(0.5f), fixed = _mm_set1_ps(128.f);
   const __m128 absMask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff)), minSlant = _mm_set1_ps(1e-6f);
   const __m128 one = _mm_set1_ps(1.f), sixteen = _mm_set1_ps(16.f), minFootprint2 = _mm_set1_ps(1.f / 4096.f);
+  const __m128i plain = _mm_set1_epi32(16);
   const __m128i maxLevel = _mm_set1_epi32(texture.maxLevel());
   alignas(16) std::int32_t u128[4], v128[4], level[4], sharpness[4];
   for (; c + 4 <= c1; c += 4) {
@@ -147,9 +148,12 @@ void SurfaceShader::shadePlaneRun(const Surface& s, const RowFrame& row, const V
     _mm_store_si128(reinterpret_cast<__m128i*>(level), _mm_or_si128(_mm_and_si128(beyond, maxLevel), _mm_andnot_si128(beyond, lv)));
     // Sharpness: 16 / f when magnifying (f^2 < 1, floored at 1/4096), else 16 (as sharpness16ForSquared).
     const __m128 magnifying = _mm_cmplt_ps(footprint2, one);
-    const __m128 magnification = _mm_div_ps(one, _mm_sqrt_ps(_mm_max_ps(footprint2, minFootprint2)));
-    const __m128 sharp = _mm_or_ps(_mm_and_ps(magnifying, _mm_mul_ps(sixteen, magnification)), _mm_andnot_ps(magnifying, sixteen));
-    const __m128i sharpness4 = _mm_cvttps_epi32(sharp);
+    __m128i sharpness4 = plain;
+    if (_mm_movemask_ps(magnifying) != 0) {
+      const __m128 magnification = _mm_div_ps(one, _mm_sqrt_ps(_mm_max_ps(footprint2, minFootprint2)));
+      sharpness4 = _mm_cvttps_epi32(
+          _mm_or_ps(_mm_and_ps(magnifying, _mm_mul_ps(sixteen, magnification)), _mm_andnot_ps(magnifying, sixteen)));
+    }
     const __m128i u4 = _mm_cvttps_epi32(_mm_mul_ps(u, fixed)), v4 = _mm_cvttps_epi32(_mm_mul_ps(v, fixed));
     if (level[0] == level[1] && level[0] == level[2] && level[0] == level[3]) {  // nearly always
       texture.sample4Level(u4, v4, level[0], sharpness4, s.shade, rgbRow + c);

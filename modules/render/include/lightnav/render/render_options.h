@@ -20,13 +20,16 @@ struct RenderOptions {
   bool edge_invalidation = true;
   double edge_jump = 0.05;  // (fraction of the pixel's depth)
   double image_noise = 2.0;  // (grey levels of 255) sigma of Gaussian noise added to each colour channel
+  // Threads that render a frame, each a band of rows (1: the calling thread only; 0: one per
+  // hardware thread). The frame is byte-identical whatever the count.
+  int threads = 1;
 
   // Options with every random part and every invalidation switched off except the range limits:
   // depth is the exact z-depth, rounded to the millimetre (for tests and ground-truth renders).
   static RenderOptions exact();
 
   // Reads the keys above (all optional: noise, min_depth, max_depth, depth_noise, edge_invalidation,
-  // edge_jump, image_noise) from `section`, validates them and rejects unknown keys in it.
+  // edge_jump, image_noise, threads) from `section`, validates them and rejects unknown keys in it.
   // Throws lightnav::Error "FILE: [render] key: ... (expected ...)".
   static RenderOptions loadFrom(ConfigSection& section);
   // loadFrom(config.section("render")); the section may be absent (then all defaults apply).
