@@ -7,7 +7,7 @@
 // bottom, top), then one label per 8-connected component of obstacle cells (touching or
 // overlapping footprints are one object). The grid keeps the footprints behind each label, so exact
 // distances to an object are available where the grid's are too coarse.
-#include <cstdint>
+#include <cstddef>
 #include <vector>
 
 #include "lightnav/common/geometry.h"

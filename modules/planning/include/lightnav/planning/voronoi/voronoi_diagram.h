@@ -11,6 +11,7 @@ namespace lightnav::planning {
 
 class VoronoiDiagram {
  public:
+  // Keeps a reference to `grid`, which must outlive the diagram.
   explicit VoronoiDiagram(const ObstacleGrid& grid);
 
   const ObstacleGrid& grid() const { return grid_; }
