@@ -184,40 +184,35 @@ bool RayCaster::prepareSolid(const Solid& solid, const PixelRays& rays, const Vi
   p.r1 = int(std::min(double(rays.height - 1), std::ceil(std::min(vMax, 1e9)) + 1));
   if (p.c0 > p.c1 || p.r0 > p.r1) return false;
 
-  // The solid's and its groups' bounds, and the groups' parts four by four, all relative to the
-  // camera.
+  // The solid's bounds, and its parts four by four, relative to the camera.
   const float o[3] = {p.origin.x, p.origin.y, p.origin.z};
-  p.firstSlab = slabs_.size();
-  p.firstSlab4 = slabs4_.size();
-  auto addSlab = [&](const AxisBox& box) {
-    Slabs sl;
-    for (int a = 0; a < 3; ++a) {
-      sl.lo[a] = box.lo[a] - o[a];
-      sl.hi[a] = box.hi[a] - o[a];
-    }
-    slabs_.push_back(sl);
-  };
-  addSlab(solid.bounds);
-  for (const auto& g : solid.groups) {
-    addSlab(g.bounds);
-    for (int first = 0; first < g.count; first += 4) {
-      Slabs4 four;
-      for (int lane = 0; lane < 4; ++lane) {
-        const bool used = first + lane < g.count;
-        for (int a = 0; a < 3; ++a) {
-          four.lo[a][lane] = used ? solid.parts[g.first + first + lane].lo[a] - o[a] : kEmptyBoxCoordinate;
-          four.hi[a][lane] = used ? solid.parts[g.first + first + lane].hi[a] - o[a] : kEmptyBoxCoordinate;
-        }
-      }
-      slabs4_.push_back(four);
-    }
+  p.bounds = slabs_.size();
+  Slabs bounds;
+  for (int a = 0; a < 3; ++a) {
+    bounds.lo[a] = solid.bounds.lo[a] - o[a];
+    bounds.hi[a] = solid.bounds.hi[a] - o[a];
   }
+  slabs_.push_back(bounds);
+  p.firstSlab4 = slabs4_.size();
+  const int parts = int(solid.parts.size());
+  for (int first = 0; first < parts; first += 4) {
+    Slabs4 four;
+    for (int lane = 0; lane < 4; ++lane) {
+      const bool used = first + lane < parts;
+      for (int a = 0; a < 3; ++a) {
+        four.lo[a][lane] = used ? solid.parts[std::size_t(first + lane)].lo[a] - o[a] : kEmptyBoxCoordinate;
+        four.hi[a][lane] = used ? solid.parts[std::size_t(first + lane)].hi[a] - o[a] : kEmptyBoxCoordinate;
+      }
+    }
+    slabs4_.push_back(four);
+  }
+  p.chunks = int(slabs4_.size() - p.firstSlab4);
   return true;
 }
 
 void RayCaster::castSolidRow(const PreparedSolid& p, int r, const PixelRays& rays, float* zrow,
                              std::uint32_t* srow) const {
-  const Slabs& bounds = slabs_[p.firstSlab];
+  const Slabs& bounds = slabs_[p.bounds];
   {
     const Vec3f base = p.forward + rays.yn[r] * p.down;
     int c = p.c0;
@@ -273,7 +268,6 @@ void RayCaster::castSolidRow(const PreparedSolid& p, int r, const PixelRays& ray
 void RayCaster::intersectPixel(const PreparedSolid& p, const Vec3f& d, float ix, float iy, float iz, float& depth,
                                std::uint32_t& surface) const {
   const Solid& solid = *p.solid;
-  const Slabs* sl = &slabs_[p.firstSlab];
   float best = depth;
   std::uint32_t bestSurface = surface;
   if (solid.cylinder) {
@@ -303,33 +297,19 @@ void RayCaster::intersectPixel(const PreparedSolid& p, const Vec3f& d, float ix,
       }
     }
   } else {
+    // The parts four at a time: for a table's nine boxes three four-wide slab tests, cheaper than
+    // bounding groups of them.
     const Slabs4* four = &slabs4_[p.firstSlab4];
-    for (std::size_t g = 0; g < solid.groups.size(); ++g) {
-      const Solid::Group& group = solid.groups[g];
-      const int chunks = (group.count + 3) / 4;
-      float tNear, tFar;
-      const Slabs& gs = sl[1 + g];
-      slab(gs.lo, gs.hi, ix, iy, iz, tNear, tFar);
-      if (group.count == 1) {  // a group of one box is its own bounds
-        if (tNear <= tFar && tNear > kMinHitDepth && tNear < best) {
-          best = tNear;
-          bestSurface = solid.firstSurface + 6u * std::uint32_t(group.first) + entryFace(gs.lo, gs.hi, ix, iy, iz);
-        }
-      } else if (tNear <= tFar && tFar > 0 && tNear < best) {
-        for (int chunk = 0; chunk < chunks; ++chunk) {
-          int lane;
-          const float t = nearestEntry(four[chunk], ix, iy, iz, best, lane);
-          if (t < best) {
-            best = t;
-            const Slabs4& b = four[chunk];
-            const float lo[3] = {b.lo[0][lane], b.lo[1][lane], b.lo[2][lane]};
-            const float hi[3] = {b.hi[0][lane], b.hi[1][lane], b.hi[2][lane]};
-            bestSurface = solid.firstSurface + 6u * std::uint32_t(group.first + 4 * chunk + lane) +
-                          entryFace(lo, hi, ix, iy, iz);
-          }
-        }
+    for (int chunk = 0; chunk < p.chunks; ++chunk) {
+      int lane;
+      const float t = nearestEntry(four[chunk], ix, iy, iz, best, lane);
+      if (t < best) {
+        best = t;
+        const Slabs4& b = four[chunk];
+        const float lo[3] = {b.lo[0][lane], b.lo[1][lane], b.lo[2][lane]};
+        const float hi[3] = {b.hi[0][lane], b.hi[1][lane], b.hi[2][lane]};
+        bestSurface = solid.firstSurface + 6u * std::uint32_t(4 * chunk + lane) + entryFace(lo, hi, ix, iy, iz);
       }
-      four += chunks;
     }
   }
   depth = best;

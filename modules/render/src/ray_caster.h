@@ -39,8 +39,9 @@ class RayCaster {
     Vec3f origin, right, down, forward;  // camera in the solid's local frame
     int c0 = 0, c1 = -1, r0 = 0, r1 = -1;  // screen rectangle (inclusive)
     float distance2 = 0;
-    std::size_t firstSlab = 0;   // in slabs_: the solid's bounds, then each group's bounds
-    std::size_t firstSlab4 = 0;  // in slabs4_: each group's parts, four per entry
+    std::size_t bounds = 0;      // in slabs_: the solid's bounds
+    std::size_t firstSlab4 = 0;  // in slabs4_: the solid's parts, four per entry
+    int chunks = 0;              // entries in slabs4_
   };
   void castRoomRow(int r, const PixelRays& rays, const View& view, float* depthRow, std::uint32_t* surfaceRow) const;
   bool prepareSolid(const Solid& solid, const PixelRays& rays, const View& view, double t, PreparedSolid& out);

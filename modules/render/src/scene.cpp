@@ -32,16 +32,6 @@ AxisBox box(double x0, double x1, double y0, double y1, double z0, double z1) {
   return b;
 }
 
-AxisBox unionOf(const std::vector<AxisBox>& parts, int first, int count) {
-  AxisBox u = parts[first];
-  for (int i = first + 1; i < first + count; ++i)
-    for (int a = 0; a < 3; ++a) {
-      u.lo[a] = std::min(u.lo[a], parts[i].lo[a]);
-      u.hi[a] = std::max(u.hi[a], parts[i].hi[a]);
-    }
-  return u;
-}
-
 int addMaterial(Scene& scene, const RgbImage& image, double texelsPerMetreU, double texelsPerMetreV) {
   Material m;
   m.texture = Texture(image);
@@ -51,16 +41,11 @@ int addMaterial(Scene& scene, const RgbImage& image, double texelsPerMetreU, dou
   return int(scene.materials.size()) - 1;
 }
 
-void addGroup(Solid& s, std::vector<AxisBox> parts, int material) {
-  Solid::Group g;
-  g.first = int(s.parts.size());
-  g.count = int(parts.size());
+void addParts(Solid& s, const std::vector<AxisBox>& parts, int material) {
   for (const auto& p : parts) {
     s.parts.push_back(p);
     s.partMaterial.push_back(material);
   }
-  g.bounds = unionOf(s.parts, g.first, g.count);
-  s.groups.push_back(g);
 }
 
 // A table: the top over the whole footprint, four legs inset by the overhang, and four apron
@@ -73,12 +58,12 @@ void buildTable(Solid& s, int wood, int metal) {
   const double apronBottom = under - d.apron_height;
   const double xo = L - d.overhang, yo = W - d.overhang;  // outer faces of legs and apron
   const double lw = d.leg_width, at = d.apron_thickness;
-  addGroup(s, {box(-L, L, -W, W, under, H)}, wood);
-  addGroup(s,
+  addParts(s, {box(-L, L, -W, W, under, H)}, wood);
+  addParts(s,
            {box(-xo + lw, xo - lw, yo - at, yo, apronBottom, under), box(-xo + lw, xo - lw, -yo, -yo + at, apronBottom, under),
             box(xo - at, xo, -yo + lw, yo - lw, apronBottom, under), box(-xo, -xo + at, -yo + lw, yo - lw, apronBottom, under)},
            wood);
-  addGroup(s,
+  addParts(s,
            {box(xo - lw, xo, yo - lw, yo, 0, under), box(-xo, -xo + lw, yo - lw, yo, 0, under),
             box(xo - lw, xo, -yo, -yo + lw, 0, under), box(-xo, -xo + lw, -yo, -yo + lw, 0, under)},
            metal);
@@ -136,7 +121,7 @@ Scene buildScene(const world::Scenario& scenario) {
       case world::ObstacleShape::Box: {
         const int card = addMaterial(scene, paintCardboard(rng, kMaterialSide, kMaterialTexelsPerMetre),
                                      kMaterialTexelsPerMetre, kMaterialTexelsPerMetre);
-        addGroup(s, {box(-o.length / 2, o.length / 2, -o.width / 2, o.width / 2, 0, o.height)}, card);
+        addParts(s, {box(-o.length / 2, o.length / 2, -o.width / 2, o.width / 2, 0, o.height)}, card);
         s.bounds = s.parts[0];
         break;
       }

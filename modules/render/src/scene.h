@@ -29,14 +29,7 @@ struct Solid {
   world::Obstacle obstacle;  // its pose at time t: centerAt(t), yaw
   bool cylinder = false;
   AxisBox bounds;            // the whole solid
-  // Boxes: parts in groups under their own bounds (a table: top | apron boards | legs), so a ray
-  // tests a group's parts only when it meets the group.
-  struct Group {
-    AxisBox bounds;
-    int first = 0, count = 0;
-  };
-  std::vector<Group> groups;
-  std::vector<AxisBox> parts;
+  std::vector<AxisBox> parts;   // boxes (a table: top, four apron boards, four legs)
   std::vector<int> partMaterial;
   float radius = 0, height = 0;  // cylinder
   int sideMaterial = 0, capMaterial = 0;
