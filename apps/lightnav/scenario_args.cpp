@@ -11,7 +11,7 @@ namespace lightnav::cli {
 std::vector<OptionSpec> scenarioOptionSpecs() {
   return {
       {"target", true, false, "target name, or 'all' (default: the first [target.NAME])"},
-      {"planner", true, false, "cbf (overrides [run] planner)"},
+      {"planner", true, false, "cbf | apf | voronoi (overrides [run] planner)"},
       {"localization", true, false, "truth | vslam (overrides [run] localization)"},
       {"local-planner", true, false, "teb | none (overrides [run] local_planner)"},
       {"seed", true, false, "N (overrides [scenario] seed)"},

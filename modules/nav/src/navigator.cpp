@@ -19,7 +19,7 @@ NavStatus Navigator::cycle() {
     return NavStatus::Timeout;
   }
   if (!planning::goalPositionReached(problem_, s.pose) &&
-      progress_.update(s.t, (s.pose.position() - problem_.goal).norm())) {
+      progress_.update(s.t, planning::distanceToGo(controller_, problem_, s.pose))) {
     robot_.stop();
     return NavStatus::Deadlock;
   }

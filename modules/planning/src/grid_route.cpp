@@ -170,6 +170,7 @@ Vec2 RouteCarrot::carrot(const Vec2& car, double lookahead) {
   projection(segment_, t);
   // Walk `lookahead` metres along the route from the projection.
   Vec2 p = route_[segment_] + (route_[segment_ + 1] - route_[segment_]) * t;
+  projection_ = p;
   double left = lookahead;
   for (std::size_t s = segment_; s + 1 < route_.size(); ++s) {
     const Vec2 end = route_[s + 1];
@@ -179,6 +180,13 @@ Vec2 RouteCarrot::carrot(const Vec2& car, double lookahead) {
     p = end;
   }
   return route_.back();
+}
+
+double RouteCarrot::remaining(const Vec2& car) const {
+  if (route_.size() < 2) return route_.empty() ? 0.0 : (route_.front() - car).norm();
+  double left = (car - projection_).norm() + (route_[segment_ + 1] - projection_).norm();
+  for (std::size_t s = segment_ + 1; s + 1 < route_.size(); ++s) left += (route_[s + 1] - route_[s]).norm();
+  return left;
 }
 
 }  // namespace lightnav::planning

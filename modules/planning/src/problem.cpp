@@ -1,5 +1,7 @@
 #include "lightnav/planning/problem.h"
 
+#include "lightnav/planning/planner.h"
+
 #include <cmath>
 
 namespace lightnav::planning {
@@ -20,6 +22,10 @@ double PlanResult::pathLength() const {
   for (std::size_t i = 1; i < trajectory.size(); ++i)
     L += (trajectory[i].pose.position() - trajectory[i - 1].pose.position()).norm();
   return L;
+}
+
+double distanceToGo(const Controller& controller, const PlanningProblem& p, const Pose2& pose) {
+  return controller.distanceToGo(pose).value_or((pose.position() - p.goal).norm());
 }
 
 bool goalPositionReached(const PlanningProblem& p, const Pose2& pose) {

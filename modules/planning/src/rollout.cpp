@@ -42,7 +42,7 @@ PlanResult rollout(Controller& controller, const PlanningProblem& problem, const
     r.trajectory.push_back({t, pose, v, omega});
     pose = integrateUnicycle(pose, v, omega, options.dt);
     t += options.dt;
-    if (!goalPositionReached(problem, pose) && progress.update(t, (pose.position() - problem.goal).norm())) {
+    if (!goalPositionReached(problem, pose) && progress.update(t, distanceToGo(controller, problem, pose))) {
       r.status = PlanStatus::Deadlock;
       r.message = "no progress toward the goal for " + std::to_string(problem.deadlock_time) + " s";
       break;

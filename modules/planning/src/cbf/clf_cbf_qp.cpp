@@ -79,6 +79,11 @@ void ClfCbfController::collectBarriers(const Pose2& s) {
   }
 }
 
+std::optional<double> ClfCbfController::distanceToGo(const Pose2& pose) const {
+  if (carrot_.empty()) return std::nullopt;
+  return carrot_.remaining(pose.position());
+}
+
 QpSolution ClfCbfController::solveAt(const Pose2& s, const Vec2& aim, const ControlInput& in, double branch) {
   const LieTerm clf = evaluateClf(o_, s, aim, fixed_heading_, branch);
   return solver_->solve(buildClfCbfQp(o_, clf, barriers_, problem_.vehicle, in.last_v, in.last_omega));

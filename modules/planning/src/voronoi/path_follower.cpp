@@ -32,6 +32,11 @@ void PathFollower::advanceProgress(const Vec2& p) {
   }
 }
 
+std::optional<double> PathFollower::distanceToGo(const Pose2& pose) const {
+  if (path_.size() < 2) return std::nullopt;
+  return arc_.back() - arc_[progress_] + (pose.position() - path_[progress_]).norm();
+}
+
 ControlOutput PathFollower::compute(const ControlInput& in) {
   ControlOutput out;
   const VehicleLimits& lim = problem_.vehicle;

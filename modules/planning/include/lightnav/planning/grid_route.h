@@ -33,10 +33,14 @@ class RouteCarrot {
   bool empty() const { return route_.size() < 2; }
   Vec2 carrot(const Vec2& car, double lookahead);
   const std::vector<Vec2>& route() const { return route_; }
+  // Route length left from the car's projection found by the last carrot() call, plus the car's
+  // distance to that projection (m).
+  double remaining(const Vec2& car) const;
 
  private:
   std::vector<Vec2> route_;
   std::size_t segment_ = 0;
+  Vec2 projection_;  // of the car on segment_, at the last carrot() call
 };
 
 }  // namespace lightnav::planning

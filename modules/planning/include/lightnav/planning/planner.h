@@ -4,6 +4,7 @@
 // (for cbf: the CLF-CBF-QP evaluated online at the current state).
 // Adding a planner: one new source file implementing GlobalPlanner and one line in planner_registry.cpp.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "lightnav/planning/problem.h"
@@ -25,7 +26,13 @@ class Controller {
  public:
   virtual ~Controller() = default;
   virtual ControlOutput compute(const ControlInput& in) = 0;
+  // How far the car still has to go from `pose` as this controller sees it (m), e.g. along its path;
+  // the deadlock check measures progress with it. nullopt: use the straight-line distance to the goal.
+  virtual std::optional<double> distanceToGo(const Pose2& /*pose*/) const { return std::nullopt; }
 };
+
+// controller.distanceToGo(pose), or the straight-line distance to the problem's goal.
+double distanceToGo(const Controller& controller, const PlanningProblem& problem, const Pose2& pose);
 
 class GlobalPlanner {
  public:

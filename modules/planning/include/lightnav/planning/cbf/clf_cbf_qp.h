@@ -23,6 +23,8 @@ class ClfCbfController : public Controller {
  public:
   ClfCbfController(const CbfOptions& options, const PlanningProblem& problem);
   ControlOutput compute(const ControlInput& in) override;
+  // With a guide route: the route length left (so going round a cluster counts as progress).
+  std::optional<double> distanceToGo(const Pose2& pose) const override;
   // The barriers that entered the last QP (for diagnostics and tests).
   const std::vector<LieTerm>& lastBarriers() const { return barriers_; }
   // The sub-goal route (empty with guide = none, or when no route was found).

@@ -17,6 +17,8 @@ class PathFollower : public Controller {
   // An empty or one-point path makes a follower that stays still.
   PathFollower(const VoronoiOptions& options, const PlanningProblem& problem, std::vector<Vec2> path);
   ControlOutput compute(const ControlInput& in) override;
+  // Remaining length along the path from the current progress point (a detour is progress too).
+  std::optional<double> distanceToGo(const Pose2& pose) const override;
 
  private:
   Vec2 pointAt(double s) const;  // the path point at arc length s (clamped to the ends)
