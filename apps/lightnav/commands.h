@@ -11,5 +11,6 @@ int planCommand(const std::vector<std::string>& args);
 int benchCommand(const std::vector<std::string>& args);
 int benchMergeCommand(const std::vector<std::string>& args);
 int generateCommand(const std::vector<std::string>& args);
+int trackCommand(const std::vector<std::string>& args);
 
 }  // namespace lightnav::cli

@@ -20,6 +20,8 @@ const char* kUsage =
     "        [--tables K]] [--shard i/N] [--out DIR]     the comparison study: bench.csv, bench.md, compare.png\n"
     "  bench-merge SHARD_DIR... --out DIR               join the outputs of bench --shard runs\n"
     "  generate --random N [--seed S] [--tables K] --out DIR   write generated rooms as scenario files\n"
+    "  track --tum DIR [--camera fr1|fr2|fr3|FILE.ini] [--no-epipolar-culling] [--set vslam.KEY=VAL]... [--out DIR]\n"
+    "        RGB-D tracker on a recorded sequence: trajectory.txt, metrics.json (ATE, RPE), trajectory.png\n"
     "  --help | --version;  lightnav SUBCOMMAND --help\n"
     "Exit codes: 0 success, 3 run finished without reaching the goal, 2 bad input, 1 internal failure.\n";
 
@@ -50,8 +52,9 @@ int main(int argc, char** argv) {
     if (cmd == "bench") return lightnav::cli::benchCommand(rest);
     if (cmd == "bench-merge") return lightnav::cli::benchMergeCommand(rest);
     if (cmd == "generate") return lightnav::cli::generateCommand(rest);
+    if (cmd == "track") return lightnav::cli::trackCommand(rest);
     throw lightnav::Error("unknown subcommand '" + cmd + "'" +
-                          lightnav::didYouMeanHint(cmd, {"run", "plan", "bench", "bench-merge", "generate"}) +
+                          lightnav::didYouMeanHint(cmd, {"run", "plan", "bench", "bench-merge", "generate", "track"}) +
                           " (see lightnav --help)");
   } catch (const lightnav::Error& e) {
     std::cerr << "lightnav: error: " << e.what() << "\n";

@@ -1,0 +1,197 @@
+// lightnav track: the RGB-D tracker over a recorded sequence (a TUM RGB-D folder).
+#include <opencv2/core/utility.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "cli_args.h"
+#include "commands.h"
+#include "lightnav/common/atomic_file.h"
+#include "lightnav/common/config.h"
+#include "lightnav/common/csv_writer.h"
+#include "lightnav/common/error.h"
+#include "lightnav/common/json_writer.h"
+#include "lightnav/common/text.h"
+#include "lightnav/vslam/tracker.h"
+#include "lightnav/vslam/trajectory.h"
+#include "lightnav/vslam/tum_reader.h"
+#include "output_dir.h"
+#include "progress_bar.h"
+
+namespace lightnav::cli {
+namespace {
+
+std::vector<OptionSpec> trackOptionSpecs() {
+  return {
+      {"tum", true, false, "DIR: a TUM RGB-D sequence folder (rgbd_assoc.txt, or rgb.txt + depth.txt; groundtruth.txt)"},
+      {"camera", true, false, "fr1 | fr2 | fr3 | FILE.ini ([intrinsics] fx fy cx cy ...); default from the folder name"},
+      {"config", true, false, "FILE.ini whose [vslam] section sets tracker options (other sections are ignored)"},
+      {"set", true, true, "vslam.KEY=VALUE: override a tracker option (repeatable)"},
+      {"no-epipolar-culling", false, false, "switch the LK epipolar outlier culling off (same as --set vslam.epipolar_culling=false)"},
+      {"max-frames", true, false, "N: track only the first N frames"},
+      {"seed", true, false, "N: seed of the tracker's random draws (RANSAC); default 1"},
+      {"out", true, false, "DIR for trajectory.txt, metrics.json, frames.csv, trajectory.png (default runs/track-<folder>)"},
+      {"help", false, false, "show this help"},
+  };
+}
+
+std::string baseName(std::string p) {
+  while (p.size() > 1 && p.back() == '/') p.pop_back();
+  const auto s = p.rfind('/');
+  return s == std::string::npos ? p : p.substr(s + 1);
+}
+
+// fr1 / fr2 / fr3 from a TUM folder name ("rgbd_dataset_freiburg1_xyz", "tum_fr1_rpy_head120").
+std::string cameraFromFolderName(const std::string& dir) {
+  const std::string b = baseName(dir);
+  for (const char* n : {"1", "2", "3"}) {
+    if (b.find(std::string("freiburg") + n) != std::string::npos || b.find(std::string("fr") + n) != std::string::npos)
+      return std::string("fr") + n;
+  }
+  return "";
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+double mean(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return v.empty() ? 0 : s / double(v.size());
+}
+
+}  // namespace
+
+int trackCommand(const std::vector<std::string>& argv) {
+  const auto specs = trackOptionSpecs();
+  const Args args(argv, "track", specs);
+  if (args.has("help")) {
+    std::cout << "usage: lightnav track --tum DIR [options]\n"
+                 "Runs the RGB-D tracker over a recorded sequence and writes trajectory.txt (TUM format),\n"
+                 "metrics.json (frames, lost frames, ms per frame and, with ground truth, ATE and RPE),\n"
+                 "frames.csv (per frame) and trajectory.png (top view, estimate vs ground truth).\n"
+                 "Exit 0: done; 2: bad input.\n\n"
+              << optionsHelp(specs);
+    return 0;
+  }
+  if (!args.positional().empty()) throw Error("track: unexpected argument '" + args.positional()[0] + "' (see lightnav track --help)");
+  if (!args.has("tum")) throw Error("track: expected --tum DIR (see lightnav track --help)");
+  const std::string dir = *args.value("tum");
+
+  // Tracker options: --config's [vslam], then --set vslam.KEY=VALUE, then --no-epipolar-culling.
+  Config cfg = args.has("config") ? Config::fromFile(*args.value("config")) : Config();
+  for (const auto& s : args.values("set")) {
+    const auto eq = s.find('=');
+    if (s.rfind("vslam.", 0) != 0 || eq == std::string::npos || eq <= 6)
+      throw Error("track: --set " + s + ": expected vslam.KEY=VALUE");
+    cfg.set("vslam", s.substr(6, eq - 6), s.substr(eq + 1));
+  }
+  if (args.has("no-epipolar-culling")) cfg.set("vslam", "epipolar_culling", "false");
+  const vslam::TrackerOptions options = vslam::TrackerOptions::load(cfg);
+
+  std::string cameraArg = args.value("camera").value_or("");
+  if (cameraArg.empty()) cameraArg = cameraFromFolderName(dir);
+  if (cameraArg.empty())
+    throw Error("track: --tum " + dir + ": cannot tell the camera from the folder name (expected --camera fr1|fr2|fr3|FILE.ini)");
+  const vslam::RgbdCamera camera = vslam::cameraFromArgument(cameraArg);
+  std::uint64_t seed = 1;
+  if (const auto v = args.value("seed")) {
+    const auto n = parseInteger(*v);
+    if (!n || *n < 0) throw Error("track: --seed " + *v + ": expected a non-negative integer");
+    seed = std::uint64_t(*n);
+  }
+  long maxFrames = -1;
+  if (const auto v = args.value("max-frames")) {
+    const auto n = parseInteger(*v);
+    if (!n || *n < 1) throw Error("track: --max-frames " + *v + ": expected a positive integer");
+    maxFrames = long(*n);
+  }
+  const std::string out = args.value("out").value_or("runs/track-" + baseName(dir));
+  checkOutputDirUsable(out);
+
+  const vslam::TumSequence seq = vslam::TumSequence::open(dir);
+  const std::size_t n = maxFrames > 0 ? std::min(seq.size(), std::size_t(maxFrames)) : seq.size();
+  cv::setNumThreads(1);  // one core, as the performance targets are stated
+  vslam::Tracker tracker(camera, options, seed);
+
+  std::vector<vslam::FrameResult> results;
+  std::vector<double> trackMs, loadMs;
+  ProgressBar bar(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const vslam::RgbdInput frame = seq.load(i, camera);
+    loadMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    results.push_back(tracker.track(frame));
+    trackMs.push_back(results.back().ms);
+    bar.update(i + 1, "frame " + std::to_string(i + 1) + "/" + std::to_string(n));
+  }
+
+  std::vector<vslam::StampedPose> estimate;
+  int lost = 0, keyframes = 0;
+  CsvTable frames({"index", "timestamp", "state", "reason", "keyframe", "features", "features_with_depth", "frame_matches",
+                   "rejected_direction", "flow_pairs", "flow_inliers", "culled_epipolar", "map_matches", "inliers", "ms",
+                   "tx", "ty", "tz", "qx", "qy", "qz", "qw", "sigma_x_m", "sigma_y_m", "sigma_z_m"});
+  for (const auto& r : results) {
+    if (r.state == vslam::TrackingState::Ok) estimate.push_back({r.timestamp, r.T_wc});
+    else ++lost;
+    keyframes += r.keyframe;
+    const Eigen::Quaterniond q(r.T_wc.linear());
+    const Eigen::Vector3d t = r.T_wc.translation();
+    // Position sigmas in the world: the right perturbation's translation part rotated by R_wc.
+    const Eigen::Matrix3d Pc = r.T_wc.linear() * r.covariance.topLeftCorner<3, 3>() * r.T_wc.linear().transpose();
+    char ts[32];
+    std::snprintf(ts, sizeof ts, "%.6f", r.timestamp);
+    frames.row().cell(double(r.index)).cell(std::string(ts)).cell(std::string(vslam::toString(r.state))).cell(r.reason)
+        .cell(r.keyframe).cell(double(r.features)).cell(double(r.features_with_depth)).cell(double(r.frame_matches))
+        .cell(double(r.rejected_direction)).cell(double(r.flow_pairs)).cell(double(r.flow_inliers)).cell(double(r.culled_epipolar))
+        .cell(double(r.map_matches)).cell(double(r.inliers)).cell(r.ms).cell(t.x()).cell(t.y()).cell(t.z())
+        .cell(q.x()).cell(q.y()).cell(q.z()).cell(q.w()).cell(std::sqrt(std::max(0.0, Pc(0, 0))))
+        .cell(std::sqrt(std::max(0.0, Pc(1, 1)))).cell(std::sqrt(std::max(0.0, Pc(2, 2))));
+  }
+  const vslam::TrackerStats st = tracker.stats();
+  JsonObject j;
+  j.add("sequence", baseName(dir)).add("camera", camera.name).add("association", seq.association())
+      .add("epipolar_culling", options.epipolar_culling).add("seed", (long long)seed)
+      .add("frames", int(results.size())).add("tracked_frames", int(estimate.size())).add("lost_frames", lost)
+      .add("keyframes", keyframes).add("maps_started", int(st.maps_started)).add("map_points", int(st.map_points))
+      .add("ms_per_frame_mean", mean(trackMs)).add("ms_per_frame_median", median(trackMs))
+      .add("ms_per_frame_max", trackMs.empty() ? 0.0 : *std::max_element(trackMs.begin(), trackMs.end()))
+      .add("frames_per_s", mean(trackMs) > 0 ? 1000.0 / mean(trackMs) : 0.0)
+      .add("load_ms_per_frame_mean", mean(loadMs))
+      .add("local_ba_runs", int(st.local_ba_runs))
+      .add("local_ba_ms_mean", st.local_ba_runs ? st.local_ba_ms_total / double(st.local_ba_runs) : 0.0);
+  vslam::TrajectoryErrors err;
+  const bool withTruth = seq.hasGroundTruth() && estimate.size() >= 3;
+  if (withTruth) {
+    err = vslam::evaluateTrajectory(estimate, seq.groundTruth());
+    j.add("ate_rmse_m", err.ate_rmse_m).add("ate_mean_m", err.ate_mean_m).add("ate_median_m", err.ate_median_m)
+        .add("ate_max_m", err.ate_max_m).add("ate_pairs", int(err.associated))
+        .add("rpe_m_per_s", err.rpe_m_per_s).add("rpe_deg_per_s", err.rpe_deg_per_s).add("rpe_pairs", int(err.rpe_pairs));
+  }
+  char title[256];
+  if (withTruth)
+    std::snprintf(title, sizeof title, "%s: ATE RMSE %.2f cm, %d lost of %zu, %.1f ms/frame", baseName(dir).c_str(),
+                  err.ate_rmse_m * 100, lost, results.size(), mean(trackMs));
+  else
+    std::snprintf(title, sizeof title, "%s: %d lost of %zu, %.1f ms/frame", baseName(dir).c_str(), lost, results.size(), mean(trackMs));
+  const std::string png = vslam::trajectoryPlotPng(estimate, withTruth ? seq.groundTruth() : std::vector<vslam::StampedPose>{},
+                                                   err.alignment, title);
+
+  makeDirectories(out);
+  writeFileAtomically(joinPath(out, "trajectory.txt"), "# lightnav track " + baseName(dir) + ": timestamp tx ty tz qx qy qz qw\n" +
+                                                          vslam::formatTumTrajectory(estimate));
+  writeFileAtomically(joinPath(out, "frames.csv"), frames.str());
+  writeFileAtomically(joinPath(out, "trajectory.png"), png);
+  writeFileAtomically(joinPath(out, "metrics.json"), j.str());
+  std::cerr << "lightnav: track " << baseName(dir) << ": " << results.size() << " frames, " << lost << " lost, "
+            << formatNumber(mean(trackMs)) << " ms/frame";
+  if (withTruth) std::cerr << ", ATE RMSE " << formatNumber(err.ate_rmse_m * 100) << " cm";
+  std::cerr << " -> " << out << "\n";
+  return 0;
+}
+
+}  // namespace lightnav::cli

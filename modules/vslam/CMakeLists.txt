@@ -1,0 +1,16 @@
+# lightnav::vslam — the RGB-D tracker (docs/tracker.md): ORB features over a cell grid, grid matching,
+# LK + RANSAC epipolar outlier culling, motion-only and local bundle adjustment, keyframes; TUM
+# sequence reading and trajectory evaluation. OpenCV stays out of the public headers (Eigen is in
+# them); MRPT only in mrpt_pose.h (CPose3DPDFGaussian conversion).
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d video calib3d)
+find_package(mrpt-poses REQUIRED)
+
+lightnav_add_module(vslam
+  SOURCES
+    src/se3.cpp src/camera.cpp src/features.cpp src/matching.cpp src/epipolar.cpp src/pose_optimizer.cpp
+    src/map.cpp src/local_ba.cpp src/tracker_options.cpp src/tracker.cpp
+    src/tum_reader.cpp src/trajectory.cpp src/trajectory_plot.cpp src/mrpt_pose.cpp
+  PUBLIC_DEPS lightnav::common Eigen3::Eigen mrpt::poses
+  PRIVATE_DEPS opencv_core opencv_imgproc opencv_imgcodecs opencv_features2d opencv_video opencv_calib3d)
+# The inner loops (projections, Hamming distances, normal equations) never read errno or FP flags.
+target_compile_options(lightnav_vslam PRIVATE -fno-math-errno -fno-trapping-math)

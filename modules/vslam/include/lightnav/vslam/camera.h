@@ -1,0 +1,61 @@
+#pragma once
+// The RGB-D camera of the tracker: pinhole intrinsics, optional radial-tangential lens distortion
+// (OpenCV's k1 k2 p1 p2 k3 model, applied to keypoints only, as ORB-SLAM does), the depth image's
+// units and the virtual stereo baseline used to turn a depth into a right-image coordinate.
+//
+// Optical frame: x right, y down, z forward (the TUM and OpenCV convention).
+//
+// The projection of the paper's eq. 7, pi_d, in the form ORB-SLAM uses for RGB-D cameras: a point
+// X_c = (X, Y, Z) in the camera frame maps to
+//   u   = fx X / Z + cx
+//   v   = fy Y / Z + cy
+//   u_R = u - bf / Z          (the "virtual right" coordinate; bf = fx * baseline)
+// The paper writes the third component as Z itself; u_R carries the same information (a function of
+// Z) in pixel units, so one isotropic pixel covariance per scale level serves all three rows.
+#include <Eigen/Core>
+#include <string>
+
+namespace lightnav::vslam {
+
+struct RgbdCamera {
+  std::string name = "custom";
+  int width = 640, height = 480;   // (px)
+  double fx = 0, fy = 0;           // focal lengths (px)
+  double cx = 0, cy = 0;           // principal point (px)
+  double k1 = 0, k2 = 0, p1 = 0, p2 = 0, k3 = 0;  // lens distortion (OpenCV model); all 0 = none
+  double depth_factor = 5000;      // depth image value per metre (TUM 5000, lightnav renders 1000)
+  double bf = 40.0;                // virtual baseline times fx (px m); ORB-SLAM's TUM value
+
+  bool hasDistortion() const { return k1 != 0 || k2 != 0 || p1 != 0 || p2 != 0 || k3 != 0; }
+  // Undistorted -> distorted pixel coordinates (the forward lens model).
+  Eigen::Vector2d distort(const Eigen::Vector2d& undistortedPx) const;
+  // Distorted -> undistorted pixel coordinates (iterative inverse of distort()).
+  Eigen::Vector2d undistort(const Eigen::Vector2d& distortedPx) const;
+};
+
+// The TUM RGB-D cameras: "fr1" (fx 517.3 fy 516.5 cx 318.6 cy 255.3, with the published Freiburg 1
+// distortion k1 0.2624 k2 -0.9531 p1 -0.0054 p2 0.0026 k3 1.1633), "fr2" (520.9 521.0 325.1 249.7,
+// distortion 0.2312 -0.7849 -0.0033 -0.0001 0.9172), "fr3" (535.4 539.2 320.1 247.6, no distortion);
+// depth factor 5000, 640x480. `undistort = false` gives the same intrinsics without distortion.
+// Throws lightnav::Error for any other name.
+RgbdCamera tumCamera(const std::string& name, bool undistort = true);
+
+// A camera INI file, section [intrinsics]: fx fy cx cy (required), width height (default 640 480),
+// k1 k2 p1 p2 k3 (default 0), depth_factor (default 5000), bf (default 40). Unknown keys or sections
+// are errors ("FILE: [intrinsics] key: ...").
+RgbdCamera loadCameraFile(const std::string& path);
+
+// "fr1" | "fr2" | "fr3" (tumCamera) or the path of a camera INI file (loadCameraFile).
+RgbdCamera cameraFromArgument(const std::string& nameOrPath);
+
+// pi_d: (u, v, u_R) of a camera-frame point. Z must be > 0 (callers check).
+Eigen::Vector3d projectRgbd(const RgbdCamera& cam, const Eigen::Vector3d& Xc);
+// d pi_d / d X_c (3x3).
+Eigen::Matrix3d projectRgbdJacobian(const RgbdCamera& cam, const Eigen::Vector3d& Xc);
+// The monocular part (u, v) and its 2x3 Jacobian.
+Eigen::Vector2d projectPinhole(const RgbdCamera& cam, const Eigen::Vector3d& Xc);
+
+// Back-projection of an (undistorted) pixel with z-depth z (m) to the camera frame.
+Eigen::Vector3d backProject(const RgbdCamera& cam, double u, double v, double z);
+
+}  // namespace lightnav::vslam

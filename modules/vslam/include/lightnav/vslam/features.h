@@ -1,0 +1,96 @@
+#pragma once
+// ORB features spread over a cell grid (paper III.B "grid ID"; ORB-SLAM's distribution idea).
+//
+// cv::ORB detects and describes about `oversample` x `features` candidates on an image pyramid of
+// `levels` levels `scale` apart; the candidates are then bucketed into square cells of `cell_size`
+// pixels (in undistorted coordinates) and taken round-robin, the strongest (Harris response) of
+// every cell first, then the second strongest of every cell, ..., until `features` are kept. Each
+// kept feature carries its grid ID (cell index), the depth read at its pixel and, with a depth,
+// its virtual right coordinate u_R = u - bf / z.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "lightnav/vslam/camera.h"
+#include "lightnav/vslam/rgbd_input.h"
+
+namespace lightnav::vslam {
+
+using Descriptor = std::array<std::uint8_t, 32>;  // 256-bit ORB descriptor
+
+// Hamming distance of two ORB descriptors (0..256).
+int hammingDistance(const Descriptor& a, const Descriptor& b);
+
+struct Keypoint {
+  float x = 0, y = 0;       // pixel position as detected (distorted image), level-0 pixels
+  float ux = 0, uy = 0;     // undistorted position (what the geometry uses)
+  int level = 0;            // pyramid level (octave)
+  float angle = 0;          // ORB orientation (deg, intensity centroid direction)
+  float response = 0;       // Harris response
+  float depth = 0;          // z-depth (m) at the pixel, 0 = none
+  float u_right = -1;       // ux - bf / depth, or -1 without depth
+};
+
+// The cell grid over the undistorted image bounds. Cell (c, r) has grid ID r * cols + c.
+struct FeatureGrid {
+  double cell_size = 32;
+  double min_x = 0, min_y = 0, max_x = 0, max_y = 0;  // undistorted image bounds
+  int cols = 0, rows = 0;
+  std::vector<std::vector<int>> cells;  // feature indices per grid ID
+
+  // The grid ID of a position, or -1 if it lies outside the bounds.
+  int cellOf(double x, double y) const;
+  // Column and row of a position (clamped to the grid).
+  void cellCoords(double x, double y, int& c, int& r) const;
+};
+
+struct FeatureSet {
+  std::vector<Keypoint> keypoints;
+  std::vector<Descriptor> descriptors;
+  std::vector<int> grid_id;     // per keypoint
+  FeatureGrid grid;
+  int withDepth() const;        // keypoints with a depth reading
+  std::size_t size() const { return keypoints.size(); }
+};
+
+struct ExtractorOptions {
+  int features = 1000;        // kept per frame
+  int levels = 8;             // pyramid levels
+  double scale = 1.2;         // scale factor between levels
+  int fast_threshold = 12;    // FAST threshold of the detector (grey levels)
+  double oversample = 1.5;    // candidates detected per kept feature
+  double cell_size = 32;      // grid cell (px)
+  double min_depth = 0.1;     // depths outside [min_depth, max_depth] (m) count as none
+  double max_depth = 10.0;
+};
+
+// Reuses the cv::ORB detector between frames (OpenCV stays in the .cpp).
+class FeatureExtractor {
+ public:
+  FeatureExtractor(const RgbdCamera& camera, const ExtractorOptions& options);
+  ~FeatureExtractor();
+  FeatureExtractor(FeatureExtractor&&) noexcept;
+  FeatureExtractor& operator=(FeatureExtractor&&) noexcept;
+
+  // Features of one frame. A frame without texture gives an empty set; without depth, features
+  // with depth 0. Throws lightnav::Error if the grey image does not match the camera's size.
+  FeatureSet extract(const RgbdInput& frame) const;
+
+  const FeatureGrid& emptyGrid() const;  // the grid layout every extracted set uses
+  const RgbdCamera& camera() const;
+  const ExtractorOptions& options() const;
+  // Scale factor and inverse variance (1 / scale^(2 level)) of a pyramid level.
+  double levelScale(int level) const;
+  double levelInvSigma2(int level) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Rebuilds the grid lists of a feature set whose keypoints were filled by hand (tests, synthetic
+// data): assigns every keypoint its grid ID on `layout`'s cells.
+void assignGrid(FeatureSet& set, const FeatureGrid& layout);
+
+}  // namespace lightnav::vslam

@@ -1,0 +1,90 @@
+#pragma once
+// The RGB-D tracker (ORB-SLAM style, with the paper's grid matching and LK epipolar culling).
+// Per frame (docs/tracker.md):
+//   1. ORB features over the cell grid (features.h), each with its grid ID and depth;
+//   2. constant-velocity prediction of the pose; the previous frame's tracked map points projected
+//      with it and matched in the same and neighbouring cells (matching.h: Hamming distance, ratio
+//      test, mutual check, flow-direction check);
+//   3. LK flow + RANSAC F; matches farther than the threshold from their epipolar line dropped
+//      (epipolar.h, eq. 4);
+//   4. motion-only BA (pose_optimizer.h, eq. 6-7);
+//   5. the local map: points of the keyframes covisible with the current one, projected and matched,
+//      then motion-only BA again over all matches; its Hessian gives the pose covariance;
+//   6. keyframe decision (tracked-point ratio, frames since the last keyframe, close points); a new
+//      keyframe creates map points from depth, then local BA over it and its covisible keyframes and
+//      their points, with the other observers fixed (eq. 8-9); points too young to be in the BA move
+//      with their reference keyframe (eq. 5, unit scale).
+// A frame is lost when it has too few features (no texture), too few depth readings (no depth) or
+// too few inliers; then the next frames are matched against the last tracked frame with a wider
+// search, and after `lost_reset_frames` lost frames a new map starts at the last pose.
+// Deterministic: OpenCV's RNG is re-seeded from (seed, frame number) before each frame's RANSAC.
+// Not thread-safe; one Tracker per sequence.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "lightnav/vslam/camera.h"
+#include "lightnav/vslam/rgbd_input.h"
+#include "lightnav/vslam/se3.h"
+#include "lightnav/vslam/tracker_options.h"
+
+namespace lightnav::vslam {
+
+enum class TrackingState { Ok, Lost };
+const char* toString(TrackingState s);  // "ok" | "lost"
+
+// What happened to one frame.
+struct FrameResult {
+  double timestamp = 0;
+  std::uint64_t index = 0;                // frame number from 0
+  TrackingState state = TrackingState::Lost;
+  std::string reason;                     // for lost frames: "no texture", "no depth", "too few inliers"
+  // The camera pose in the world (the first frame's camera, unless an initial pose was given):
+  // X_w = T_wc X_c. For lost frames: the motion model's prediction (not a measurement).
+  Eigen::Isometry3d T_wc = Eigen::Isometry3d::Identity();
+  // Covariance of the right perturbation zeta of T_wc (true = T_wc exp(zeta)), zeta = (rho, phi):
+  // the inverse of the motion-only BA Hessian (1 px noise at pyramid level 0). Zero when lost.
+  Matrix6d covariance = Matrix6d::Zero();
+  bool keyframe = false;                  // a keyframe was created from this frame
+  bool initialized_map = false;           // this frame started a (new) map
+  int features = 0, features_with_depth = 0;
+  int frame_matches = 0;                  // frame-to-frame matches after the checks
+  int rejected_direction = 0;             // frame-to-frame matches dropped by the direction check
+  int culled_epipolar = 0;                // dropped by the epipolar distance
+  int flow_pairs = 0, flow_inliers = 0;   // LK pairs and RANSAC inliers of F (0: no F this frame)
+  int map_matches = 0;                    // all matches entering the final optimisation
+  int inliers = 0;                        // inliers of the final optimisation
+  double ms = 0;                          // wall time spent in track() (ms)
+};
+
+struct TrackerStats {
+  std::size_t keyframes = 0, map_points = 0, maps_started = 0;
+  double local_ba_ms_total = 0;
+  std::size_t local_ba_runs = 0;
+};
+
+class Tracker {
+ public:
+  // Throws lightnav::Error if the options are inconsistent with the camera (e.g. grid too coarse).
+  Tracker(const RgbdCamera& camera, const TrackerOptions& options, std::uint64_t seed = 1,
+          const Eigen::Isometry3d& initialPose = Eigen::Isometry3d::Identity());
+  ~Tracker();
+  Tracker(Tracker&&) noexcept;
+  Tracker& operator=(Tracker&&) noexcept;
+
+  // Tracks one frame. Never throws for blank, textureless or depth-less frames (they are lost);
+  // throws lightnav::Error if the frame's size differs from the camera's.
+  FrameResult track(const RgbdInput& frame);
+
+  TrackerStats stats() const;
+  const RgbdCamera& camera() const;
+  const TrackerOptions& options() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lightnav::vslam

@@ -1,0 +1,56 @@
+#pragma once
+// Parameters of the RGB-D tracker, section [vslam] (docs/scenario-format.md, docs/tracker.md).
+// Defaults follow ORB-SLAM's RGB-D settings for the TUM sequences where the paper gives no number.
+#include "lightnav/common/config.h"
+#include "lightnav/vslam/epipolar.h"
+#include "lightnav/vslam/features.h"
+#include "lightnav/vslam/matching.h"
+#include "lightnav/vslam/pose_optimizer.h"
+
+namespace lightnav::vslam {
+
+struct TrackerOptions {
+  ExtractorOptions extractor;       // features, levels, scale, fast_threshold, oversample, cell_size, min/max_depth
+
+  // Frame-to-frame matching (previous frame's tracked features into the current frame).
+  MatchOptions frame_match;         // ring, ratio, max_distance, mutual, direction check
+  int frame_match_min = 20;         // fewer matches: search again with one more ring of cells
+  // Local-map matching (points of the covisible keyframes not matched frame to frame).
+  MatchOptions map_match;
+  int local_keyframes = 20;         // keyframes in the local map (covisible ones first)
+
+  // Outlier culling by LK flow + RANSAC F + epipolar distance (paper III.C).
+  bool epipolar_culling = true;
+  double epipolar_threshold = 2.0;  // D limit (px at level 0, times 1.2^level for coarser features)
+  FlowOptions flow;
+
+  PoseOptimizerOptions pose;        // motion-only BA
+  int min_inliers = 20;             // fewer inliers after the local-map optimisation: lost
+  int min_features = 50;            // fewer ORB features: lost (no texture)
+  int min_depth_features = 30;      // fewer features with a depth reading: lost (no depth)
+
+  // Keyframes (ORB-SLAM criteria).
+  double close_depth = 3.0;         // (m) "close" points: created from depth and counted below
+  double keyframe_ratio = 0.75;     // insert when tracked < ratio * reference keyframe's points ...
+  int keyframe_max_frames = 30;     // ... or this many frames since the last keyframe ...
+  int keyframe_min_frames = 0;      // ... and never sooner than this
+  int keyframe_close_tracked = 100; // ... or too few close points tracked while many are untracked
+  int keyframe_close_untracked = 70;
+  int new_points_min = 100;         // a keyframe creates at least this many (closest) new points
+
+  // Local bundle adjustment on keyframe insertion (paper eq. 8-9).
+  bool local_ba = true;
+  int local_ba_keyframes = 10;      // optimised keyframes: the new one and its best covisible ones
+  int local_ba_iterations = 5;      // Gauss-Newton steps before and after removing outliers
+  bool map_point_culling = true;    // drop new points seen by too few keyframes (ORB-SLAM)
+
+  int lost_reset_frames = 5;        // lost this many frames in a row: start a new map at the last pose
+
+  TrackerOptions();  // the defaults (map_match: radius 4 px, ratio 0.8, no direction check)
+
+  // Reads and validates [vslam] (unknown keys are errors).
+  static TrackerOptions load(const Config& config);
+  static TrackerOptions loadFrom(ConfigSection& section);
+};
+
+}  // namespace lightnav::vslam

@@ -1,0 +1,179 @@
+#include "lightnav/vslam/features.h"
+
+#include <opencv2/core.hpp>
+#include <opencv2/features2d.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "lightnav/common/error.h"
+
+namespace lightnav::vslam {
+
+int hammingDistance(const Descriptor& a, const Descriptor& b) {
+  int d = 0;
+  for (int k = 0; k < 4; ++k) {
+    std::uint64_t x, y;
+    std::memcpy(&x, a.data() + 8 * k, 8);
+    std::memcpy(&y, b.data() + 8 * k, 8);
+    d += __builtin_popcountll(x ^ y);
+  }
+  return d;
+}
+
+int FeatureGrid::cellOf(double x, double y) const {
+  if (!(x >= min_x && x < max_x && y >= min_y && y < max_y)) return -1;
+  int c, r;
+  cellCoords(x, y, c, r);
+  return r * cols + c;
+}
+
+void FeatureGrid::cellCoords(double x, double y, int& c, int& r) const {
+  c = std::clamp(int(std::floor((x - min_x) / cell_size)), 0, cols - 1);
+  r = std::clamp(int(std::floor((y - min_y) / cell_size)), 0, rows - 1);
+}
+
+int FeatureSet::withDepth() const {
+  int n = 0;
+  for (const auto& k : keypoints) n += k.depth > 0;
+  return n;
+}
+
+void assignGrid(FeatureSet& set, const FeatureGrid& layout) {
+  set.grid = layout;
+  set.grid.cells.assign(std::size_t(layout.cols) * layout.rows, {});
+  set.grid_id.assign(set.keypoints.size(), -1);
+  for (std::size_t i = 0; i < set.keypoints.size(); ++i) {
+    const int id = set.grid.cellOf(set.keypoints[i].ux, set.keypoints[i].uy);
+    set.grid_id[i] = id;
+    if (id >= 0) set.grid.cells[id].push_back(int(i));
+  }
+}
+
+struct FeatureExtractor::Impl {
+  RgbdCamera cam;
+  ExtractorOptions opt;
+  cv::Ptr<cv::ORB> orb;
+  FeatureGrid grid;
+  std::vector<double> scale, invSigma2;
+};
+
+FeatureExtractor::FeatureExtractor(const RgbdCamera& camera, const ExtractorOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& im = *impl_;
+  im.cam = camera;
+  im.opt = options;
+  const int candidates = std::max(options.features, int(std::lround(options.features * options.oversample)));
+  // Edge threshold 19 and patch 31 as ORB-SLAM; Harris score ranks the candidates.
+  im.orb = cv::ORB::create(candidates, float(options.scale), options.levels, 19, 0, 2, cv::ORB::HARRIS_SCORE, 31,
+                           options.fast_threshold);
+  for (int l = 0; l < options.levels; ++l) {
+    im.scale.push_back(std::pow(options.scale, l));
+    im.invSigma2.push_back(1.0 / (im.scale.back() * im.scale.back()));
+  }
+  // Undistorted image bounds: the extremes of the undistorted image border.
+  FeatureGrid& g = im.grid;
+  g.cell_size = options.cell_size;
+  g.min_x = g.min_y = 1e300;
+  g.max_x = g.max_y = -1e300;
+  const int n = 32;
+  for (int k = 0; k <= n; ++k) {
+    const double fx = double(camera.width) * k / n, fy = double(camera.height) * k / n;
+    for (const Eigen::Vector2d& p : {Eigen::Vector2d(fx, 0), Eigen::Vector2d(fx, camera.height),
+                                     Eigen::Vector2d(0, fy), Eigen::Vector2d(camera.width, fy)}) {
+      const Eigen::Vector2d u = camera.undistort(p);
+      g.min_x = std::min(g.min_x, u.x()), g.max_x = std::max(g.max_x, u.x());
+      g.min_y = std::min(g.min_y, u.y()), g.max_y = std::max(g.max_y, u.y());
+    }
+  }
+  g.cols = std::max(1, int(std::ceil((g.max_x - g.min_x) / g.cell_size)));
+  g.rows = std::max(1, int(std::ceil((g.max_y - g.min_y) / g.cell_size)));
+  g.cells.assign(std::size_t(g.cols) * g.rows, {});
+}
+
+FeatureExtractor::~FeatureExtractor() = default;
+FeatureExtractor::FeatureExtractor(FeatureExtractor&&) noexcept = default;
+FeatureExtractor& FeatureExtractor::operator=(FeatureExtractor&&) noexcept = default;
+
+const FeatureGrid& FeatureExtractor::emptyGrid() const { return impl_->grid; }
+const RgbdCamera& FeatureExtractor::camera() const { return impl_->cam; }
+const ExtractorOptions& FeatureExtractor::options() const { return impl_->opt; }
+double FeatureExtractor::levelScale(int level) const { return impl_->scale[std::size_t(level)]; }
+double FeatureExtractor::levelInvSigma2(int level) const { return impl_->invSigma2[std::size_t(level)]; }
+
+FeatureSet FeatureExtractor::extract(const RgbdInput& frame) const {
+  const Impl& im = *impl_;
+  const RgbdCamera& cam = im.cam;
+  if (frame.width != cam.width || frame.height != cam.height ||
+      frame.gray.size() != std::size_t(frame.width) * std::size_t(frame.height))
+    throw Error("frame at t=" + std::to_string(frame.timestamp) + ": image is " + std::to_string(frame.width) + "x" +
+                std::to_string(frame.height) + " (expected " + std::to_string(cam.width) + "x" +
+                std::to_string(cam.height) + " as the camera '" + cam.name + "')");
+  const bool hasDepth = frame.depth.size() == frame.gray.size();
+
+  FeatureSet out;
+  out.grid = im.grid;
+  const cv::Mat img(frame.height, frame.width, CV_8U, const_cast<std::uint8_t*>(frame.gray.data()));
+  std::vector<cv::KeyPoint> kps;
+  cv::Mat desc;
+  im.orb->detectAndCompute(img, cv::noArray(), kps, desc);
+  if (kps.empty()) return out;
+
+  // Bucket the candidates by cell (undistorted position), strongest first in each cell.
+  std::vector<Eigen::Vector2d> und(kps.size());
+  std::vector<std::vector<int>> buckets(out.grid.cells.size());
+  for (std::size_t i = 0; i < kps.size(); ++i) {
+    und[i] = cam.undistort({kps[i].pt.x, kps[i].pt.y});
+    const int id = out.grid.cellOf(und[i].x(), und[i].y());
+    if (id >= 0) buckets[id].push_back(int(i));
+  }
+  for (auto& b : buckets)
+    std::sort(b.begin(), b.end(), [&](int a, int c) {
+      return kps[a].response != kps[c].response ? kps[a].response > kps[c].response : a < c;
+    });
+  std::vector<int> chosen;
+  chosen.reserve(std::size_t(im.opt.features));
+  for (std::size_t rank = 0; int(chosen.size()) < im.opt.features; ++rank) {
+    bool any = false;
+    for (const auto& b : buckets) {
+      if (rank >= b.size()) continue;
+      any = true;
+      chosen.push_back(b[rank]);
+      if (int(chosen.size()) >= im.opt.features) break;
+    }
+    if (!any) break;
+  }
+
+  out.keypoints.reserve(chosen.size());
+  out.descriptors.reserve(chosen.size());
+  out.grid_id.reserve(chosen.size());
+  for (int i : chosen) {
+    const cv::KeyPoint& k = kps[std::size_t(i)];
+    Keypoint p;
+    p.x = k.pt.x, p.y = k.pt.y;
+    p.ux = float(und[i].x()), p.uy = float(und[i].y());
+    p.level = std::clamp(k.octave, 0, im.opt.levels - 1);
+    p.angle = k.angle;
+    p.response = k.response;
+    if (hasDepth) {
+      const int c = std::clamp(int(std::lround(k.pt.x)), 0, frame.width - 1);
+      const int r = std::clamp(int(std::lround(k.pt.y)), 0, frame.height - 1);
+      const double z = frame.depth[std::size_t(r) * frame.width + c] / cam.depth_factor;
+      if (z >= im.opt.min_depth && z <= im.opt.max_depth) {
+        p.depth = float(z);
+        p.u_right = float(p.ux - cam.bf / z);
+      }
+    }
+    Descriptor d;
+    std::memcpy(d.data(), desc.ptr<std::uint8_t>(i), 32);
+    const int id = out.grid.cellOf(p.ux, p.uy);
+    out.grid.cells[id].push_back(int(out.keypoints.size()));
+    out.grid_id.push_back(id);
+    out.keypoints.push_back(p);
+    out.descriptors.push_back(d);
+  }
+  return out;
+}
+
+}  // namespace lightnav::vslam

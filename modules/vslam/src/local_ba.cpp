@@ -1,0 +1,269 @@
+#include "local_ba.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <unordered_map>
+
+#include "lightnav/vslam/se3.h"
+
+namespace lightnav::vslam::detail {
+namespace {
+
+struct Obs {
+  int kf;          // keyframe id
+  int pose;        // variable pose index, or -1 (fixed)
+  int point;       // variable point index
+  int kp;          // keypoint index in the keyframe
+  Eigen::Vector2d uv;
+  double ur;       // < 0: monocular
+  double info;
+  bool inlier = true;
+};
+
+struct Problem {
+  std::vector<Eigen::Isometry3d> poses;      // per variable pose (T_cw)
+  std::vector<Eigen::Vector3d> points;       // per variable point
+  std::unordered_map<int, Eigen::Isometry3d> fixed;
+  std::vector<int> poseKf;                   // keyframe id per variable pose
+  std::vector<Obs> obs;
+  std::vector<std::vector<int>> pointObs;    // obs indices per point
+};
+
+// Residual (3: u, v, u_R or 0) and Jacobians wrt the pose (left perturbation) and the point.
+bool residual(const RgbdCamera& cam, const Eigen::Isometry3d& T, const Eigen::Vector3d& X, const Obs& o, Eigen::Vector3d& r,
+              Eigen::Matrix<double, 3, 6>* Jp, Eigen::Matrix3d* Jx) {
+  const Eigen::Vector3d Xc = T * X;
+  if (!(Xc.z() > 1e-6)) return false;
+  const Eigen::Vector3d p = projectRgbd(cam, Xc);
+  r = Eigen::Vector3d(o.uv.x() - p.x(), o.uv.y() - p.y(), o.ur >= 0 ? o.ur - p.z() : 0.0);
+  if (Jp || Jx) {
+    Eigen::Matrix3d Jproj = projectRgbdJacobian(cam, Xc);
+    if (o.ur < 0) Jproj.row(2).setZero();
+    if (Jp) {
+      Jp->leftCols<3>() = -Jproj;
+      Jp->rightCols<3>() = Jproj * skew(Xc);
+    }
+    if (Jx) *Jx = -Jproj * T.linear();
+  }
+  return true;
+}
+
+}  // namespace
+
+LocalBaReport localBundleAdjustment(Map& map, int kfId, const RgbdCamera& cam, const std::vector<double>& invSigma2,
+                                    double scaleFactor, int levels, const LocalBaOptions& opt) {
+  LocalBaReport rep;
+  std::vector<int> local = {kfId};
+  for (int k : map.bestCovisible(kfId, std::size_t(std::max(0, opt.max_keyframes - 1)))) local.push_back(k);
+  std::set<int> localSet(local.begin(), local.end());
+
+  // Points: those of the local keyframes; seen by >= 2 keyframes -> optimised, else moved (eq. 5).
+  std::vector<int> ptIds, followers;
+  std::set<int> seen;
+  for (int k : local)
+    for (int p : map.keyframes[std::size_t(k)].points) {
+      if (p < 0 || map.points[std::size_t(p)].bad || !seen.insert(p).second) continue;
+      (map.points[std::size_t(p)].observations.size() >= 2 ? ptIds : followers).push_back(p);
+    }
+  std::sort(ptIds.begin(), ptIds.end());
+  std::sort(followers.begin(), followers.end());
+
+  // Fixed keyframes: other observers of the optimised points; the gauge: keyframe 0 of the map and,
+  // if nothing else is fixed, the oldest local keyframe.
+  std::set<int> fixedSet;
+  for (int p : ptIds)
+    for (const auto& o : map.points[std::size_t(p)].observations)
+      if (!localSet.count(o.first) && !map.keyframes[std::size_t(o.first)].bad) fixedSet.insert(o.first);
+  std::sort(local.begin(), local.end());
+  if (localSet.count(0)) {
+    fixedSet.insert(0);
+  } else if (fixedSet.empty()) {
+    fixedSet.insert(local.front());
+  }
+  Problem pb;
+  std::unordered_map<int, int> poseIndex;
+  for (int k : local) {
+    if (fixedSet.count(k)) continue;
+    poseIndex[k] = int(pb.poses.size());
+    pb.poses.push_back(map.keyframes[std::size_t(k)].T_cw);
+    pb.poseKf.push_back(k);
+  }
+  for (int k : fixedSet) pb.fixed[k] = map.keyframes[std::size_t(k)].T_cw;
+  pb.pointObs.resize(ptIds.size());
+  for (std::size_t j = 0; j < ptIds.size(); ++j) {
+    const MapPoint& mp = map.points[std::size_t(ptIds[j])];
+    pb.points.push_back(mp.X);
+    for (const auto& [k, idx] : mp.observations) {
+      if (!localSet.count(k) && !fixedSet.count(k)) continue;
+      const Keypoint& kp = map.keyframes[std::size_t(k)].features.keypoints[std::size_t(idx)];
+      Obs o;
+      o.kf = k;
+      const auto it = poseIndex.find(k);
+      o.pose = it == poseIndex.end() ? -1 : it->second;
+      o.point = int(j);
+      o.kp = idx;
+      o.uv = {kp.ux, kp.uy};
+      o.ur = kp.u_right;
+      o.info = invSigma2[std::size_t(kp.level)];
+      pb.pointObs[j].push_back(int(pb.obs.size()));
+      pb.obs.push_back(o);
+    }
+  }
+  rep.keyframes = int(pb.poses.size());
+  rep.fixed_keyframes = int(fixedSet.size());
+  rep.points = int(pb.points.size());
+  rep.observations = int(pb.obs.size());
+  const int nP = int(pb.poses.size());
+
+  std::vector<Eigen::Isometry3d> oldPose(map.keyframes.size());
+  for (int k : local) oldPose[std::size_t(k)] = map.keyframes[std::size_t(k)].T_cw;
+
+  const auto poseOf = [&](const Obs& o, const std::vector<Eigen::Isometry3d>& poses) -> const Eigen::Isometry3d& {
+    return o.pose >= 0 ? poses[std::size_t(o.pose)] : pb.fixed.at(o.kf);
+  };
+  const auto bound = [&](const Obs& o) { return o.ur >= 0 ? opt.chi2_stereo : opt.chi2_mono; };
+  const auto robust = [&](double chi2, double d2) { return chi2 <= d2 ? chi2 : 2 * std::sqrt(chi2 * d2) - d2; };
+  const auto totalCost = [&](const std::vector<Eigen::Isometry3d>& poses, const std::vector<Eigen::Vector3d>& pts) {
+    double c = 0;
+    Eigen::Vector3d r;
+    for (const Obs& o : pb.obs) {
+      if (!o.inlier) continue;
+      if (!residual(cam, poseOf(o, poses), pts[std::size_t(o.point)], o, r, nullptr, nullptr)) {
+        c += 1e3;
+        continue;
+      }
+      c += robust(r.squaredNorm() * o.info, bound(o));
+    }
+    return c;
+  };
+
+  if (nP > 0 && !pb.obs.empty()) {
+    rep.chi2_before = totalCost(pb.poses, pb.points);
+    for (int pass = 0; pass < 2; ++pass) {
+      double lambda = 1e-4;
+      double cost = totalCost(pb.poses, pb.points);
+      for (int it = 0; it < opt.iterations; ++it) {
+        // Normal equations in blocks.
+        std::vector<Matrix6d> Hpp(std::size_t(nP), Matrix6d::Zero());
+        std::vector<Vector6d> gp(std::size_t(nP), Vector6d::Zero());
+        std::vector<Eigen::Matrix3d> Hll(pb.points.size(), Eigen::Matrix3d::Zero());
+        std::vector<Eigen::Vector3d> gl(pb.points.size(), Eigen::Vector3d::Zero());
+        std::vector<Eigen::Matrix<double, 6, 3>> W(pb.obs.size(), Eigen::Matrix<double, 6, 3>::Zero());
+        Eigen::Vector3d r;
+        Eigen::Matrix<double, 3, 6> Jp;
+        Eigen::Matrix3d Jx;
+        for (std::size_t i = 0; i < pb.obs.size(); ++i) {
+          const Obs& o = pb.obs[i];
+          if (!o.inlier) continue;
+          if (!residual(cam, poseOf(o, pb.poses), pb.points[std::size_t(o.point)], o, r, &Jp, &Jx)) continue;
+          const double chi2 = r.squaredNorm() * o.info, d2 = bound(o);
+          const double w = o.info * (chi2 <= d2 ? 1.0 : std::sqrt(d2 / chi2));
+          // Gauss-Newton on |r(x) + J dx|^2 with J = d r / dx.
+          Hll[std::size_t(o.point)].noalias() += w * Jx.transpose() * Jx;
+          gl[std::size_t(o.point)].noalias() += w * Jx.transpose() * r;
+          if (o.pose >= 0) {
+            Hpp[std::size_t(o.pose)].noalias() += w * Jp.transpose() * Jp;
+            gp[std::size_t(o.pose)].noalias() += w * Jp.transpose() * r;
+            W[i].noalias() = w * Jp.transpose() * Jx;
+          }
+        }
+        bool improved = false;
+        for (int tries = 0; tries < 5 && !improved; ++tries) {
+          // Schur complement on the points.
+          Eigen::MatrixXd S = Eigen::MatrixXd::Zero(6 * nP, 6 * nP);
+          Eigen::VectorXd rhs = Eigen::VectorXd::Zero(6 * nP);
+          for (int a = 0; a < nP; ++a) {
+            Matrix6d H = Hpp[std::size_t(a)];
+            H.diagonal() += lambda * H.diagonal().cwiseMax(1e-6);
+            S.block<6, 6>(6 * a, 6 * a) = H;
+            rhs.segment<6>(6 * a) = -gp[std::size_t(a)];
+          }
+          std::vector<Eigen::Matrix3d> Vinv(pb.points.size());
+          for (std::size_t j = 0; j < pb.points.size(); ++j) {
+            Eigen::Matrix3d V = Hll[j];
+            V.diagonal() += lambda * V.diagonal().cwiseMax(1e-6);
+            V.diagonal().array() += 1e-9;
+            Vinv[j] = V.inverse();
+            const auto& ol = pb.pointObs[j];
+            for (int ia : ol) {
+              const Obs& oa = pb.obs[std::size_t(ia)];
+              if (!oa.inlier || oa.pose < 0) continue;
+              const Eigen::Matrix<double, 6, 3> WV = W[std::size_t(ia)] * Vinv[j];
+              rhs.segment<6>(6 * oa.pose) -= WV * (-gl[j]);
+              for (int ib : ol) {
+                const Obs& ob = pb.obs[std::size_t(ib)];
+                if (!ob.inlier || ob.pose < 0) continue;
+                S.block<6, 6>(6 * oa.pose, 6 * ob.pose).noalias() -= WV * W[std::size_t(ib)].transpose();
+              }
+            }
+          }
+          const Eigen::VectorXd dp = S.ldlt().solve(rhs);
+          if (!dp.allFinite()) {
+            lambda *= 10;
+            continue;
+          }
+          std::vector<Eigen::Isometry3d> np = pb.poses;
+          std::vector<Eigen::Vector3d> nx = pb.points;
+          for (int a = 0; a < nP; ++a) np[std::size_t(a)] = normalized(expSE3(dp.segment<6>(6 * a)) * pb.poses[std::size_t(a)]);
+          for (std::size_t j = 0; j < pb.points.size(); ++j) {
+            Eigen::Vector3d b = -gl[j];
+            for (int ia : pb.pointObs[j]) {
+              const Obs& oa = pb.obs[std::size_t(ia)];
+              if (oa.inlier && oa.pose >= 0) b -= W[std::size_t(ia)].transpose() * dp.segment<6>(6 * oa.pose);
+            }
+            nx[j] += Vinv[j] * b;
+          }
+          const double c = totalCost(np, nx);
+          if (c < cost) {
+            improved = true;
+            const double gain = cost - c;
+            pb.poses.swap(np);
+            pb.points.swap(nx);
+            cost = c;
+            lambda = std::max(1e-8, lambda * 0.3);
+            if (gain < 1e-6 * cost) it = opt.iterations;
+          } else {
+            lambda *= 10;
+          }
+        }
+        if (!improved) break;
+      }
+      if (pass == 0) {
+        // Outliers: out of the chi^2 bound or behind the camera; they leave the second pass.
+        Eigen::Vector3d r;
+        for (Obs& o : pb.obs) {
+          const bool ok = residual(cam, poseOf(o, pb.poses), pb.points[std::size_t(o.point)], o, r, nullptr, nullptr);
+          o.inlier = ok && r.squaredNorm() * o.info <= bound(o);
+        }
+      }
+    }
+    rep.chi2_after = totalCost(pb.poses, pb.points);
+  }
+
+  // Write back: poses, points; erase outlier observations.
+  for (int a = 0; a < nP; ++a) map.keyframes[std::size_t(pb.poseKf[std::size_t(a)])].T_cw = pb.poses[std::size_t(a)];
+  for (std::size_t j = 0; j < ptIds.size(); ++j) map.points[std::size_t(ptIds[j])].X = pb.points[j];
+  for (const Obs& o : pb.obs) {
+    if (o.inlier) continue;
+    map.eraseObservation(ptIds[std::size_t(o.point)], o.kf);
+    ++rep.outliers_removed;
+  }
+  // Eq. 5 for the points that were not optimised: X' = T_wr_corrected (T_rw X).
+  for (int p : followers) {
+    MapPoint& mp = map.points[std::size_t(p)];
+    if (mp.bad || !localSet.count(mp.ref_kf)) continue;
+    const KeyFrame& ref = map.keyframes[std::size_t(mp.ref_kf)];
+    mp.X = ref.T_cw.inverse() * (oldPose[std::size_t(mp.ref_kf)] * mp.X);
+    ++rep.moved_with_reference;
+  }
+  for (int p : ptIds)
+    if (!map.points[std::size_t(p)].bad) map.updateNormalAndDepth(p, scaleFactor, levels);
+  for (int k : local) map.updateCovisibility(k);
+  return rep;
+}
+
+}  // namespace lightnav::vslam::detail

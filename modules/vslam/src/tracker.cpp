@@ -1,0 +1,474 @@
+#include "lightnav/vslam/tracker.h"
+
+#include <opencv2/core.hpp>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <unordered_map>
+
+#include "lightnav/common/error.h"
+#include "lightnav/vslam/epipolar.h"
+#include "lightnav/vslam/features.h"
+#include "lightnav/vslam/matching.h"
+#include "lightnav/vslam/pose_optimizer.h"
+#include "local_ba.h"
+#include "map.h"
+
+namespace lightnav::vslam {
+
+const char* toString(TrackingState s) { return s == TrackingState::Ok ? "ok" : "lost"; }
+
+namespace {
+
+using detail::KeyFrame;
+using detail::Map;
+using detail::MapPoint;
+
+struct Frame {
+  long id = -1;
+  double t = 0;
+  FeatureSet features;
+  std::vector<int> points;    // map point per keypoint, -1
+  std::vector<char> outlier;  // per keypoint: its match was rejected by the last optimisation
+  Eigen::Isometry3d T_cw = Eigen::Isometry3d::Identity();
+};
+
+std::uint64_t mix(std::uint64_t x) {  // splitmix64
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+}  // namespace
+
+struct Tracker::Impl {
+  RgbdCamera cam;
+  TrackerOptions opt;
+  std::uint64_t seed = 1;
+  Eigen::Isometry3d initialTcw = Eigen::Isometry3d::Identity();
+  FeatureExtractor extractor;
+  FlowEpipolarEstimator flow;
+  long flowPrev = -1, flowCur = -1;  // frame numbers of the flow estimator's two images
+  std::vector<double> invSigma2;
+
+  Map map;
+  Frame last;
+  bool initialized = false;
+  bool haveVelocity = false;
+  Eigen::Isometry3d velocity = Eigen::Isometry3d::Identity();
+  int lostInRow = 0;
+  long frames = 0;
+  long lastKfFrame = -1;
+  int refKf = -1;
+  std::vector<int> recentPoints;  // candidates for map-point culling
+  TrackerStats stats;
+
+  Impl(const RgbdCamera& c, const TrackerOptions& o)
+      : cam(c), opt(o), extractor(c, o.extractor), flow(c, o.flow) {
+    for (int l = 0; l < o.extractor.levels; ++l) invSigma2.push_back(extractor.levelInvSigma2(l));
+  }
+
+  int weight(const MapPoint& mp) const { return mp.observationWeight(map.keyframes); }
+
+  PoseObservation observation(const Frame& f, int kp, const MapPoint& mp) const {
+    const Keypoint& k = f.features.keypoints[std::size_t(kp)];
+    PoseObservation o;
+    o.X_w = mp.X;
+    o.uv = {k.ux, k.uy};
+    o.u_right = k.u_right;
+    o.inv_sigma2 = invSigma2[std::size_t(k.level)];
+    return o;
+  }
+
+  bool inBounds(const Eigen::Vector2d& uv) const {
+    const FeatureGrid& g = extractor.emptyGrid();
+    return uv.x() >= g.min_x && uv.x() < g.max_x && uv.y() >= g.min_y && uv.y() < g.max_y;
+  }
+
+  // A new map with `f` as its first keyframe at pose T.
+  void startMap(Frame& f, const Eigen::Isometry3d& T) {
+    map.clear();
+    recentPoints.clear();
+    f.T_cw = T;
+    f.points.assign(f.features.size(), -1);
+    f.outlier.assign(f.features.size(), 0);
+    createKeyFrame(f, /*allDepthPoints=*/true);
+    initialized = true;
+    haveVelocity = false;
+    ++stats.maps_started;
+  }
+
+  // Keyframe from frame f (its inlier matches become observations) plus new points from depth.
+  int createKeyFrame(Frame& f, bool allDepthPoints) {
+    KeyFrame kf;
+    kf.id = int(map.keyframes.size());
+    kf.frame = f.id;
+    kf.timestamp = f.t;
+    kf.T_cw = f.T_cw;
+    kf.features = f.features;
+    kf.points.assign(f.features.size(), -1);
+    map.keyframes.push_back(std::move(kf));
+    const int id = int(map.keyframes.size()) - 1;
+    for (std::size_t i = 0; i < f.points.size(); ++i) {
+      const int p = f.points[i];
+      if (p < 0 || f.outlier[i] || map.points[std::size_t(p)].bad) continue;
+      map.addObservation(p, id, int(i));
+      map.updateNormalAndDepth(p, opt.extractor.scale, opt.extractor.levels);
+      map.updateDescriptor(p);
+    }
+    // New points from depth, closest first: all closer than close_depth, at least new_points_min.
+    std::vector<std::pair<float, int>> byDepth;
+    for (std::size_t i = 0; i < f.features.size(); ++i) {
+      const Keypoint& k = f.features.keypoints[i];
+      const bool free = f.points[i] < 0 || f.outlier[i] || map.points[std::size_t(f.points[i])].bad;
+      if (k.depth > 0 && free) byDepth.emplace_back(k.depth, int(i));
+    }
+    std::sort(byDepth.begin(), byDepth.end());
+    const Eigen::Isometry3d Twc = f.T_cw.inverse();
+    int created = 0;
+    for (const auto& [z, i] : byDepth) {
+      if (!allDepthPoints && z > opt.close_depth && created >= opt.new_points_min) break;
+      const Keypoint& k = f.features.keypoints[std::size_t(i)];
+      MapPoint mp;
+      mp.X = Twc * backProject(cam, k.ux, k.uy, z);
+      mp.descriptor = f.features.descriptors[std::size_t(i)];
+      mp.ref_kf = id;
+      mp.first_kf = id;
+      map.points.push_back(mp);
+      const int pid = int(map.points.size()) - 1;
+      map.addObservation(pid, id, i);
+      map.updateNormalAndDepth(pid, opt.extractor.scale, opt.extractor.levels);
+      f.points[std::size_t(i)] = pid;
+      f.outlier[std::size_t(i)] = 0;
+      recentPoints.push_back(pid);
+      ++created;
+    }
+    map.updateCovisibility(id);
+    lastKfFrame = f.id;
+    refKf = id;
+    stats.keyframes = map.keyframes.size();
+    return id;
+  }
+
+  void cullMapPoints(int currentKf) {
+    std::vector<int> keep;
+    for (int p : recentPoints) {
+      MapPoint& mp = map.points[std::size_t(p)];
+      if (mp.bad) continue;
+      const int age = currentKf - mp.first_kf;
+      bool drop = false;
+      if (double(mp.found) / double(std::max(mp.visible, 1)) < 0.25) drop = true;
+      else if (age >= 2 && weight(mp) <= 3) drop = true;
+      if (drop) {
+        const auto obs = mp.observations;
+        for (const auto& o : obs) map.eraseObservation(p, o.first);
+        mp.bad = true;
+      } else if (age < 3) {
+        keep.push_back(p);
+      }
+    }
+    recentPoints.swap(keep);
+  }
+
+  bool needKeyFrame(const Frame& f, int inliers) const {
+    const int nKfs = int(map.keyframes.size());
+    const int minObs = nKfs <= 2 ? 2 : 3;
+    int refMatches = 0;
+    if (refKf >= 0)
+      for (int p : map.keyframes[std::size_t(refKf)].points)
+        if (p >= 0 && !map.points[std::size_t(p)].bad && weight(map.points[std::size_t(p)]) >= minObs) ++refMatches;
+    int trackedClose = 0, untrackedClose = 0;
+    for (std::size_t i = 0; i < f.features.size(); ++i) {
+      const float z = f.features.keypoints[i].depth;
+      if (!(z > 0 && z < opt.close_depth)) continue;
+      if (f.points[i] >= 0 && !f.outlier[i]) ++trackedClose;
+      else ++untrackedClose;
+    }
+    const bool needClose = trackedClose < opt.keyframe_close_tracked && untrackedClose > opt.keyframe_close_untracked;
+    const double ratio = nKfs < 2 ? 0.4 : opt.keyframe_ratio;
+    const long since = f.id - lastKfFrame;
+    const bool c1a = since >= opt.keyframe_max_frames;
+    const bool c1b = since >= opt.keyframe_min_frames;
+    const bool c1c = inliers < 0.25 * refMatches || needClose;
+    const bool c2 = (inliers < ratio * refMatches || needClose) && inliers > 15;
+    return (c1a || c1b || c1c) && c2;
+  }
+
+  // Frame-to-frame sources: the last frame's tracked points projected with T.
+  void frameSources(const Eigen::Isometry3d& T, std::vector<MatchSource>& src, std::vector<int>& srcKp) const {
+    src.clear();
+    srcKp.clear();
+    for (std::size_t i = 0; i < last.points.size(); ++i) {
+      const int p = last.points[i];
+      if (p < 0 || last.outlier[i] || map.points[std::size_t(p)].bad) continue;
+      const Eigen::Vector3d Xc = T * map.points[std::size_t(p)].X;
+      if (!(Xc.z() > 0.05)) continue;
+      const Eigen::Vector2d uv = projectPinhole(cam, Xc);
+      if (!inBounds(uv)) continue;
+      const Keypoint& k = last.features.keypoints[i];
+      MatchSource s;
+      s.predicted = uv;
+      s.level = k.level;
+      s.descriptor = last.features.descriptors[i];
+      s.has_previous = true;
+      s.previous = {k.ux, k.uy};
+      src.push_back(s);
+      srcKp.push_back(int(i));
+    }
+  }
+
+  std::vector<int> localKeyFrames(const Frame& f) {
+    std::unordered_map<int, int> counts;
+    for (std::size_t i = 0; i < f.points.size(); ++i) {
+      const int p = f.points[i];
+      if (p < 0 || f.outlier[i] || map.points[std::size_t(p)].bad) continue;
+      for (const auto& o : map.points[std::size_t(p)].observations) ++counts[o.first];
+    }
+    std::vector<std::pair<int, int>> v;
+    for (const auto& [k, c] : counts)
+      if (!map.keyframes[std::size_t(k)].bad) v.emplace_back(c, k);
+    std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first != b.first ? a.first > b.first : a.second > b.second; });
+    std::vector<int> out;
+    for (const auto& [c, k] : v) {
+      if (int(out.size()) >= opt.local_keyframes) break;
+      out.push_back(k);
+    }
+    if (!out.empty()) refKf = out.front();
+    // Add the best covisible neighbours of the strongest ones while there is room.
+    for (std::size_t i = 0; i < out.size() && int(out.size()) < opt.local_keyframes; ++i)
+      for (int n : map.bestCovisible(out[i], 10)) {
+        if (int(out.size()) >= opt.local_keyframes) break;
+        if (std::find(out.begin(), out.end(), n) == out.end()) out.push_back(n);
+      }
+    if (out.empty() && refKf >= 0) out.push_back(refKf);
+    return out;
+  }
+
+  FrameResult track(const RgbdInput& in) {
+    const auto t0 = std::chrono::steady_clock::now();
+    FrameResult res;
+    res.index = std::uint64_t(frames);
+    res.timestamp = in.timestamp;
+    const long fid = frames++;
+    cv::theRNG().state = mix(seed ^ mix(std::uint64_t(fid)));
+
+    Frame cur;
+    cur.id = fid;
+    cur.t = in.timestamp;
+    cur.features = extractor.extract(in);  // throws only for a size mismatch
+    cur.points.assign(cur.features.size(), -1);
+    cur.outlier.assign(cur.features.size(), 0);
+    res.features = int(cur.features.size());
+    res.features_with_depth = cur.features.withDepth();
+    if (opt.epipolar_culling) {
+      flow.pushFrame(in);
+      flowPrev = flowCur;
+      flowCur = fid;
+    }
+    const Eigen::Isometry3d Tpred = !initialized ? initialTcw : haveVelocity ? velocity * last.T_cw : last.T_cw;
+    const auto finish = [&](FrameResult& r) {
+      r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      return r;
+    };
+    const auto lost = [&](const char* why) {
+      res.state = TrackingState::Lost;
+      res.reason = why;
+      res.T_wc = Tpred.inverse();
+      ++lostInRow;
+      haveVelocity = false;
+      return finish(res);
+    };
+    if (res.features < opt.min_features) return lost("no texture");
+    if (res.features_with_depth < opt.min_depth_features) return lost("no depth");
+
+    if (!initialized || lostInRow >= opt.lost_reset_frames) {
+      startMap(cur, Tpred);
+      res.state = TrackingState::Ok;
+      res.initialized_map = true;
+      res.keyframe = true;
+      res.T_wc = cur.T_cw.inverse();
+      // A first map's pose is the given origin; a restarted one's is a guess (1 m^2, 1 rad^2).
+      res.covariance = stats.maps_started > 1 ? Matrix6d(Matrix6d::Identity()) : Matrix6d(Matrix6d::Zero());
+      lostInRow = 0;
+      last = std::move(cur);
+      return finish(res);
+    }
+
+    // 1. Frame to frame: prediction, grid search, wider search when too few matches.
+    std::vector<MatchSource> src;
+    std::vector<int> srcKp;
+    std::vector<Match> matches;
+    MatchStats mst;
+    Eigen::Isometry3d Tsearch = Tpred;
+    struct Attempt {
+      bool velocityModel;
+      int extraRing;
+    };
+    const Attempt attempts[] = {{true, lostInRow > 0 ? 1 : 0}, {true, lostInRow > 0 ? 2 : 1}, {false, 2}};
+    for (const Attempt& a : attempts) {
+      Tsearch = a.velocityModel ? Tpred : last.T_cw;
+      frameSources(Tsearch, src, srcKp);
+      MatchOptions mo = opt.frame_match;
+      mo.ring += a.extraRing;
+      matches = matchByProjection(src, cur.features, mo, nullptr, &mst);
+      if (int(matches.size()) >= opt.frame_match_min) break;
+    }
+    res.rejected_direction = mst.rejected_direction;
+
+    // 2. Epipolar culling with LK flow + RANSAC F (eq. 4).
+    std::vector<char> culled(matches.size(), 0);
+    if (opt.epipolar_culling && flowPrev == last.id && !src.empty()) {
+      std::vector<Eigen::Vector2d> prevPx, guessPx;
+      for (std::size_t s = 0; s < src.size() && int(prevPx.size()) < opt.flow.max_points; ++s) {
+        const Keypoint& k = last.features.keypoints[std::size_t(srcKp[s])];
+        prevPx.emplace_back(k.x, k.y);
+        guessPx.push_back(cam.distort(src[s].predicted));
+      }
+      const EpipolarGeometry geo = flow.estimate(prevPx, guessPx);
+      res.flow_pairs = geo.tracked;
+      res.flow_inliers = geo.valid ? geo.inliers : 0;
+      if (geo.valid) {
+        for (std::size_t m = 0; m < matches.size(); ++m) {
+          const Keypoint& k = cur.features.keypoints[std::size_t(matches[m].feature)];
+          const double D = epipolarDistance(geo.F, src[std::size_t(matches[m].source)].previous, {k.ux, k.uy});
+          if (D > opt.epipolar_threshold * extractor.levelScale(k.level)) culled[m] = 1, ++res.culled_epipolar;
+        }
+      }
+    }
+
+    // 3. Motion-only BA on the frame-to-frame matches.
+    std::vector<PoseObservation> obs;
+    std::vector<int> obsKp;
+    for (std::size_t m = 0; m < matches.size(); ++m) {
+      if (culled[m]) continue;
+      const int kp = matches[m].feature;
+      const int p = last.points[std::size_t(srcKp[std::size_t(matches[m].source)])];
+      cur.points[std::size_t(kp)] = p;
+      obs.push_back(observation(cur, kp, map.points[std::size_t(p)]));
+      obsKp.push_back(kp);
+    }
+    res.frame_matches = int(obs.size());
+    PoseOptimizationResult po = optimizePose(cam, obs, Tsearch, opt.pose);
+    if (po.inliers < std::max(10, opt.min_inliers / 2)) return lost("too few inliers");
+    for (std::size_t i = 0; i < obs.size(); ++i)
+      if (!po.inlier[i]) cur.points[std::size_t(obsKp[i])] = -1;
+    cur.T_cw = po.T_cw;
+
+    // 4. The local map: points of the covisible keyframes, projected and matched, then BA again.
+    for (std::size_t i = 0; i < cur.points.size(); ++i)
+      if (cur.points[i] >= 0) map.points[std::size_t(cur.points[i])].matched_in_frame = fid;
+    const std::vector<int> localKfs = localKeyFrames(cur);
+    const Eigen::Vector3d Ow = cur.T_cw.inverse().translation();
+    std::vector<MatchSource> msrc;
+    std::vector<int> msrcPoint;
+    for (int k : localKfs)
+      for (int p : map.keyframes[std::size_t(k)].points) {
+        if (p < 0) continue;
+        MapPoint& mp = map.points[std::size_t(p)];
+        if (mp.bad || mp.matched_in_frame == fid || mp.local_map_frame == fid) continue;
+        mp.local_map_frame = fid;
+        const Eigen::Vector3d Xc = cur.T_cw * mp.X;
+        if (!(Xc.z() > 0.05)) continue;
+        const Eigen::Vector2d uv = projectPinhole(cam, Xc);
+        if (!inBounds(uv)) continue;
+        const Eigen::Vector3d ray = mp.X - Ow;
+        const double dist = ray.norm();
+        if (dist < 0.8 * mp.min_distance || dist > 1.2 * mp.max_distance) continue;
+        if (ray.dot(mp.normal) < 0.5 * dist) continue;
+        ++mp.visible;
+        MatchSource s;
+        s.predicted = uv;
+        s.level = std::clamp(int(std::ceil(std::log(mp.max_distance / dist) / std::log(opt.extractor.scale))), 0,
+                             opt.extractor.levels - 1);
+        s.descriptor = mp.descriptor;
+        msrc.push_back(s);
+        msrcPoint.push_back(p);
+      }
+    std::vector<char> taken(cur.features.size(), 0);
+    for (std::size_t i = 0; i < cur.points.size(); ++i) taken[i] = cur.points[i] >= 0;
+    for (const Match& m : matchByProjection(msrc, cur.features, opt.map_match, &taken))
+      cur.points[std::size_t(m.feature)] = msrcPoint[std::size_t(m.source)];
+    obs.clear();
+    obsKp.clear();
+    for (std::size_t i = 0; i < cur.points.size(); ++i) {
+      if (cur.points[i] < 0) continue;
+      obs.push_back(observation(cur, int(i), map.points[std::size_t(cur.points[i])]));
+      obsKp.push_back(int(i));
+    }
+    res.map_matches = int(obs.size());
+    po = optimizePose(cam, obs, cur.T_cw, opt.pose);
+    res.inliers = po.inliers;
+    if (po.inliers < opt.min_inliers) return lost("too few inliers");
+    cur.T_cw = po.T_cw;
+    for (std::size_t i = 0; i < obs.size(); ++i) {
+      const int kp = obsKp[i];
+      if (po.inlier[i]) {
+        ++map.points[std::size_t(cur.points[std::size_t(kp)])].found;
+      } else {
+        cur.outlier[std::size_t(kp)] = 1;
+      }
+    }
+    const Eigen::LDLT<Matrix6d> ldlt(po.information);
+    if (ldlt.info() == Eigen::Success && ldlt.isPositive()) res.covariance = ldlt.solve(Matrix6d::Identity());
+
+    // 5. Motion model, keyframe.
+    velocity = cur.T_cw * last.T_cw.inverse();
+    haveVelocity = true;
+    lostInRow = 0;
+    if (needKeyFrame(cur, po.inliers)) {
+      const int kf = createKeyFrame(cur, false);
+      res.keyframe = true;
+      if (opt.local_ba) {
+        const auto b0 = std::chrono::steady_clock::now();
+        detail::LocalBaOptions lo;
+        lo.max_keyframes = opt.local_ba_keyframes;
+        lo.iterations = opt.local_ba_iterations;
+        lo.chi2_mono = opt.pose.chi2_mono;
+        lo.chi2_stereo = opt.pose.chi2_stereo;
+        detail::localBundleAdjustment(map, kf, cam, invSigma2, opt.extractor.scale, opt.extractor.levels, lo);
+        stats.local_ba_ms_total += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - b0).count();
+        ++stats.local_ba_runs;
+        // The frame is the keyframe: it takes the corrected pose (the motion model keeps its step).
+        cur.T_cw = map.keyframes[std::size_t(kf)].T_cw;
+        for (std::size_t i = 0; i < cur.points.size(); ++i)
+          if (cur.points[i] >= 0 && map.points[std::size_t(cur.points[i])].bad) cur.points[i] = -1;
+      }
+      if (opt.map_point_culling) cullMapPoints(kf);
+    }
+    res.state = TrackingState::Ok;
+    res.T_wc = cur.T_cw.inverse();
+    last = std::move(cur);
+    return finish(res);
+  }
+};
+
+Tracker::Tracker(const RgbdCamera& camera, const TrackerOptions& options, std::uint64_t seed, const Eigen::Isometry3d& initialPose)
+    : impl_(std::make_unique<Impl>(camera, options)) {
+  impl_->seed = seed;
+  impl_->initialTcw = initialPose.inverse();
+  const FeatureGrid& g = impl_->extractor.emptyGrid();
+  if (g.cols < 2 || g.rows < 2)
+    throw Error("[vslam] cell_size: " + std::to_string(options.extractor.cell_size) + " px gives a " + std::to_string(g.cols) +
+                "x" + std::to_string(g.rows) + " grid for a " + std::to_string(camera.width) + "x" +
+                std::to_string(camera.height) + " image (expected at least 2x2 cells)");
+}
+Tracker::~Tracker() = default;
+Tracker::Tracker(Tracker&&) noexcept = default;
+Tracker& Tracker::operator=(Tracker&&) noexcept = default;
+
+FrameResult Tracker::track(const RgbdInput& frame) { return impl_->track(frame); }
+TrackerStats Tracker::stats() const {
+  TrackerStats s = impl_->stats;
+  s.map_points = 0;
+  for (const auto& p : impl_->map.points) s.map_points += !p.bad;
+  return s;
+}
+const RgbdCamera& Tracker::camera() const { return impl_->cam; }
+const TrackerOptions& Tracker::options() const { return impl_->opt; }
+
+}  // namespace lightnav::vslam
