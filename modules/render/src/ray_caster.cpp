@@ -114,25 +114,22 @@ void RayCaster::castRoomRow(int r, const PixelRays& rays, const View& view, floa
   const float hi[3] = {float(room.maxX()) - o.x, float(room.maxY()) - o.y, float(room.wall_height) - o.z};
   const int W = rays.width;
   const Vec3f base = view.rowBase(rays.yn[r]);
-  // Inside the room the ray leaves through the plane x = A_x, y = A_y or z = A_z in the direction
-  // it travels, at t_i = A_i / d_i > 0. The nearest of the three is found by comparing the
-  // products |A_i| |d_j| (t_i < t_j  <=>  |A_i| |d_j| < |A_j| |d_i|, with d_i = 0 meaning t_i = inf),
-  // so only one division per pixel remains. Branch-free: the compiler vectorises it.
+  // Branch-free so that the compiler vectorises it (four pixels per SSE instruction).
   for (int c = 0; c < W; ++c) {
     const float dx = base.x + rays.xn[c] * view.right.x;
     const float dy = base.y + rays.xn[c] * view.right.y;
     const float dz = base.z + rays.xn[c] * view.right.z;
-    const float ax = dx < 0 ? lo[0] : hi[0], ay = dy < 0 ? lo[1] : hi[1], az = dz < 0 ? lo[2] : hi[2];
-    const float px = std::abs(ax), py = std::abs(ay), pz = std::abs(az);
-    const float qx = std::abs(dx), qy = std::abs(dy), qz = std::abs(dz);
-    const bool zFirst = (pz * qx <= px * qz) & (pz * qy <= py * qz);
-    const bool xFirst = !zFirst & (px * qy <= py * qx);
-    const float numerator = zFirst ? az : (xFirst ? ax : ay);
-    const float denominator = zFirst ? dz : (xFirst ? dx : dy);
+    const float ix = 1.f / nonZero(dx), iy = 1.f / nonZero(dy), iz = 1.f / nonZero(dz);
+    // Inside the room the exit distance along each axis is the larger of its two slab planes.
+    const float tx = std::max(lo[0] * ix, hi[0] * ix);
+    const float ty = std::max(lo[1] * iy, hi[1] * iy);
+    const float tz = std::max(lo[2] * iz, hi[2] * iz);
+    const bool zFirst = (tz <= tx) & (tz <= ty);
+    const bool xFirst = !zFirst & (tx <= ty);
     const std::uint32_t zFace = dz < 0 ? kFloor : kCeiling;
     const std::uint32_t xFace = dx < 0 ? kWestWall : kEastWall;
     const std::uint32_t yFace = dy < 0 ? kSouthWall : kNorthWall;
-    zrow[c] = numerator / denominator;
+    zrow[c] = std::min(tz, std::min(tx, ty));
     srow[c] = zFirst ? zFace : (xFirst ? xFace : yFace);
   }
 }

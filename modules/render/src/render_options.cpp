@@ -23,7 +23,7 @@ RenderOptions RenderOptions::loadFrom(ConfigSection& sec) {
   o.depth_noise = sec.number("depth_noise", o.depth_noise, NumberRule::between(0, 0.1));
   o.edge_invalidation = sec.flag("edge_invalidation", o.edge_invalidation);
   o.edge_jump = sec.number("edge_jump", o.edge_jump, NumberRule::between(0.001, 1));
-  o.image_noise = sec.number("image_noise", o.image_noise, NumberRule::between(0, 50));
+  o.image_noise = sec.number("image_noise", o.image_noise, NumberRule::between(0, 40));
   o.threads = int(sec.integer("threads", o.threads, 0, 64));
   sec.rejectUnreadKeys();
   return o;

@@ -15,7 +15,10 @@ namespace lightnav::render::detail {
 SensorModel::SensorModel(const RenderOptions& options, int width)
     : options_(options), width_(width), normals_(static_cast<std::size_t>(width)), lost_(static_cast<std::size_t>(width)), millimetres_(static_cast<std::size_t>(width)) {
   const std::vector<double> q = normalQuantiles(256);
-  for (int i = 0; i < 256; ++i) imageNoise_[i] = std::int16_t(std::lround(options.image_noise * q[i]));
+  std::uint8_t noise[256];
+  for (int i = 0; i < 256; ++i) noise[i] = std::uint8_t(std::int8_t(std::lround(std::min(options.image_noise, 40.0) * q[i])));
+  imageNoisePairs_.resize(65536);
+  for (int i = 0; i < 65536; ++i) imageNoisePairs_[std::size_t(i)] = std::uint16_t(noise[i & 255] | (noise[i >> 8] << 8));
 }
 
 void SensorModel::depthRow(int r, const float* trueDepth, int height, Random rng, std::uint16_t* out) {
@@ -64,30 +67,28 @@ void SensorModel::colourRow(const std::uint32_t* rgb, Random rng, std::uint8_t* 
   out[3 * (W - 1) + 1] = std::uint8_t(rgb[W - 1] >> 8);
   out[3 * (W - 1) + 2] = std::uint8_t(rgb[W - 1] >> 16);
   if (!(options_.noise && options_.image_noise > 0)) return;
-  // Eight channels per random word: one byte picks each channel's noise.
+  // Eight channels per random word: one byte picks each channel's noise, two bytes at a time.
   const int n = 3 * W;
+  const std::uint16_t* pairs = imageNoisePairs_.data();
+  auto noiseOf = [pairs](std::uint64_t bits) {  // eight int8 noise values, channel k in byte k
+    return std::uint64_t(pairs[bits & 0xffff]) | (std::uint64_t(pairs[(bits >> 16) & 0xffff]) << 16) |
+           (std::uint64_t(pairs[(bits >> 32) & 0xffff]) << 32) | (std::uint64_t(pairs[bits >> 48]) << 48);
+  };
   int i = 0;
 #if defined(__SSE2__)
   const __m128i zero = _mm_setzero_si128();
   for (; i + 8 <= n; i += 8) {
-    const std::uint64_t bits = rng.nextU64();
-    __m128i noise = _mm_cvtsi32_si128(imageNoise_[bits & 255u]);
-    noise = _mm_insert_epi16(noise, imageNoise_[(bits >> 8) & 255u], 1);
-    noise = _mm_insert_epi16(noise, imageNoise_[(bits >> 16) & 255u], 2);
-    noise = _mm_insert_epi16(noise, imageNoise_[(bits >> 24) & 255u], 3);
-    noise = _mm_insert_epi16(noise, imageNoise_[(bits >> 32) & 255u], 4);
-    noise = _mm_insert_epi16(noise, imageNoise_[(bits >> 40) & 255u], 5);
-    noise = _mm_insert_epi16(noise, imageNoise_[(bits >> 48) & 255u], 6);
-    noise = _mm_insert_epi16(noise, imageNoise_[(bits >> 56) & 255u], 7);
+    const __m128i bytes = _mm_cvtsi64_si128(static_cast<long long>(noiseOf(rng.nextU64())));
+    const __m128i noise = _mm_srai_epi16(_mm_unpacklo_epi8(bytes, bytes), 8);  // int8 -> int16
     __m128i* p = reinterpret_cast<__m128i*>(out + i);
     const __m128i values = _mm_add_epi16(_mm_unpacklo_epi8(_mm_loadl_epi64(p), zero), noise);
     _mm_storel_epi64(p, _mm_packus_epi16(values, values));  // saturates to [0, 255]
   }
 #endif
   for (; i < n; i += 8) {
-    std::uint64_t bits = rng.nextU64();
-    for (int k = i; k < std::min(n, i + 8); ++k, bits >>= 8)
-      out[k] = std::uint8_t(std::clamp(int(out[k]) + imageNoise_[bits & 255u], 0, 255));
+    const std::uint64_t noise = noiseOf(rng.nextU64());
+    for (int k = i; k < std::min(n, i + 8); ++k)
+      out[k] = std::uint8_t(std::clamp(int(out[k]) + int(std::int8_t(noise >> (8 * (k - i)))), 0, 255));
   }
 }
 

@@ -27,10 +27,11 @@ class SensorModel {
   std::vector<float> normals_;       // one row's depth noise draws
   std::vector<std::uint32_t> lost_;  // one row: non-zero where a pixel gives no depth
   std::vector<std::int32_t> millimetres_;  // one row's depth before narrowing to uint16
-  // Image noise in whole grey levels, indexed by a random byte: round(image_noise * q) for the 256
-  // quantiles q of N(0, 1). Colour values are whole levels, so adding the rounded noise gives
-  // exactly round(value + noise), at a table load per channel.
-  std::int16_t imageNoise_[256];
+  // Image noise in whole grey levels for two channels at once, indexed by 16 random bits: entry i
+  // holds round(image_noise * q) (int8) for the 256 quantiles q of N(0, 1) picked by the low and the
+  // high byte of i. Colour values are whole levels, so adding the rounded noise gives exactly
+  // round(value + noise), at one table load per two channels. image_noise <= 40 keeps it in int8.
+  std::vector<std::uint16_t> imageNoisePairs_;
 };
 
 }  // namespace lightnav::render::detail

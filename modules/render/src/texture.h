@@ -79,14 +79,22 @@ class Texture {
     const __m128i zero = _mm_setzero_si128();
     const __m128i shade8 = _mm_shuffle_epi32(_mm_cvtsi32_si128(int(shade * 0x10001u)), 0);
     const std::uint32_t* t = texels_.data();
-    for (int k = 0; k < 4; ++k) {
-      const __m128i top = _mm_unpacklo_epi8(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(t + index0[k])), zero);
-      const __m128i bottom = _mm_unpacklo_epi8(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(t + index1[k])), zero);
-      const __m128i wy8 = _mm_shuffle_epi32(_mm_cvtsi32_si128(wy2[k]), 0), wx8 = _mm_shuffle_epi32(_mm_cvtsi32_si128(wx2[k]), 0);
-      __m128i h = _mm_add_epi16(top, _mm_srai_epi16(_mm_mullo_epi16(_mm_sub_epi16(bottom, top), wy8), 7));
-      h = _mm_add_epi16(h, _mm_srai_epi16(_mm_mullo_epi16(_mm_sub_epi16(_mm_srli_si128(h, 8), h), wx8), 7));
+    // Two pixels at a time: each one's rows blended vertically in its own register (texels x0 and
+    // x0 + 1 side by side), then both pixels' horizontal blend, shading and packing together.
+    for (int k = 0; k < 4; k += 2) {
+      auto vertical = [&](int j, __m128i wy8) {
+        const __m128i top = _mm_unpacklo_epi8(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(t + index0[j])), zero);
+        const __m128i bottom = _mm_unpacklo_epi8(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(t + index1[j])), zero);
+        return _mm_add_epi16(top, _mm_srai_epi16(_mm_mullo_epi16(_mm_sub_epi16(bottom, top), wy8), 7));
+      };
+      const __m128i wy = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(&wy2[k]));
+      const __m128i a = vertical(k, _mm_shuffle_epi32(wy, _MM_SHUFFLE(0, 0, 0, 0)));
+      const __m128i b = vertical(k + 1, _mm_shuffle_epi32(wy, _MM_SHUFFLE(1, 1, 1, 1)));
+      const __m128i left = _mm_unpacklo_epi64(a, b), right = _mm_unpackhi_epi64(a, b);
+      const __m128i wx = _mm_shuffle_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(&wx2[k])), _MM_SHUFFLE(1, 1, 0, 0));
+      __m128i h = _mm_add_epi16(left, _mm_srai_epi16(_mm_mullo_epi16(_mm_sub_epi16(right, left), wx), 7));
       h = _mm_srli_epi16(_mm_mullo_epi16(h, shade8), 8);
-      out[k] = std::uint32_t(_mm_cvtsi128_si32(_mm_packus_epi16(h, h)));
+      _mm_storel_epi64(reinterpret_cast<__m128i*>(out + k), _mm_packus_epi16(h, h));
     }
   }
 #endif

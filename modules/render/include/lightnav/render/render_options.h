@@ -19,7 +19,7 @@ struct RenderOptions {
   // as a stereo sensor loses the pixels along occlusion edges.
   bool edge_invalidation = true;
   double edge_jump = 0.05;  // (fraction of the pixel's depth)
-  double image_noise = 2.0;  // (grey levels of 255) sigma of Gaussian noise added to each colour channel
+  double image_noise = 2.0;  // (grey levels of 255, at most 40) sigma of Gaussian noise added to each colour channel
   // Threads that render a frame, each a band of rows (1: the calling thread only; 0: one per
   // hardware thread). The frame is byte-identical whatever the count.
   int threads = 1;
