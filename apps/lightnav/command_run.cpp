@@ -18,7 +18,7 @@ std::vector<OptionSpec> runOptionSpecs() {
   auto specs = scenarioOptionSpecs();
   specs.push_back({"out", true, false, "DIR for the outputs (default runs/<scenario>-<target>-<planner>; with --target all, the parent of those)"});
   specs.push_back({"atlas", true, false, "DIR of a saved map (atlas) for relocalisation"});
-  specs.push_back({"record", false, false, "also write run.rawlog"});
+  specs.push_back({"record", false, false, "also write run.rawlog (RGB-D frames, odometry, ground truth) and groundtruth.txt"});
   specs.push_back({"help", false, false, "show this help"});
   return specs;
 }
@@ -44,7 +44,6 @@ int runCommand(const std::vector<std::string>& argv) {
   }
   if (args.positional().size() != 1) throw Error("run: expected one SCENARIO.ini (see lightnav run --help)");
   if (args.has("atlas")) throw Error("run: --atlas is not available in this build yet (relocalisation comes with the mapping stage)");
-  if (args.has("record")) throw Error("run: --record is not available in this build yet (needs the RGB-D renderer)");
   const world::Scenario s = loadScenarioFromArgs(args.positional()[0], args);
   const auto targets = selectTargets(s, args);
   const bool many = args.value("target").value_or("") == "all";
@@ -60,8 +59,10 @@ int runCommand(const std::vector<std::string>& argv) {
   std::string table = "| target | reached | reason | collisions | time (s) | path (m) | min clearance (m) | min h | omega sign changes | plan (ms) |\n"
                       "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& t : targets) {
-    const nav::RunResult r = nav::runScenario(s, t);
     const std::string dir = runDir(t);
+    nav::RunOptions options;
+    if (args.has("record")) options.record_dir = dir;
+    const nav::RunResult r = nav::runScenario(s, t, options);
     report::writeRunOutputs(dir, s, r);
     failures += r.goal_reached ? 0 : 1;
     std::cerr << "lightnav: " << s.name << " " << t << ": " << (r.goal_reached ? "goal reached" : "not reached (" + r.reason + ")")

@@ -3,6 +3,7 @@
 #include "lightnav/common/error.h"
 #include "lightnav/common/text.h"
 #include "lightnav/planning/planner_registry.h"
+#include "lightnav/render/render_options.h"
 #include "lightnav/world/scenario_loader.h"
 #include "lightnav/world/scenario_writer.h"
 
@@ -23,8 +24,9 @@ namespace {
 // Validates the algorithm sections of a loaded scenario.
 void validateAlgorithmSections(const world::Scenario& s) {
   planning::validatePlannerSections(s.config);
+  render::RenderOptions::fromConfig(s.config);
   // Sections whose algorithms are not in this build yet: any key there would be silently ignored.
-  for (const char* name : {"planner.apf", "planner.voronoi", "vslam", "teb", "mapping"}) {
+  for (const char* name : {"vslam", "teb", "mapping"}) {
     bool registered = false;
     for (const auto& p : planning::plannerNames()) registered |= ("planner." + p) == name;
     if (!registered) s.config.section(name).rejectUnreadKeys();

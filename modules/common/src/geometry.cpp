@@ -66,4 +66,27 @@ double polylineLength(const std::vector<Vec2>& pts) {
   return L;
 }
 
+Quaternion quaternionFromColumns(const std::array<double, 3>& c0, const std::array<double, 3>& c1,
+                                 const std::array<double, 3>& c2) {
+  // R(i, j) = column j, row i. Shepperd's method: pick the largest diagonal term for stability.
+  const double r00 = c0[0], r11 = c1[1], r22 = c2[2];
+  Quaternion q;
+  const double tr = r00 + r11 + r22;
+  if (tr > 0) {
+    const double s = std::sqrt(tr + 1.0) * 2;
+    q = {(c1[2] - c2[1]) / s, (c2[0] - c0[2]) / s, (c0[1] - c1[0]) / s, 0.25 * s};
+  } else if (r00 > r11 && r00 > r22) {
+    const double s = std::sqrt(1.0 + r00 - r11 - r22) * 2;
+    q = {0.25 * s, (c1[0] + c0[1]) / s, (c2[0] + c0[2]) / s, (c1[2] - c2[1]) / s};
+  } else if (r11 > r22) {
+    const double s = std::sqrt(1.0 + r11 - r00 - r22) * 2;
+    q = {(c1[0] + c0[1]) / s, 0.25 * s, (c2[1] + c1[2]) / s, (c2[0] - c0[2]) / s};
+  } else {
+    const double s = std::sqrt(1.0 + r22 - r00 - r11) * 2;
+    q = {(c2[0] + c0[2]) / s, (c2[1] + c1[2]) / s, 0.25 * s, (c0[1] - c1[0]) / s};
+  }
+  if (q.w < 0) q = {-q.x, -q.y, -q.z, -q.w};  // one sign, so files compare byte for byte
+  return q;
+}
+
 }  // namespace lightnav

@@ -6,6 +6,7 @@
 
 #include "lightnav/common/error.h"
 #include "lightnav/nav/navigator.h"
+#include "lightnav/nav/run_recorder.h"
 #include "lightnav/nav/simulated_car.h"
 #include "lightnav/planning/planner_registry.h"
 #include "lightnav/planning/scenario_problem.h"
@@ -34,7 +35,7 @@ const char* toString(NavStatus st) {
 
 }  // namespace
 
-RunResult runScenario(const world::Scenario& s, const std::string& target_name) {
+RunResult runScenario(const world::Scenario& s, const std::string& target_name, const RunOptions& options) {
   requireSupported(s);
   const world::Target* target = s.findTarget(target_name);
   if (!target) throw Error(s.source + ": no target '" + target_name + "'");
@@ -54,9 +55,15 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name) 
   auto controller = planner->makeController(r.problem, r.plan);
 
   sim::Simulator simulator(s);
-  SimulatedCar car(simulator, 1.0 / s.run.physics_rate_hz);
+  const double physicsDt = 1.0 / s.run.physics_rate_hz;
+  SimulatedCar car(simulator, physicsDt);
+  std::unique_ptr<RunRecorder> recorder;
+  if (!options.record_dir.empty()) recorder = std::make_unique<RunRecorder>(s, options.record_dir);
   r.min_clearance_m = simulator.clearance();
-  car.setStepObserver([&](const sim::Simulator& sm) { r.min_clearance_m = std::min(r.min_clearance_m, sm.clearance()); });
+  car.setStepObserver([&](const sim::Simulator& sm) {
+    r.min_clearance_m = std::min(r.min_clearance_m, sm.clearance());
+    if (recorder) recorder->onPhysicsStep(sm, physicsDt);
+  });
   Navigator nav(car, *controller, r.problem, {1.0 / s.run.control_rate_hz, s.run.max_time});
 
   r.min_h = std::numeric_limits<double>::infinity();
@@ -79,6 +86,10 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name) 
       r.trajectory.push_back({simulator.time(), p, 0.0, 0.0, hh, simulator.clearance()});
       break;
     }
+  }
+  if (recorder) {
+    recorder->finish();
+    r.recorded_frames = recorder->frames();
   }
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.sim_time_s = simulator.time();

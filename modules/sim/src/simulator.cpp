@@ -137,6 +137,8 @@ void Simulator::step(double dt) {
 }
 
 double Simulator::time() const { return impl_->t; }
+double Simulator::commandedSpeed() const { return impl_->v; }
+double Simulator::commandedTurnRate() const { return impl_->omega; }
 
 Pose2 Simulator::carPose() const {
   const b2Vec2 p = impl_->car->GetPosition();

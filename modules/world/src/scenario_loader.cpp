@@ -162,7 +162,7 @@ ConfigOverride parseOverride(const std::string& text) {
 const std::vector<std::string>& knownScenarioSections() {
   static const std::vector<std::string> names = {"scenario", "room", "car", "camera", "run",
                                                  "planner.cbf", "planner.apf", "planner.voronoi",
-                                                 "vslam", "teb", "mapping"};
+                                                 "render", "vslam", "teb", "mapping"};
   return names;
 }
 

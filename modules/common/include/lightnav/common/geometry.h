@@ -65,3 +65,16 @@ double rectCircleDistance(const OrientedRect& r, const Circle& c);
 double polylineLength(const std::vector<Vec2>& pts);
 
 }  // namespace lightnav
+
+namespace lightnav {
+
+// A unit quaternion (x, y, z, w), as TUM trajectory files write rotations.
+struct Quaternion {
+  double x = 0, y = 0, z = 0, w = 1;
+};
+
+// The quaternion of the rotation whose matrix has these columns (orthonormal, right-handed).
+Quaternion quaternionFromColumns(const std::array<double, 3>& c0, const std::array<double, 3>& c1,
+                                 const std::array<double, 3>& c2);
+
+}  // namespace lightnav

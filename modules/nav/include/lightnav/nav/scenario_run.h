@@ -22,6 +22,7 @@ struct RunResult {
   double min_h = 0;            // over every control cycle and SRP circle
   OmegaStats omega;
   int fallback_cycles = 0;     // cycles where the controller's QP was infeasible
+  std::size_t recorded_frames = 0;  // RGB-D frames written with --record
   double plan_time_ms = 0;     // global plan (wall clock)
   double wall_time_s = 0;      // the whole drive (wall clock)
   double sim_time_s = 0;
@@ -33,8 +34,12 @@ struct RunResult {
   std::vector<RunSample> trajectory;
 };
 
+struct RunOptions {
+  std::string record_dir;  // non-empty: record run.rawlog and groundtruth.txt there (run_recorder.h)
+};
+
 // Runs `scenario` toward target `target_name` (which must exist). Throws lightnav::Error for bad
 // algorithm options, or an option combination this build cannot run.
-RunResult runScenario(const world::Scenario& scenario, const std::string& target_name);
+RunResult runScenario(const world::Scenario& scenario, const std::string& target_name, const RunOptions& options = {});
 
 }  // namespace lightnav::nav

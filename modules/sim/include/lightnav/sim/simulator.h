@@ -28,6 +28,8 @@ class Simulator {
   void step(double dt);
 
   double time() const;                 // simulated time (s)
+  double commandedSpeed() const;       // the command being applied (m/s)
+  double commandedTurnRate() const;    // (rad/s)
   Pose2 carPose() const;               // true pose of the car's midpoint
   double carSpeed() const;             // actual forward speed (m/s)
   double carTurnRate() const;          // actual turn rate (rad/s)

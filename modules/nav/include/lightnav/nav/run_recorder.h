@@ -1,0 +1,37 @@
+#pragma once
+// `lightnav run --record`: while the car drives, renders the camera's RGB-D frames at [camera]
+// rate_hz from the true pose and writes run.rawlog (MRPT: every frame as a CObservation3DRangeScan, a
+// CObservationOdometry stream integrated from the commanded velocities with noise, and the ground
+// truth as CObservationRobotPose), plus groundtruth.txt, the camera's true pose per frame in TUM
+// format (timestamp tx ty tz qx qy qz qw, optical frame: x right, y down, z forward).
+// Files appear only when finish() completes (temporary names until then).
+#include <memory>
+#include <string>
+
+#include "lightnav/sim/simulator.h"
+#include "lightnav/world/scenario.h"
+
+namespace lightnav::nav {
+
+struct RecordingOptions {
+  double odometry_speed_noise = 0.02;  // relative sigma of the integrated forward speed
+  double odometry_turn_noise = 0.01;   // sigma added to the turn rate (rad/s)
+};
+
+class RunRecorder {
+ public:
+  // Throws lightnav::Error for a bad [render] section or an unwritable directory.
+  RunRecorder(const world::Scenario& scenario, const std::string& dir, const RecordingOptions& options = {});
+  ~RunRecorder();
+  // After every physics step: integrates odometry and records a frame when one is due.
+  void onPhysicsStep(const sim::Simulator& sim, double dt);
+  // Closes run.rawlog and writes groundtruth.txt.
+  void finish();
+  std::size_t frames() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lightnav::nav
