@@ -13,9 +13,11 @@ namespace {
 // Random streams of the scene's decoration (independent of the frames' noise streams).
 constexpr std::uint64_t kDecorationStream = 0x4445434fULL;  // "DECO"
 
-// Decoration resolution: about 5 mm per texel on walls and floor (what a pixel covers at 2.3 m),
-// 2 cm on the ceiling, sides rounded up to powers of two and capped for large rooms.
-constexpr double kWallTexel = 0.005, kCeilingTexel = 0.02;
+// Decoration resolution: about 5 mm per texel on walls (what a pixel covers at 2.3 m), 1 cm on the
+// floor (seen at a slant from 0.25 m, its pixels cover more of it) and 2 cm on the ceiling; sides
+// rounded up to powers of two and capped for large rooms. Texture memory matters: it is what the
+// shading loop waits for.
+constexpr double kWallTexel = 0.005, kFloorTexel = 0.01, kCeilingTexel = 0.02;
 constexpr int kMaxTextureSide = 2048;
 
 int powerOfTwoAtLeast(double v, int lo, int hi) {
@@ -82,8 +84,8 @@ Scene buildScene(const world::Scenario& scenario) {
 
   // Floor and ceiling: texel column 0 at min x, row 0 at max y.
   {
-    const int w = powerOfTwoAtLeast(room.size_x / kWallTexel, 64, kMaxTextureSide);
-    const int h = powerOfTwoAtLeast(room.size_y / kWallTexel, 64, kMaxTextureSide);
+    const int w = powerOfTwoAtLeast(room.size_x / kFloorTexel, 64, kMaxTextureSide);
+    const int h = powerOfTwoAtLeast(room.size_y / kFloorTexel, 64, kMaxTextureSide);
     Random rng = nextRng();
     scene.roomMaterial[kFloor] = addMaterial(scene, paintFloor(rng, room.size_x, room.size_y, w, h), w / room.size_x, h / room.size_y);
   }
