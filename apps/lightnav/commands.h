@@ -11,6 +11,7 @@ int planCommand(const std::vector<std::string>& args);
 int benchCommand(const std::vector<std::string>& args);
 int benchMergeCommand(const std::vector<std::string>& args);
 int generateCommand(const std::vector<std::string>& args);
+int exportTumCommand(const std::vector<std::string>& args);
 int trackCommand(const std::vector<std::string>& args);
 
 }  // namespace lightnav::cli

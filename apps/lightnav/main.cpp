@@ -20,6 +20,7 @@ const char* kUsage =
     "        [--tables K]] [--shard i/N] [--out DIR]     the comparison study: bench.csv, bench.md, compare.png\n"
     "  bench-merge SHARD_DIR... --out DIR               join the outputs of bench --shard runs\n"
     "  generate --random N [--seed S] [--tables K] --out DIR   write generated rooms as scenario files\n"
+    "  export-tum RUN.rawlog --out DIR                  a recorded run as a TUM RGB-D folder\n"
     "  track --tum DIR [--camera fr1|fr2|fr3|FILE.ini] [--no-epipolar-culling] [--set vslam.KEY=VAL]... [--out DIR]\n"
     "        RGB-D tracker on a recorded sequence: trajectory.txt, metrics.json (ATE, RPE), trajectory.png\n"
     "  --help | --version;  lightnav SUBCOMMAND --help\n"
@@ -52,9 +53,10 @@ int main(int argc, char** argv) {
     if (cmd == "bench") return lightnav::cli::benchCommand(rest);
     if (cmd == "bench-merge") return lightnav::cli::benchMergeCommand(rest);
     if (cmd == "generate") return lightnav::cli::generateCommand(rest);
+    if (cmd == "export-tum") return lightnav::cli::exportTumCommand(rest);
     if (cmd == "track") return lightnav::cli::trackCommand(rest);
     throw lightnav::Error("unknown subcommand '" + cmd + "'" +
-                          lightnav::didYouMeanHint(cmd, {"run", "plan", "bench", "bench-merge", "generate", "track"}) +
+                          lightnav::didYouMeanHint(cmd, {"run", "plan", "bench", "bench-merge", "generate", "export-tum", "track"}) +
                           " (see lightnav --help)");
   } catch (const lightnav::Error& e) {
     std::cerr << "lightnav: error: " << e.what() << "\n";

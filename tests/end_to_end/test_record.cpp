@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 #include <mrpt/obs/CObservation3DRangeScan.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
 
 #include "cli_runner.h"
@@ -52,4 +54,48 @@ TEST(Record, RawlogAndGroundTruthOfAPaperRoomRun) {
     EXPECT_NE(info.find("RGBD"), std::string::npos) << info;
     EXPECT_NE(info.find("ODOMETRY"), std::string::npos) << info;
   }
+}
+
+TEST(Record, ExportTumAndDamagedLogs) {
+  const std::string dir = scratchDir("export");
+  const std::string room = std::string(LIGHTNAV_SOURCE_DIR) + "/scenarios/paper_room.ini";
+  ASSERT_EQ(runLightnav("run " + room + " --target t3 --record --set camera.width=160 --set camera.height=120 "
+                        "--set camera.rate_hz=4 --out " + dir + "/run").exit_code, 0);
+  const CliResult e = runLightnav("export-tum " + dir + "/run/run.rawlog --out " + dir + "/tum");
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  // The camera pose composed from the log's car pose and sensor pose equals the recorder's own.
+  auto body = [](const std::string& text) {
+    std::string out;
+    std::istringstream in(text);
+    for (std::string l; std::getline(in, l);)
+      if (!l.empty() && l[0] != '#') out += l + "\n";
+    return out;
+  };
+  const std::string gt = body(readFile(dir + "/tum/groundtruth.txt"));
+  EXPECT_FALSE(gt.empty());
+  EXPECT_EQ(gt, body(readFile(dir + "/run/groundtruth.txt")));
+  // One rgb and one depth file per frame; depth is a 16-bit PNG (IHDR bit depth, byte 24).
+  std::istringstream depthIndex(body(readFile(dir + "/tum/depth.txt")));
+  std::string ts, file;
+  int frames = 0;
+  while (depthIndex >> ts >> file) {
+    const std::string png = readFile(dir + "/tum/" + file);
+    ASSERT_GT(png.size(), 25u) << file;
+    EXPECT_EQ(int(static_cast<unsigned char>(png[24])), 16) << file;
+    ++frames;
+  }
+  EXPECT_EQ(std::count(gt.begin(), gt.end(), '\n'), frames);
+  // A log cut in half: one line, exit 2, no index written.
+  const std::string log = readFile(dir + "/run/run.rawlog");
+  {
+    std::ofstream cut(dir + "/cut.rawlog", std::ios::binary);
+    cut.write(log.data(), std::streamsize(log.size() / 2));
+  }
+  const CliResult bad = runLightnav("export-tum " + dir + "/cut.rawlog --out " + dir + "/tum_cut");
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
+  EXPECT_NE(bad.err.find("cut.rawlog"), std::string::npos) << bad.err;
+  EXPECT_FALSE(pathExists(dir + "/tum_cut"));
+  std::ofstream(dir + "/garbage.rawlog") << "this is not a rawlog at all";
+  EXPECT_EQ(runLightnav("export-tum " + dir + "/garbage.rawlog --out " + dir + "/tum_g").exit_code, 2);
 }

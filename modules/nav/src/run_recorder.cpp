@@ -6,6 +6,7 @@
 #include "lightnav/common/atomic_file.h"
 #include "lightnav/common/random.h"
 #include "lightnav/render/camera_model.h"
+#include "lightnav/render/mrpt_observation.h"
 #include "lightnav/render/rawlog_writer.h"
 #include "lightnav/render/renderer.h"
 
@@ -15,7 +16,9 @@ namespace {
 // The odometry stream's random draws: a stream of the scenario seed of its own.
 constexpr std::uint64_t kOdometryStream = 0x0d0;
 
-std::string tumLine(double t, const render::Pose3& sensorInWorld) {
+}  // namespace
+
+std::string tumPoseLine(double t, const render::Pose3& sensorInWorld) {
   const auto axes = render::opticalAxes(sensorInWorld);
   const Quaternion q = quaternionFromColumns(axes.right, axes.down, axes.forward);
   char buf[200];
@@ -23,8 +26,6 @@ std::string tumLine(double t, const render::Pose3& sensorInWorld) {
                 sensorInWorld.z, q.x, q.y, q.z, q.w);
   return buf;
 }
-
-}  // namespace
 
 struct RunRecorder::Impl {
   Impl(const world::Scenario& s, const std::string& d, const RecordingOptions& o)
@@ -65,7 +66,8 @@ void RunRecorder::onPhysicsStep(const sim::Simulator& sim, double dt) {
   im.writer->writeFrame(im.frame);
   im.writer->writeOdometry(t, im.odometry, v, w);
   im.writer->writeGroundTruth(t, sim.carPose());
-  im.groundTruth += tumLine(t, im.frame.sensor_in_world);
+  // Stamped like the rawlog (UNIX time kSimulationEpoch + t), so both files line up.
+  im.groundTruth += tumPoseLine(render::kSimulationEpoch + t, im.frame.sensor_in_world);
   ++im.frames;
 }
 

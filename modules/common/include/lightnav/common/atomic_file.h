@@ -17,6 +17,9 @@ void commitTemporaryFile(const std::string& tmpPath, const std::string& path);
 // Creates a directory and its parents (mkdir -p). Throws Error naming the path on failure.
 void makeDirectories(const std::string& path);
 
+// Removes a file or a directory tree (no error if it does not exist).
+void removeTree(const std::string& path);
+
 // The whole content of a regular file. Throws Error "PATH: cannot open: why" otherwise.
 std::string readWholeFile(const std::string& path);
 

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "lightnav/render/rgbd_frame.h"
 #include "lightnav/sim/simulator.h"
 #include "lightnav/world/scenario.h"
 
@@ -17,6 +18,9 @@ struct RecordingOptions {
   double odometry_speed_noise = 0.02;  // relative sigma of the integrated forward speed
   double odometry_turn_noise = 0.01;   // sigma added to the turn rate (rad/s)
 };
+
+// One TUM trajectory line: time (s), the camera's position and its optical frame's orientation.
+std::string tumPoseLine(double t, const render::Pose3& sensorInWorld);
 
 class RunRecorder {
  public:

@@ -1,0 +1,21 @@
+#pragma once
+// `lightnav export-tum`: turns an MRPT rawlog of RGB-D observations (a `run --record` log, or any
+// other) into a TUM RGB-D folder that any TUM-reading tool accepts: rgb/ and depth/ PNGs (depth
+// 16-bit, 5000 per metre), rgb.txt and depth.txt ("timestamp filename"), and, when the log holds
+// ground truth (CObservationRobotPose after each frame, as lightnav records it), groundtruth.txt with
+// the camera's pose. Timestamps are the observations' UNIX times. Streams the log frame by frame.
+#include <cstddef>
+#include <string>
+
+namespace lightnav::nav {
+
+struct TumExportSummary {
+  std::size_t frames = 0;
+  std::size_t ground_truth_poses = 0;
+};
+
+// Throws lightnav::Error for a missing, truncated or corrupt log, or an unwritable folder; the text
+// index files are written last (atomically), so an interrupted export has no index.
+TumExportSummary exportRawlogToTum(const std::string& rawlogPath, const std::string& dir);
+
+}  // namespace lightnav::nav
