@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -131,13 +132,20 @@ int trackCommand(const std::vector<std::string>& argv) {
   }
 
   std::vector<vslam::StampedPose> estimate;
+  std::vector<std::size_t> estimateFrame;  // result index of each estimate
+  for (std::size_t i = 0; i < results.size(); ++i)
+    if (results[i].state == vslam::TrackingState::Ok) estimate.push_back({results[i].timestamp, results[i].T_wc}), estimateFrame.push_back(i);
+  vslam::TrajectoryErrors err;
+  const bool withTruth = seq.hasGroundTruth() && estimate.size() >= 3;
+  if (withTruth) err = vslam::evaluateTrajectory(estimate, seq.groundTruth());
+  std::vector<double> frameError(results.size(), std::nan(""));
+  for (const auto& [k, e] : err.position_errors) frameError[estimateFrame[k]] = e;
   int lost = 0, keyframes = 0;
   CsvTable frames({"index", "timestamp", "state", "reason", "keyframe", "features", "features_with_depth", "frame_matches",
                    "rejected_direction", "flow_pairs", "flow_inliers", "culled_epipolar", "map_matches", "inliers", "ms",
-                   "tx", "ty", "tz", "qx", "qy", "qz", "qw", "sigma_x_m", "sigma_y_m", "sigma_z_m"});
+                   "tx", "ty", "tz", "qx", "qy", "qz", "qw", "sigma_x_m", "sigma_y_m", "sigma_z_m", "ate_error_m"});
   for (const auto& r : results) {
-    if (r.state == vslam::TrackingState::Ok) estimate.push_back({r.timestamp, r.T_wc});
-    else ++lost;
+    if (r.state != vslam::TrackingState::Ok) ++lost;
     keyframes += r.keyframe;
     const Eigen::Quaterniond q(r.T_wc.linear());
     const Eigen::Vector3d t = r.T_wc.translation();
@@ -150,7 +158,7 @@ int trackCommand(const std::vector<std::string>& argv) {
         .cell(double(r.rejected_direction)).cell(double(r.flow_pairs)).cell(double(r.flow_inliers)).cell(double(r.culled_epipolar))
         .cell(double(r.map_matches)).cell(double(r.inliers)).cell(r.ms).cell(t.x()).cell(t.y()).cell(t.z())
         .cell(q.x()).cell(q.y()).cell(q.z()).cell(q.w()).cell(std::sqrt(std::max(0.0, Pc(0, 0))))
-        .cell(std::sqrt(std::max(0.0, Pc(1, 1)))).cell(std::sqrt(std::max(0.0, Pc(2, 2))));
+        .cell(std::sqrt(std::max(0.0, Pc(1, 1)))).cell(std::sqrt(std::max(0.0, Pc(2, 2)))).cell(frameError[r.index]);
   }
   const vslam::TrackerStats st = tracker.stats();
   JsonObject j;
@@ -164,10 +172,7 @@ int trackCommand(const std::vector<std::string>& argv) {
       .add("load_ms_per_frame_mean", mean(loadMs))
       .add("local_ba_runs", int(st.local_ba_runs))
       .add("local_ba_ms_mean", st.local_ba_runs ? st.local_ba_ms_total / double(st.local_ba_runs) : 0.0);
-  vslam::TrajectoryErrors err;
-  const bool withTruth = seq.hasGroundTruth() && estimate.size() >= 3;
   if (withTruth) {
-    err = vslam::evaluateTrajectory(estimate, seq.groundTruth());
     j.add("ate_rmse_m", err.ate_rmse_m).add("ate_mean_m", err.ate_mean_m).add("ate_median_m", err.ate_median_m)
         .add("ate_max_m", err.ate_max_m).add("ate_pairs", int(err.associated))
         .add("rpe_m_per_s", err.rpe_m_per_s).add("rpe_deg_per_s", err.rpe_deg_per_s).add("rpe_pairs", int(err.rpe_pairs));

@@ -14,3 +14,9 @@ lightnav_add_module(vslam
   PRIVATE_DEPS opencv_core opencv_imgproc opencv_imgcodecs opencv_features2d opencv_video opencv_calib3d)
 # The inner loops (projections, Hamming distances, normal equations) never read errno or FP flags.
 target_compile_options(lightnav_vslam PRIVATE -fno-math-errno -fno-trapping-math)
+
+# Rendered frames (and, through them, MRPT rawlogs) as tracker input, when the renderer is in the build.
+if(TARGET lightnav_render)
+  target_sources(lightnav_vslam PRIVATE src/render_frames.cpp)
+  target_link_libraries(lightnav_vslam PUBLIC lightnav::render)
+endif()

@@ -1,5 +1,6 @@
 #include "lightnav/vslam/camera.h"
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 
 #include <cmath>
@@ -46,9 +47,22 @@ Eigen::Vector2d RgbdCamera::undistort(const Eigen::Vector2d& px) const {
   return u;
 }
 
+Eigen::Vector2d RgbdCamera::rollingShutterCorrect(const Eigen::Vector2d& px, double row, const Eigen::Vector3d& omega) const {
+  if (readout <= 0 || height <= 0) return px;
+  const double tau = (row / height - 0.5) * readout;
+  const Eigen::Vector3d phi = omega * tau;
+  const double th = phi.norm();
+  if (th < 1e-12) return px;
+  const Eigen::Vector3d ray((px.x() - cx) / fx, (px.y() - cy) / fy, 1.0);
+  const Eigen::Vector3d r = Eigen::AngleAxisd(th, phi / th) * ray;
+  if (!(r.z() > 1e-9)) return px;
+  return {fx * r.x() / r.z() + cx, fy * r.y() / r.z() + cy};
+}
+
 RgbdCamera tumCamera(const std::string& name, bool undistort) {
   RgbdCamera c;
   c.name = name;
+  c.readout = kKinectReadout;
   if (name == "fr1") {
     c.fx = 517.3, c.fy = 516.5, c.cx = 318.6, c.cy = 255.3;
     c.k1 = 0.2624, c.k2 = -0.9531, c.p1 = -0.0054, c.p2 = 0.0026, c.k3 = 1.1633;
@@ -84,6 +98,7 @@ RgbdCamera loadCameraFile(const std::string& path) {
   c.k3 = s.number("k3", 0);
   c.depth_factor = s.number("depth_factor", c.depth_factor, pos);
   c.bf = s.number("bf", c.bf, pos);
+  c.readout = s.number("readout", c.readout, NumberRule::between(0, 0.1));
   s.rejectUnreadKeys();
   return c;
 }

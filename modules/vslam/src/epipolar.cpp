@@ -75,7 +75,8 @@ void FlowEpipolarEstimator::reset() {
 }
 
 EpipolarGeometry FlowEpipolarEstimator::estimate(const std::vector<Eigen::Vector2d>& previous,
-                                                 const std::vector<Eigen::Vector2d>& guess) {
+                                                 const std::vector<Eigen::Vector2d>& guess, const PixelMap& prevMap,
+                                                 const PixelMap& curMap) {
   Impl& im = *impl_;
   EpipolarGeometry g;
   if (im.prevPyr.empty() || im.curPyr.empty() || previous.size() != guess.size() || int(previous.size()) < im.opt.min_pairs)
@@ -96,8 +97,9 @@ EpipolarGeometry FlowEpipolarEstimator::estimate(const std::vector<Eigen::Vector
   for (std::size_t k = 0; k < p0.size(); ++k) {
     if (!status[k] || err[k] > im.opt.max_error) continue;
     if (!(p1[k].x >= 0 && p1[k].x < W && p1[k].y >= 0 && p1[k].y < H)) continue;
-    a.push_back(im.cam.undistort({p0[k].x, p0[k].y}));
-    b.push_back(im.cam.undistort({p1[k].x, p1[k].y}));
+    const Eigen::Vector2d q0(p0[k].x, p0[k].y), q1(p1[k].x, p1[k].y);
+    a.push_back(prevMap ? prevMap(q0) : im.cam.undistort(q0));
+    b.push_back(curMap ? curMap(q1) : im.cam.undistort(q1));
   }
   return fundamentalFromPairs(a, b, im.opt);
 }

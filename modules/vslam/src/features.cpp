@@ -45,10 +45,21 @@ void assignGrid(FeatureSet& set, const FeatureGrid& layout) {
   set.grid.cells.assign(std::size_t(layout.cols) * layout.rows, {});
   set.grid_id.assign(set.keypoints.size(), -1);
   for (std::size_t i = 0; i < set.keypoints.size(); ++i) {
-    const int id = set.grid.cellOf(set.keypoints[i].ux, set.keypoints[i].uy);
+    int c, r;
+    set.grid.cellCoords(set.keypoints[i].ux, set.keypoints[i].uy, c, r);
+    const int id = r * set.grid.cols + c;
     set.grid_id[i] = id;
-    if (id >= 0) set.grid.cells[id].push_back(int(i));
+    set.grid.cells[std::size_t(id)].push_back(int(i));
   }
+}
+
+void correctRollingShutter(FeatureSet& set, const RgbdCamera& cam, const Eigen::Vector3d& omega) {
+  for (Keypoint& k : set.keypoints) {
+    const Eigen::Vector2d u = cam.rollingShutterCorrect({k.ox, k.oy}, k.y, omega);
+    k.ux = float(u.x()), k.uy = float(u.y());
+    if (k.depth > 0) k.u_right = float(k.ux - cam.bf / k.depth);
+  }
+  assignGrid(set, set.grid);
 }
 
 struct FeatureExtractor::Impl {
@@ -124,6 +135,12 @@ FeatureSet FeatureExtractor::extract(const RgbdInput& frame) const {
   std::vector<Eigen::Vector2d> und(kps.size());
   std::vector<std::vector<int>> buckets(out.grid.cells.size());
   for (std::size_t i = 0; i < kps.size(); ++i) {
+    // cv::ORB reports a level-l corner at pixel p_l as p_l * s_l; with the pyramid's pixel-centre
+    // aligned resizing the level-0 position of that pixel centre is (p_l + 0.5) s_l - 0.5.
+    const int level = std::clamp(kps[i].octave, 0, im.opt.levels - 1);
+    const float shift = float(0.5 * (im.scale[std::size_t(level)] - 1.0));
+    kps[i].pt.x += shift;
+    kps[i].pt.y += shift;
     und[i] = cam.undistort({kps[i].pt.x, kps[i].pt.y});
     const int id = out.grid.cellOf(und[i].x(), und[i].y());
     if (id >= 0) buckets[id].push_back(int(i));
@@ -152,7 +169,8 @@ FeatureSet FeatureExtractor::extract(const RgbdInput& frame) const {
     const cv::KeyPoint& k = kps[std::size_t(i)];
     Keypoint p;
     p.x = k.pt.x, p.y = k.pt.y;
-    p.ux = float(und[i].x()), p.uy = float(und[i].y());
+    p.ox = p.ux = float(und[i].x());
+    p.oy = p.uy = float(und[i].y());
     p.level = std::clamp(k.octave, 0, im.opt.levels - 1);
     p.angle = k.angle;
     p.response = k.response;

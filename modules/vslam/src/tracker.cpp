@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <unordered_map>
 
 #include "lightnav/common/error.h"
@@ -60,7 +62,9 @@ struct Tracker::Impl {
   Frame last;
   bool initialized = false;
   bool haveVelocity = false;
-  Eigen::Isometry3d velocity = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d velocity = Eigen::Isometry3d::Identity();  // T_cw(cur) = velocity T_cw(last)
+  double velocityDt = 0;                                          // the time step of `velocity` (s)
+  Eigen::Vector3d lastOmega = Eigen::Vector3d::Zero();            // angular rate used for the last frame (rad/s)
   int lostInRow = 0;
   long frames = 0;
   long lastKfFrame = -1;
@@ -75,10 +79,16 @@ struct Tracker::Impl {
 
   int weight(const MapPoint& mp) const { return mp.observationWeight(map.keyframes); }
 
-  PoseObservation observation(const Frame& f, int kp, const MapPoint& mp) const {
+  // The camera's angular rate (rad/s, camera frame) of a step T_cw(b) = step T_cw(a) taking dt.
+  static Eigen::Vector3d angularRate(const Eigen::Isometry3d& step, double dt) {
+    if (!(dt > 1e-4 && dt < 0.5)) return Eigen::Vector3d::Zero();
+    return -logSO3(step.linear()) / dt;
+  }
+
+  PoseObservation observation(const Frame& f, int kp, const Eigen::Vector3d& X) const {
     const Keypoint& k = f.features.keypoints[std::size_t(kp)];
     PoseObservation o;
-    o.X_w = mp.X;
+    o.X_w = X;
     o.uv = {k.ux, k.uy};
     o.u_right = k.u_right;
     o.inv_sigma2 = invSigma2[std::size_t(k.level)];
@@ -177,7 +187,7 @@ struct Tracker::Impl {
 
   bool needKeyFrame(const Frame& f, int inliers) const {
     const int nKfs = int(map.keyframes.size());
-    const int minObs = nKfs <= 2 ? 2 : 3;
+    const int minObs = nKfs <= 2 ? std::min(2, opt.keyframe_min_observations) : opt.keyframe_min_observations;
     int refMatches = 0;
     if (refKf >= 0)
       for (int p : map.keyframes[std::size_t(refKf)].points)
@@ -196,20 +206,24 @@ struct Tracker::Impl {
     const bool c1b = since >= opt.keyframe_min_frames;
     const bool c1c = inliers < 0.25 * refMatches || needClose;
     const bool c2 = (inliers < ratio * refMatches || needClose) && inliers > 15;
+    if (std::getenv("LIGHTNAV_VSLAM_DEBUG")) std::fprintf(stderr, "frame %ld ref %d refMatches %d inliers %d close %d/%d since %ld\n", f.id, refKf, refMatches, inliers, trackedClose, untrackedClose, since);
     return (c1a || c1b || c1c) && c2;
   }
 
-  // Frame-to-frame sources: the last frame's tracked points projected with T.
-  void frameSources(const Eigen::Isometry3d& T, std::vector<MatchSource>& src, std::vector<int>& srcKp) const {
+  // Frame-to-frame sources: the last frame's tracked map points and, as ORB-SLAM's "visual odometry"
+  // points, its other close features with a depth reading (temporary points, never in the map),
+  // projected with T. srcX: world position per source; srcPoint: map point id or -1 (temporary).
+  void frameSources(const Eigen::Isometry3d& T, std::vector<MatchSource>& src, std::vector<int>& srcKp,
+                    std::vector<Eigen::Vector3d>& srcX, std::vector<int>& srcPoint) const {
     src.clear();
     srcKp.clear();
-    for (std::size_t i = 0; i < last.points.size(); ++i) {
-      const int p = last.points[i];
-      if (p < 0 || last.outlier[i] || map.points[std::size_t(p)].bad) continue;
-      const Eigen::Vector3d Xc = T * map.points[std::size_t(p)].X;
-      if (!(Xc.z() > 0.05)) continue;
+    srcX.clear();
+    srcPoint.clear();
+    const auto add = [&](std::size_t i, const Eigen::Vector3d& X, int p) {
+      const Eigen::Vector3d Xc = T * X;
+      if (!(Xc.z() > 0.05)) return;
       const Eigen::Vector2d uv = projectPinhole(cam, Xc);
-      if (!inBounds(uv)) continue;
+      if (!inBounds(uv)) return;
       const Keypoint& k = last.features.keypoints[i];
       MatchSource s;
       s.predicted = uv;
@@ -219,6 +233,26 @@ struct Tracker::Impl {
       s.previous = {k.ux, k.uy};
       src.push_back(s);
       srcKp.push_back(int(i));
+      srcX.push_back(X);
+      srcPoint.push_back(p);
+    };
+    std::vector<std::pair<float, int>> temporary;
+    for (std::size_t i = 0; i < last.points.size(); ++i) {
+      const int p = last.points[i];
+      if (p >= 0 && !last.outlier[i] && !map.points[std::size_t(p)].bad) {
+        add(i, map.points[std::size_t(p)].X, p);
+      } else if (opt.temporary_points && last.features.keypoints[i].depth > 0) {
+        temporary.emplace_back(last.features.keypoints[i].depth, int(i));
+      }
+    }
+    std::sort(temporary.begin(), temporary.end());
+    const Eigen::Isometry3d Twc = last.T_cw.inverse();
+    int n = 0;
+    for (const auto& [z, i] : temporary) {
+      if (z > opt.close_depth && n >= opt.new_points_min) break;
+      const Keypoint& k = last.features.keypoints[std::size_t(i)];
+      add(std::size_t(i), Twc * backProject(cam, k.ux, k.uy, z), -1);
+      ++n;
     }
   }
 
@@ -265,6 +299,14 @@ struct Tracker::Impl {
     cur.outlier.assign(cur.features.size(), 0);
     res.features = int(cur.features.size());
     res.features_with_depth = cur.features.withDepth();
+    // Rolling shutter: correct the keypoints with the motion model's angular rate (again below with
+    // the measured one).
+    const bool rollingShutter = cam.readout > 0;
+    Eigen::Vector3d omega = Eigen::Vector3d::Zero();
+    if (rollingShutter && initialized && haveVelocity) {
+      omega = angularRate(velocity, velocityDt);
+      correctRollingShutter(cur.features, cam, omega);
+    }
     if (opt.epipolar_culling) {
       flow.pushFrame(in);
       flowPrev = flowCur;
@@ -288,6 +330,7 @@ struct Tracker::Impl {
 
     if (!initialized || lostInRow >= opt.lost_reset_frames) {
       startMap(cur, Tpred);
+      lastOmega = Eigen::Vector3d::Zero();
       res.state = TrackingState::Ok;
       res.initialized_map = true;
       res.keyframe = true;
@@ -299,26 +342,37 @@ struct Tracker::Impl {
       return finish(res);
     }
 
-    // 1. Frame to frame: prediction, grid search, wider search when too few matches.
+    // 1. Frame to frame: prediction, grid search; a wider search (without the direction check, whose
+    //    reference is the prediction) when too few matches pass or the direction check rejects many
+    //    (then the motion model was wrong), and finally a zero-motion prediction.
     std::vector<MatchSource> src;
-    std::vector<int> srcKp;
+    std::vector<int> srcKp, srcPoint;
+    std::vector<Eigen::Vector3d> srcX;
     std::vector<Match> matches;
     MatchStats mst;
     Eigen::Isometry3d Tsearch = Tpred;
     struct Attempt {
       bool velocityModel;
       int extraRing;
+      bool directionCheck;
     };
-    const Attempt attempts[] = {{true, lostInRow > 0 ? 1 : 0}, {true, lostInRow > 0 ? 2 : 1}, {false, 2}};
+    const int lostRing = lostInRow > 0 ? 1 : 0;
+    const Attempt attempts[] = {{true, lostRing, true}, {true, lostRing + 1, false}, {false, 2, false}};
     for (const Attempt& a : attempts) {
       Tsearch = a.velocityModel ? Tpred : last.T_cw;
-      frameSources(Tsearch, src, srcKp);
+      frameSources(Tsearch, src, srcKp, srcX, srcPoint);
       MatchOptions mo = opt.frame_match;
       mo.ring += a.extraRing;
+      mo.direction_check = mo.direction_check && a.directionCheck;
+      if (a.extraRing > 0 && mo.radius > 0) mo.radius *= 2;
       matches = matchByProjection(src, cur.features, mo, nullptr, &mst);
-      if (int(matches.size()) >= opt.frame_match_min) break;
+      res.rejected_direction += mst.rejected_direction;
+      if (std::getenv("LIGHTNAV_VSLAM_DEBUG"))
+        std::fprintf(stderr, "frame %ld f2f sources %d none %d dist %d ratio %d mutual %d dir %d matched %d\n", fid, mst.sources,
+                     mst.no_candidate, mst.rejected_distance, mst.rejected_ratio, mst.rejected_mutual, mst.rejected_direction, mst.matched);
+      const bool modelDoubtful = mst.rejected_direction > opt.direction_max_rejected * (mst.matched + mst.rejected_direction);
+      if (int(matches.size()) >= opt.frame_match_min && !modelDoubtful) break;
     }
-    res.rejected_direction = mst.rejected_direction;
 
     // 2. Epipolar culling with LK flow + RANSAC F (eq. 4).
     std::vector<char> culled(matches.size(), 0);
@@ -329,7 +383,10 @@ struct Tracker::Impl {
         prevPx.emplace_back(k.x, k.y);
         guessPx.push_back(cam.distort(src[s].predicted));
       }
-      const EpipolarGeometry geo = flow.estimate(prevPx, guessPx);
+      const Eigen::Vector3d prevOmega = lastOmega, curOmega = omega;
+      const auto prevMap = [&](const Eigen::Vector2d& p) { return cam.rollingShutterCorrect(cam.undistort(p), p.y(), prevOmega); };
+      const auto curMap = [&](const Eigen::Vector2d& p) { return cam.rollingShutterCorrect(cam.undistort(p), p.y(), curOmega); };
+      const EpipolarGeometry geo = rollingShutter ? flow.estimate(prevPx, guessPx, prevMap, curMap) : flow.estimate(prevPx, guessPx);
       res.flow_pairs = geo.tracked;
       res.flow_inliers = geo.valid ? geo.inliers : 0;
       if (geo.valid) {
@@ -341,23 +398,36 @@ struct Tracker::Impl {
       }
     }
 
-    // 3. Motion-only BA on the frame-to-frame matches.
+    // 3. Motion-only BA on the frame-to-frame matches (map points and temporary points).
     std::vector<PoseObservation> obs;
-    std::vector<int> obsKp;
+    std::vector<int> obsKp, obsPoint;
     for (std::size_t m = 0; m < matches.size(); ++m) {
       if (culled[m]) continue;
-      const int kp = matches[m].feature;
-      const int p = last.points[std::size_t(srcKp[std::size_t(matches[m].source)])];
-      cur.points[std::size_t(kp)] = p;
-      obs.push_back(observation(cur, kp, map.points[std::size_t(p)]));
+      const int kp = matches[m].feature, s = matches[m].source;
+      PoseObservation o = observation(cur, kp, srcX[std::size_t(s)]);
+      obs.push_back(o);
       obsKp.push_back(kp);
+      obsPoint.push_back(srcPoint[std::size_t(s)]);
     }
     res.frame_matches = int(obs.size());
     PoseOptimizationResult po = optimizePose(cam, obs, Tsearch, opt.pose);
     if (po.inliers < std::max(10, opt.min_inliers / 2)) return lost("too few inliers");
-    for (std::size_t i = 0; i < obs.size(); ++i)
-      if (!po.inlier[i]) cur.points[std::size_t(obsKp[i])] = -1;
     cur.T_cw = po.T_cw;
+    if (rollingShutter) {  // the measured angular rate of this step
+      omega = angularRate(cur.T_cw * last.T_cw.inverse(), cur.t - last.t);
+      correctRollingShutter(cur.features, cam, omega);
+    }
+    std::vector<PoseObservation> temporaryObs;  // inlier temporary matches stay in the final BA
+    std::vector<char> kpTemporary(cur.features.size(), 0);
+    for (std::size_t i = 0; i < obs.size(); ++i) {
+      if (!po.inlier[i]) continue;
+      if (obsPoint[i] >= 0) {
+        cur.points[std::size_t(obsKp[i])] = obsPoint[i];
+      } else {
+        temporaryObs.push_back(observation(cur, obsKp[i], obs[i].X_w));
+        kpTemporary[std::size_t(obsKp[i])] = 1;
+      }
+    }
 
     // 4. The local map: points of the covisible keyframes, projected and matched, then BA again.
     for (std::size_t i = 0; i < cur.points.size(); ++i)
@@ -390,22 +460,24 @@ struct Tracker::Impl {
         msrcPoint.push_back(p);
       }
     std::vector<char> taken(cur.features.size(), 0);
-    for (std::size_t i = 0; i < cur.points.size(); ++i) taken[i] = cur.points[i] >= 0;
+    for (std::size_t i = 0; i < cur.points.size(); ++i) taken[i] = cur.points[i] >= 0 || kpTemporary[i];
     for (const Match& m : matchByProjection(msrc, cur.features, opt.map_match, &taken))
       cur.points[std::size_t(m.feature)] = msrcPoint[std::size_t(m.source)];
     obs.clear();
     obsKp.clear();
     for (std::size_t i = 0; i < cur.points.size(); ++i) {
       if (cur.points[i] < 0) continue;
-      obs.push_back(observation(cur, int(i), map.points[std::size_t(cur.points[i])]));
+      obs.push_back(observation(cur, int(i), map.points[std::size_t(cur.points[i])].X));
       obsKp.push_back(int(i));
     }
+    const std::size_t mapObs = obs.size();
+    obs.insert(obs.end(), temporaryObs.begin(), temporaryObs.end());
     res.map_matches = int(obs.size());
     po = optimizePose(cam, obs, cur.T_cw, opt.pose);
     res.inliers = po.inliers;
     if (po.inliers < opt.min_inliers) return lost("too few inliers");
     cur.T_cw = po.T_cw;
-    for (std::size_t i = 0; i < obs.size(); ++i) {
+    for (std::size_t i = 0; i < mapObs; ++i) {
       const int kp = obsKp[i];
       if (po.inlier[i]) {
         ++map.points[std::size_t(cur.points[std::size_t(kp)])].found;
@@ -418,7 +490,9 @@ struct Tracker::Impl {
 
     // 5. Motion model, keyframe.
     velocity = cur.T_cw * last.T_cw.inverse();
+    velocityDt = cur.t - last.t;
     haveVelocity = true;
+    lastOmega = omega;
     lostInRow = 0;
     if (needKeyFrame(cur, po.inliers)) {
       const int kf = createKeyFrame(cur, false);

@@ -32,6 +32,7 @@ TrackerOptions TrackerOptions::loadFrom(ConfigSection& s) {
 
   MatchOptions& f = o.frame_match;
   f.ring = int(s.integer("match_ring", f.ring, 0, 10));
+  f.radius = s.number("match_radius", f.radius, NumberRule::atLeast(0));
   f.max_distance = int(s.integer("match_max_distance", f.max_distance, 1, 256));
   f.ratio = s.number("match_ratio", f.ratio, NumberRule::between(0.1, 1.0));
   f.mutual = s.flag("match_mutual", f.mutual);
@@ -40,6 +41,8 @@ TrackerOptions TrackerOptions::loadFrom(ConfigSection& s) {
   f.min_flow_px = s.number("direction_min_flow", f.min_flow_px, NumberRule::atLeast(0));
   f.radius_scale = e.scale;
   o.frame_match_min = int(s.integer("frame_match_min", o.frame_match_min, 0, 10000));
+  o.direction_max_rejected = s.number("direction_max_rejected", o.direction_max_rejected, NumberRule::between(0, 1));
+  o.temporary_points = s.flag("temporary_points", o.temporary_points);
 
   MatchOptions& m = o.map_match;
   m.radius = s.number("map_match_radius", m.radius, pos);
@@ -74,6 +77,7 @@ TrackerOptions TrackerOptions::loadFrom(ConfigSection& s) {
   o.keyframe_ratio = s.number("keyframe_ratio", o.keyframe_ratio, NumberRule::between(0.0, 1.0));
   o.keyframe_max_frames = int(s.integer("keyframe_max_frames", o.keyframe_max_frames, 1, 100000));
   o.keyframe_min_frames = int(s.integer("keyframe_min_frames", o.keyframe_min_frames, 0, 100000));
+  o.keyframe_min_observations = int(s.integer("keyframe_min_observations", o.keyframe_min_observations, 1, 100));
   o.keyframe_close_tracked = int(s.integer("keyframe_close_tracked", o.keyframe_close_tracked, 0, 100000));
   o.keyframe_close_untracked = int(s.integer("keyframe_close_untracked", o.keyframe_close_untracked, 0, 100000));
   o.new_points_min = int(s.integer("new_points_min", o.new_points_min, 0, 100000));

@@ -138,6 +138,7 @@ TrajectoryErrors evaluateTrajectory(const std::vector<StampedPose>& est, const s
   double sum2 = 0;
   for (std::size_t k = 0; k < a.size(); ++k) {
     err.push_back((e.alignment * a[k] - b[k]).norm());
+    e.position_errors.emplace_back(pairs[k].first, err.back());
     sum2 += err.back() * err.back();
     e.ate_mean_m += err.back();
     e.ate_max_m = std::max(e.ate_max_m, err.back());

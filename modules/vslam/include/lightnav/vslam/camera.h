@@ -25,24 +25,34 @@ struct RgbdCamera {
   double k1 = 0, k2 = 0, p1 = 0, p2 = 0, k3 = 0;  // lens distortion (OpenCV model); all 0 = none
   double depth_factor = 5000;      // depth image value per metre (TUM 5000, lightnav renders 1000)
   double bf = 40.0;                // virtual baseline times fx (px m); ORB-SLAM's TUM value
+  // Rolling shutter: the rows are exposed one after the other over `readout` seconds, top row first,
+  // the frame's timestamp being the middle row's time. 0: a global shutter.
+  double readout = 0;
 
   bool hasDistortion() const { return k1 != 0 || k2 != 0 || p1 != 0 || p2 != 0 || k3 != 0; }
   // Undistorted -> distorted pixel coordinates (the forward lens model).
   Eigen::Vector2d distort(const Eigen::Vector2d& undistortedPx) const;
   // Distorted -> undistorted pixel coordinates (iterative inverse of distort()).
   Eigen::Vector2d undistort(const Eigen::Vector2d& distortedPx) const;
+  // Where an undistorted position seen at image row `row` would appear at the middle row's time, for
+  // a camera turning at `omega` (rad/s, camera frame): the bearing rotated by exp(omega tau), tau the
+  // row's time offset. Identity without a rolling shutter.
+  Eigen::Vector2d rollingShutterCorrect(const Eigen::Vector2d& undistortedPx, double row, const Eigen::Vector3d& omega) const;
 };
 
 // The TUM RGB-D cameras: "fr1" (fx 517.3 fy 516.5 cx 318.6 cy 255.3, with the published Freiburg 1
 // distortion k1 0.2624 k2 -0.9531 p1 -0.0054 p2 0.0026 k3 1.1633), "fr2" (520.9 521.0 325.1 249.7,
 // distortion 0.2312 -0.7849 -0.0033 -0.0001 0.9172), "fr3" (535.4 539.2 320.1 247.6, no distortion);
 // depth factor 5000, 640x480. `undistort = false` gives the same intrinsics without distortion.
+// fr1 and fr2 are Kinect v1 colour cameras, which have a rolling shutter: readout = `kinectReadout`
+// (docs/tracker.md: our estimate, no datasheet figure is published). fr3 (a Kinect too) likewise.
 // Throws lightnav::Error for any other name.
+inline constexpr double kKinectReadout = 0.02;  // (s)
 RgbdCamera tumCamera(const std::string& name, bool undistort = true);
 
 // A camera INI file, section [intrinsics]: fx fy cx cy (required), width height (default 640 480),
-// k1 k2 p1 p2 k3 (default 0), depth_factor (default 5000), bf (default 40). Unknown keys or sections
-// are errors ("FILE: [intrinsics] key: ...").
+// k1 k2 p1 p2 k3 (default 0), depth_factor (default 5000), bf (default 40), readout (s, default 0).
+// Unknown keys or sections are errors ("FILE: [intrinsics] key: ...").
 RgbdCamera loadCameraFile(const std::string& path);
 
 // "fr1" | "fr2" | "fr3" (tumCamera) or the path of a camera INI file (loadCameraFile).
@@ -52,7 +62,7 @@ RgbdCamera cameraFromArgument(const std::string& nameOrPath);
 Eigen::Vector3d projectRgbd(const RgbdCamera& cam, const Eigen::Vector3d& Xc);
 // d pi_d / d X_c (3x3).
 Eigen::Matrix3d projectRgbdJacobian(const RgbdCamera& cam, const Eigen::Vector3d& Xc);
-// The monocular part (u, v) and its 2x3 Jacobian.
+// The monocular part (u, v).
 Eigen::Vector2d projectPinhole(const RgbdCamera& cam, const Eigen::Vector3d& Xc);
 
 // Back-projection of an (undistorted) pixel with z-depth z (m) to the camera frame.

@@ -9,6 +9,7 @@
 // first and second rows of F"; the point-to-line distance it describes divides by the norm of the
 // line's first two coefficients, (F p1)_1 and (F p1)_2.) Coordinates are undistorted pixels.
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -54,8 +55,11 @@ class FlowEpipolarEstimator {
 
   // Fits F between the previous and the current image: LK from `previous` (distorted pixel
   // positions in the previous image) started at `guess` (distorted positions predicted in the
-  // current one), then RANSAC on the undistorted flow pairs. Invalid without two images.
-  EpipolarGeometry estimate(const std::vector<Eigen::Vector2d>& previous, const std::vector<Eigen::Vector2d>& guess);
+  // current one), then RANSAC on the flow pairs mapped to geometric coordinates by `prevToGeometry`
+  // and `curToGeometry` (default: the camera's undistortion). Invalid without two images.
+  using PixelMap = std::function<Eigen::Vector2d(const Eigen::Vector2d&)>;
+  EpipolarGeometry estimate(const std::vector<Eigen::Vector2d>& previous, const std::vector<Eigen::Vector2d>& guess,
+                            const PixelMap& prevToGeometry = {}, const PixelMap& curToGeometry = {});
 
  private:
   struct Impl;

@@ -24,7 +24,8 @@ int hammingDistance(const Descriptor& a, const Descriptor& b);
 
 struct Keypoint {
   float x = 0, y = 0;       // pixel position as detected (distorted image), level-0 pixels
-  float ux = 0, uy = 0;     // undistorted position (what the geometry uses)
+  float ox = 0, oy = 0;     // undistorted position
+  float ux = 0, uy = 0;     // undistorted and rolling-shutter corrected position (what the geometry uses)
   int level = 0;            // pyramid level (octave)
   float angle = 0;          // ORB orientation (deg, intensity centroid direction)
   float response = 0;       // Harris response
@@ -90,7 +91,13 @@ class FeatureExtractor {
 };
 
 // Rebuilds the grid lists of a feature set whose keypoints were filled by hand (tests, synthetic
-// data): assigns every keypoint its grid ID on `layout`'s cells.
+// data): assigns every keypoint its grid ID on `layout`'s cells. Positions outside the grid's bounds
+// are clamped into its border cells.
 void assignGrid(FeatureSet& set, const FeatureGrid& layout);
+
+// Sets every keypoint's geometric position (ux, uy, u_right) from its undistorted one (ox, oy) with
+// the camera's rolling-shutter correction for a camera turning at `omega` (rad/s, camera frame),
+// and rebuilds the grid lists.
+void correctRollingShutter(FeatureSet& set, const RgbdCamera& camera, const Eigen::Vector3d& omega);
 
 }  // namespace lightnav::vslam

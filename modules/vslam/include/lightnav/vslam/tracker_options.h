@@ -15,6 +15,10 @@ struct TrackerOptions {
   // Frame-to-frame matching (previous frame's tracked features into the current frame).
   MatchOptions frame_match;         // ring, ratio, max_distance, mutual, direction check
   int frame_match_min = 20;         // fewer matches: search again with one more ring of cells
+  // More than this fraction of the candidate matches failing the direction check means the motion
+  // model was wrong: search again, wider and without the check.
+  double direction_max_rejected = 0.2;
+  bool temporary_points = true;     // match the last frame's untracked close depth features too (ORB-SLAM VO points)
   // Local-map matching (points of the covisible keyframes not matched frame to frame).
   MatchOptions map_match;
   int local_keyframes = 20;         // keyframes in the local map (covisible ones first)
@@ -34,6 +38,9 @@ struct TrackerOptions {
   double keyframe_ratio = 0.75;     // insert when tracked < ratio * reference keyframe's points ...
   int keyframe_max_frames = 30;     // ... or this many frames since the last keyframe ...
   int keyframe_min_frames = 0;      // ... and never sooner than this
+  // The reference keyframe's points counted for the ratio: those with at least this observation
+  // weight (ORB-SLAM: 3; an RGB-D observation weighs 2, a monocular one 1).
+  int keyframe_min_observations = 3;
   int keyframe_close_tracked = 100; // ... or too few close points tracked while many are untracked
   int keyframe_close_untracked = 70;
   int new_points_min = 100;         // a keyframe creates at least this many (closest) new points

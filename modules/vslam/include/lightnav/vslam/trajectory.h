@@ -42,6 +42,7 @@ struct TrajectoryErrors {
   std::size_t rpe_pairs = 0;
   double rpe_m_per_s = 0, rpe_deg_per_s = 0;  // RMSE over the pairs; NaN if there are none
   Eigen::Isometry3d alignment = Eigen::Isometry3d::Identity();  // estimate frame -> truth frame
+  std::vector<std::pair<std::size_t, double>> position_errors;  // (estimate index, |A p - g| m) per pair
 };
 
 // Throws lightnav::Error if fewer than 3 estimates associate with the ground truth.
