@@ -2,6 +2,7 @@
 
 #include "lightnav/planning/planner.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace lightnav::planning {
@@ -26,6 +27,16 @@ double PlanResult::pathLength() const {
 
 double distanceToGo(const Controller& controller, const PlanningProblem& p, const Pose2& pose) {
   return controller.distanceToGo(pose).value_or((pose.position() - p.goal).norm());
+}
+
+std::optional<ControlOutput> atGoalControl(const PlanningProblem& p, const Pose2& pose, double turn_gain) {
+  if (!goalPositionReached(p, pose)) return std::nullopt;
+  ControlOutput out;
+  if (p.goal_yaw) {
+    const double err = wrapToPi(*p.goal_yaw - pose.theta);
+    out.omega = std::clamp(turn_gain * err, -p.vehicle.omega_max, p.vehicle.omega_max);
+  }
+  return out;
 }
 
 bool goalPositionReached(const PlanningProblem& p, const Pose2& pose) {

@@ -11,14 +11,7 @@ ApfController::ApfController(const ApfOptions& options, const PlanningProblem& p
 ControlOutput ApfController::compute(const ControlInput& in) {
   ControlOutput out;
   const VehicleLimits& lim = problem_.vehicle;
-  if (goalPositionReached(problem_, in.pose)) {
-    // At the goal: stop, and turn in place to the target heading if it has one.
-    if (problem_.goal_yaw) {
-      const double err = wrapToPi(*problem_.goal_yaw - in.pose.theta);
-      out.omega = std::clamp(o_.final_turn_gain * err, -lim.omega_max, lim.omega_max);
-    }
-    return out;
-  }
+  if (const auto hold = atGoalControl(problem_, in.pose, o_.final_turn_gain)) return *hold;
   const Vec2 f = potential_.evaluate(in.pose.position()).force();
   // A vanishing force is the minimum itself: hold still (the progress monitor will call it).
   if (f.norm() < 1e-12) return out;

@@ -92,14 +92,7 @@ QpSolution ClfCbfController::solveAt(const Pose2& s, const Vec2& aim, const Cont
 ControlOutput ClfCbfController::compute(const ControlInput& in) {
   ControlOutput out;
   const VehicleLimits& lim = problem_.vehicle;
-  if (goalPositionReached(problem_, in.pose)) {
-    // At the goal: stop, and turn in place to the target heading if it has one.
-    if (problem_.goal_yaw) {
-      const double err = wrapToPi(*problem_.goal_yaw - in.pose.theta);
-      out.omega = std::clamp(o_.final_turn_gain * err, -lim.omega_max, lim.omega_max);
-    }
-    return out;
-  }
+  if (const auto hold = atGoalControl(problem_, in.pose, o_.final_turn_gain)) return *hold;
   collectBarriers(in.pose);
   const Vec2 aim = carrot_.empty() ? problem_.goal : carrot_.carrot(in.pose.position(), o_.guide_lookahead);
   const double e = clfHeadingError(in.pose, aim, fixed_heading_);

@@ -40,14 +40,7 @@ std::optional<double> PathFollower::distanceToGo(const Pose2& pose) const {
 ControlOutput PathFollower::compute(const ControlInput& in) {
   ControlOutput out;
   const VehicleLimits& lim = problem_.vehicle;
-  if (goalPositionReached(problem_, in.pose)) {
-    // At the goal: stop, and turn in place to the target heading if it has one.
-    if (problem_.goal_yaw) {
-      const double err = wrapToPi(*problem_.goal_yaw - in.pose.theta);
-      out.omega = std::clamp(o_.final_turn_gain * err, -lim.omega_max, lim.omega_max);
-    }
-    return out;
-  }
+  if (const auto hold = atGoalControl(problem_, in.pose, o_.final_turn_gain)) return *hold;
   if (path_.size() < 2) return out;
   const Vec2 p = in.pose.position();
   advanceProgress(p);

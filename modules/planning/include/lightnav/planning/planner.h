@@ -31,6 +31,11 @@ class Controller {
   virtual std::optional<double> distanceToGo(const Pose2& /*pose*/) const { return std::nullopt; }
 };
 
+// The command of any controller once the car is within the goal's position tolerance: stop, and
+// turn in place toward the target heading if it has one (omega = turn_gain * heading error,
+// saturated). nullopt while the car is not there yet.
+std::optional<ControlOutput> atGoalControl(const PlanningProblem& problem, const Pose2& pose, double turn_gain);
+
 // controller.distanceToGo(pose), or the straight-line distance to the problem's goal.
 double distanceToGo(const Controller& controller, const PlanningProblem& problem, const Pose2& pose);
 
