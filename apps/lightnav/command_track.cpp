@@ -142,7 +142,7 @@ int trackCommand(const std::vector<std::string>& argv) {
   for (const auto& [k, e] : err.position_errors) frameError[estimateFrame[k]] = e;
   int lost = 0, keyframes = 0;
   CsvTable frames({"index", "timestamp", "state", "reason", "keyframe", "features", "features_with_depth", "frame_matches",
-                   "rejected_direction", "flow_pairs", "flow_inliers", "culled_epipolar", "map_matches", "inliers", "ms",
+                   "rejected_direction", "flow_pairs", "flow_inliers", "culled_epipolar", "map_matches", "inliers", "chi2_per_inlier", "ms",
                    "tx", "ty", "tz", "qx", "qy", "qz", "qw", "sigma_x_m", "sigma_y_m", "sigma_z_m", "ate_error_m"});
   for (const auto& r : results) {
     if (r.state != vslam::TrackingState::Ok) ++lost;
@@ -156,7 +156,7 @@ int trackCommand(const std::vector<std::string>& argv) {
     frames.row().cell(double(r.index)).cell(std::string(ts)).cell(std::string(vslam::toString(r.state))).cell(r.reason)
         .cell(r.keyframe).cell(double(r.features)).cell(double(r.features_with_depth)).cell(double(r.frame_matches))
         .cell(double(r.rejected_direction)).cell(double(r.flow_pairs)).cell(double(r.flow_inliers)).cell(double(r.culled_epipolar))
-        .cell(double(r.map_matches)).cell(double(r.inliers)).cell(r.ms).cell(t.x()).cell(t.y()).cell(t.z())
+        .cell(double(r.map_matches)).cell(double(r.inliers)).cell(r.chi2_per_inlier).cell(r.ms).cell(t.x()).cell(t.y()).cell(t.z())
         .cell(q.x()).cell(q.y()).cell(q.z()).cell(q.w()).cell(std::sqrt(std::max(0.0, Pc(0, 0))))
         .cell(std::sqrt(std::max(0.0, Pc(1, 1)))).cell(std::sqrt(std::max(0.0, Pc(2, 2)))).cell(frameError[r.index]);
   }

@@ -8,11 +8,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <unordered_map>
 
 #include "lightnav/common/error.h"
+#include "lightnav/common/random.h"
 #include "lightnav/vslam/epipolar.h"
 #include "lightnav/vslam/features.h"
 #include "lightnav/vslam/matching.h"
@@ -64,6 +63,7 @@ struct Tracker::Impl {
   bool haveVelocity = false;
   Eigen::Isometry3d velocity = Eigen::Isometry3d::Identity();  // T_cw(cur) = velocity T_cw(last)
   double velocityDt = 0;                                          // the time step of `velocity` (s)
+  int backfillKf = -1;  // a map's first keyframe, made before any angular rate was known
   Eigen::Vector3d lastOmega = Eigen::Vector3d::Zero();            // angular rate used for the last frame (rad/s)
   int lostInRow = 0;
   long frames = 0;
@@ -206,7 +206,6 @@ struct Tracker::Impl {
     const bool c1b = since >= opt.keyframe_min_frames;
     const bool c1c = inliers < 0.25 * refMatches || needClose;
     const bool c2 = (inliers < ratio * refMatches || needClose) && inliers > 15;
-    if (std::getenv("LIGHTNAV_VSLAM_DEBUG")) std::fprintf(stderr, "frame %ld ref %d refMatches %d inliers %d close %d/%d since %ld\n", f.id, refKf, refMatches, inliers, trackedClose, untrackedClose, since);
     return (c1a || c1b || c1c) && c2;
   }
 
@@ -331,6 +330,7 @@ struct Tracker::Impl {
     if (!initialized || lostInRow >= opt.lost_reset_frames) {
       startMap(cur, Tpred);
       lastOmega = Eigen::Vector3d::Zero();
+      backfillKf = rollingShutter ? 0 : -1;  // corrected once the next frame measures the angular rate
       res.state = TrackingState::Ok;
       res.initialized_map = true;
       res.keyframe = true;
@@ -367,9 +367,6 @@ struct Tracker::Impl {
       if (a.extraRing > 0 && mo.radius > 0) mo.radius *= 2;
       matches = matchByProjection(src, cur.features, mo, nullptr, &mst);
       res.rejected_direction += mst.rejected_direction;
-      if (std::getenv("LIGHTNAV_VSLAM_DEBUG"))
-        std::fprintf(stderr, "frame %ld f2f sources %d none %d dist %d ratio %d mutual %d dir %d matched %d\n", fid, mst.sources,
-                     mst.no_candidate, mst.rejected_distance, mst.rejected_ratio, mst.rejected_mutual, mst.rejected_direction, mst.matched);
       const bool modelDoubtful = mst.rejected_direction > opt.direction_max_rejected * (mst.matched + mst.rejected_direction);
       if (int(matches.size()) >= opt.frame_match_min && !modelDoubtful) break;
     }
@@ -377,8 +374,17 @@ struct Tracker::Impl {
     // 2. Epipolar culling with LK flow + RANSAC F (eq. 4).
     std::vector<char> culled(matches.size(), 0);
     if (opt.epipolar_culling && flowPrev == last.id && !src.empty()) {
+      // LK on an evenly strided subset of the sources (they are in grid round-robin order, so a
+      // prefix would cover only the top of the image).
+      // The order of the pairs is shuffled by the seed: cv::findFundamentalMat's RANSAC draws its
+      // samples with a fixed internal generator, so the order is what makes runs seed-dependent.
       std::vector<Eigen::Vector2d> prevPx, guessPx;
-      for (std::size_t s = 0; s < src.size() && int(prevPx.size()) < opt.flow.max_points; ++s) {
+      const std::size_t nLk = std::min(src.size(), std::size_t(opt.flow.max_points));
+      std::vector<std::size_t> order(nLk);
+      for (std::size_t j = 0; j < nLk; ++j) order[j] = j * src.size() / nLk;
+      Random shuffle(mix(seed ^ mix(std::uint64_t(fid) + 0x5851F42Dull)));
+      for (std::size_t j = nLk; j > 1; --j) std::swap(order[j - 1], order[std::size_t(shuffle.nextU64() % j)]);
+      for (const std::size_t s : order) {
         const Keypoint& k = last.features.keypoints[std::size_t(srcKp[s])];
         prevPx.emplace_back(k.x, k.y);
         guessPx.push_back(cam.distort(src[s].predicted));
@@ -414,8 +420,26 @@ struct Tracker::Impl {
     if (po.inliers < std::max(10, opt.min_inliers / 2)) return lost("too few inliers");
     cur.T_cw = po.T_cw;
     if (rollingShutter) {  // the measured angular rate of this step
-      omega = angularRate(cur.T_cw * last.T_cw.inverse(), cur.t - last.t);
+      // The step's mean rate belongs to the middle of the step; extrapolated by half a step with
+      // the previous step's rate, it estimates the rate at this frame.
+      const Eigen::Vector3d stepRate = angularRate(cur.T_cw * last.T_cw.inverse(), cur.t - last.t);
+      const Eigen::Vector3d prevRate = haveVelocity ? angularRate(velocity, velocityDt) : stepRate;
+      omega = opt.rate_extrapolation ? Eigen::Vector3d(stepRate + 0.5 * (stepRate - prevRate)) : stepRate;
       correctRollingShutter(cur.features, cam, omega);
+      if (backfillKf >= 0) {
+        // The map's first keyframe had no angular rate: correct it with this step's (the rate
+        // changes little in one frame) and move the points it created accordingly.
+        KeyFrame& kf0 = map.keyframes[std::size_t(backfillKf)];
+        correctRollingShutter(kf0.features, cam, omega);
+        const Eigen::Isometry3d Twc0 = kf0.T_cw.inverse();
+        for (std::size_t i = 0; i < kf0.points.size(); ++i) {
+          const int p = kf0.points[i];
+          const Keypoint& k = kf0.features.keypoints[i];
+          if (p < 0 || map.points[std::size_t(p)].ref_kf != backfillKf || k.depth <= 0) continue;
+          map.points[std::size_t(p)].X = Twc0 * backProject(cam, k.ux, k.uy, k.depth);
+        }
+        backfillKf = -1;
+      }
     }
     std::vector<PoseObservation> temporaryObs;  // inlier temporary matches stay in the final BA
     std::vector<char> kpTemporary(cur.features.size(), 0);
@@ -475,6 +499,7 @@ struct Tracker::Impl {
     res.map_matches = int(obs.size());
     po = optimizePose(cam, obs, cur.T_cw, opt.pose);
     res.inliers = po.inliers;
+    res.chi2_per_inlier = po.inliers > 0 ? po.chi2 / po.inliers : 0;
     if (po.inliers < opt.min_inliers) return lost("too few inliers");
     cur.T_cw = po.T_cw;
     for (std::size_t i = 0; i < mapObs; ++i) {

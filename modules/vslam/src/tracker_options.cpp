@@ -43,6 +43,7 @@ TrackerOptions TrackerOptions::loadFrom(ConfigSection& s) {
   o.frame_match_min = int(s.integer("frame_match_min", o.frame_match_min, 0, 10000));
   o.direction_max_rejected = s.number("direction_max_rejected", o.direction_max_rejected, NumberRule::between(0, 1));
   o.temporary_points = s.flag("temporary_points", o.temporary_points);
+  o.rate_extrapolation = s.flag("rate_extrapolation", o.rate_extrapolation);
 
   MatchOptions& m = o.map_match;
   m.radius = s.number("map_match_radius", m.radius, pos);

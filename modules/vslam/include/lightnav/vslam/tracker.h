@@ -56,6 +56,7 @@ struct FrameResult {
   int flow_pairs = 0, flow_inliers = 0;   // LK pairs and RANSAC inliers of F (0: no F this frame)
   int map_matches = 0;                    // all matches entering the final optimisation
   int inliers = 0;                        // inliers of the final optimisation
+  double chi2_per_inlier = 0;             // their mean chi^2 (level-weighted squared pixel error)
   double ms = 0;                          // wall time spent in track() (ms)
 };
 

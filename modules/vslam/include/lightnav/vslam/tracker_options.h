@@ -18,14 +18,17 @@ struct TrackerOptions {
   // More than this fraction of the candidate matches failing the direction check means the motion
   // model was wrong: search again, wider and without the check.
   double direction_max_rejected = 0.2;
-  bool temporary_points = true;     // match the last frame's untracked close depth features too (ORB-SLAM VO points)
+  bool temporary_points = true;
+  // Rolling shutter: the angular rate at a frame extrapolated from the last two steps (else the
+  // last step's mean rate).
+  bool rate_extrapolation = false;     // match the last frame's untracked close depth features too (ORB-SLAM VO points)
   // Local-map matching (points of the covisible keyframes not matched frame to frame).
   MatchOptions map_match;
   int local_keyframes = 20;         // keyframes in the local map (covisible ones first)
 
   // Outlier culling by LK flow + RANSAC F + epipolar distance (paper III.C).
   bool epipolar_culling = true;
-  double epipolar_threshold = 2.0;  // D limit (px at level 0, times 1.2^level for coarser features)
+  double epipolar_threshold = 1.0;  // D limit (px at level 0, times 1.2^level for coarser features)
   FlowOptions flow;
 
   PoseOptimizerOptions pose;        // motion-only BA

@@ -1,0 +1,174 @@
+// The tracker's states and outputs: textureless, blank and depth-less frames are lost without an
+// exception; a static textured scene is tracked at the origin with a proper covariance; the pose as
+// an MRPT CPose3DPDFGaussian; the real TUM sequence (skipped without ../shared/data) within the
+// accuracy target, without lost frames, and deterministic.
+#include <gtest/gtest.h>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <sys/stat.h>
+
+#include "lightnav/common/error.h"
+#include "lightnav/common/random.h"
+#include "lightnav/vslam/mrpt_pose.h"
+#include "lightnav/vslam/tracker.h"
+#include "lightnav/vslam/trajectory.h"
+#include "lightnav/vslam/tum_reader.h"
+
+using namespace lightnav;
+using namespace lightnav::vslam;
+
+namespace {
+
+RgbdInput frameOf(const cv::Mat& grey, double t, std::uint16_t depth = 10000) {
+  RgbdInput in;
+  in.timestamp = t;
+  in.width = grey.cols, in.height = grey.rows;
+  in.gray.assign(grey.data, grey.data + grey.total());
+  if (depth > 0) in.depth.assign(grey.total(), depth);
+  return in;
+}
+
+cv::Mat texture(int seed) {
+  cv::Mat img(480, 640, CV_8U, cv::Scalar(120));
+  Random rng{std::uint64_t(seed)};
+  for (int i = 0; i < 1500; ++i) {
+    const cv::Point c(int(rng.uniform(0, 640)), int(rng.uniform(0, 480)));
+    const int v = int(rng.uniform(0, 255));
+    if (i % 3 == 0) cv::circle(img, c, int(rng.uniform(3, 12)), cv::Scalar(v), -1);
+    else cv::rectangle(img, c, c + cv::Point(int(rng.uniform(4, 25)), int(rng.uniform(4, 25))), cv::Scalar(v), -1);
+  }
+  cv::GaussianBlur(img, img, cv::Size(3, 3), 0.8);
+  return img;
+}
+
+RgbdCamera camera() { return tumCamera("fr3"); }
+
+bool isDirectory(const std::string& p) {
+  struct stat st {};
+  return ::stat(p.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+}  // namespace
+
+TEST(Tracker, TexturelessAndBlankFramesAreLostWithoutThrowing) {
+  Tracker t(camera(), TrackerOptions{});
+  cv::Mat gradient(480, 640, CV_8U);
+  for (int r = 0; r < 480; ++r)
+    for (int c = 0; c < 640; ++c) gradient.at<std::uint8_t>(r, c) = std::uint8_t(c * 255 / 639);
+  const std::vector<cv::Mat> frames = {cv::Mat::zeros(480, 640, CV_8U), cv::Mat(480, 640, CV_8U, cv::Scalar(128)), gradient};
+  double time = 0;
+  for (const cv::Mat& m : frames) {
+    FrameResult r;
+    ASSERT_NO_THROW(r = t.track(frameOf(m, time += 0.033)));
+    EXPECT_EQ(r.state, TrackingState::Lost);
+    EXPECT_EQ(r.reason, "no texture");
+    EXPECT_LT(r.features, TrackerOptions{}.min_features);
+    EXPECT_TRUE(r.covariance.isZero());
+  }
+  EXPECT_EQ(t.stats().keyframes, 0u);
+}
+
+TEST(Tracker, DepthlessFramesAreLostWithoutThrowing) {
+  Tracker t(camera(), TrackerOptions{});
+  const cv::Mat img = texture(3);
+  FrameResult r;
+  ASSERT_NO_THROW(r = t.track(frameOf(img, 0.0, 0)));  // no depth image at all
+  EXPECT_EQ(r.state, TrackingState::Lost);
+  EXPECT_EQ(r.reason, "no depth");
+  RgbdInput zeros = frameOf(img, 0.033);
+  std::fill(zeros.depth.begin(), zeros.depth.end(), 0);  // a depth image without readings
+  ASSERT_NO_THROW(r = t.track(zeros));
+  EXPECT_EQ(r.state, TrackingState::Lost);
+  EXPECT_EQ(r.reason, "no depth");
+  EXPECT_GT(r.features, 500);
+  EXPECT_EQ(r.features_with_depth, 0);
+}
+
+TEST(Tracker, AFrameOfTheWrongSizeIsAnError) {
+  Tracker t(camera(), TrackerOptions{});
+  EXPECT_THROW(t.track(frameOf(cv::Mat(240, 320, CV_8U, cv::Scalar(0)), 0)), Error);
+  RgbdInput bad = frameOf(texture(1), 0);
+  bad.gray.resize(100);
+  EXPECT_THROW(t.track(bad), Error);
+}
+
+TEST(Tracker, StaticSceneStaysAtTheOriginAndRecoversAfterBlankFrames) {
+  Tracker t(camera(), TrackerOptions{}, 1);
+  const cv::Mat img = texture(4);
+  double time = 0;
+  const FrameResult first = t.track(frameOf(img, time));
+  EXPECT_EQ(first.state, TrackingState::Ok);
+  EXPECT_TRUE(first.initialized_map);
+  EXPECT_TRUE(first.keyframe);
+  for (int i = 0; i < 5; ++i) {
+    const FrameResult r = t.track(frameOf(img, time += 0.033));
+    ASSERT_EQ(r.state, TrackingState::Ok) << r.reason;
+    EXPECT_LT(r.T_wc.translation().norm(), 1e-3);
+    EXPECT_LT(Eigen::AngleAxisd(r.T_wc.linear()).angle(), 1e-4);
+    EXPECT_GT(r.inliers, 500);
+    // A proper covariance: symmetric positive definite, millimetres for this many points (a single
+    // plane 2 m away leaves sideways motion partly traded against rotation).
+    const Eigen::SelfAdjointEigenSolver<Matrix6d> es(r.covariance);
+    EXPECT_GT(es.eigenvalues().minCoeff(), 0);
+    EXPECT_LT(std::sqrt(r.covariance(0, 0)), 5e-3);
+  }
+  // Blank frames: lost; the same scene afterwards: tracked again at the origin.
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(t.track(frameOf(cv::Mat::zeros(480, 640, CV_8U), time += 0.033)).state, TrackingState::Lost);
+  const FrameResult back = t.track(frameOf(img, time += 0.033));
+  EXPECT_EQ(back.state, TrackingState::Ok) << back.reason;
+  EXPECT_FALSE(back.initialized_map);
+  EXPECT_LT(back.T_wc.translation().norm(), 1e-3);
+}
+
+TEST(Tracker, PoseAsMrptGaussian) {
+  Vector6d xi;
+  xi << 0.5, -0.2, 1.0, 0.3, -0.4, 0.2;
+  const Eigen::Isometry3d T = expSE3(xi);
+  Matrix6d cov = Matrix6d::Zero();
+  cov.diagonal() << 1e-4, 4e-4, 9e-4, 1e-6, 4e-6, 9e-6;
+  const mrpt::poses::CPose3DPDFGaussian pdf = toPosePdf(T, cov);
+  EXPECT_TRUE(toIsometry(pdf.mean).isApprox(T, 1e-9));
+  // Position block: the right perturbation's translation rotated into the world.
+  const Eigen::Matrix3d P = T.linear() * cov.topLeftCorner<3, 3>() * T.linear().transpose();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(pdf.cov(r, c), P(r, c), 1e-6 * P.norm());
+  Matrix6d C;
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 6; ++c) C(r, c) = pdf.cov(r, c);
+  EXPECT_GT(Eigen::SelfAdjointEigenSolver<Matrix6d>(C).eigenvalues().minCoeff(), 0);
+}
+
+// The must-show of docs/tracker.md on real Kinect data. Skips when the shared data are absent.
+TEST(TrackerTum, Fr1RpyHead120WithinTargetNoLostFramesDeterministic) {
+  const std::string dir = std::string(LIGHTNAV_SHARED_DATA_DIR) + "/tum_fr1_rpy_head120";
+  if (!isDirectory(dir)) GTEST_SKIP() << "TUM data not found at " << dir << " (../shared/data is not available here)";
+  const TumSequence seq = TumSequence::open(dir);
+  const RgbdCamera cam = tumCamera("fr1");
+  std::vector<RgbdInput> frames;
+  for (std::size_t i = 0; i < seq.size(); ++i) frames.push_back(seq.load(i, cam));
+  const auto run = [&](std::uint64_t seed) {
+    Tracker t(cam, TrackerOptions{}, seed);
+    std::vector<StampedPose> est;
+    int lost = 0;
+    for (const auto& f : frames) {
+      const FrameResult r = t.track(f);
+      if (r.state == TrackingState::Ok) est.push_back({r.timestamp, r.T_wc});
+      else ++lost;
+    }
+    return std::make_pair(est, lost);
+  };
+  const auto [a, lostA] = run(1);
+  EXPECT_EQ(lostA, 0);
+  ASSERT_EQ(a.size(), seq.size());
+  const TrajectoryErrors e = evaluateTrajectory(a, seq.groundTruth());
+  EXPECT_LE(e.ate_rmse_m, 0.025);
+  const auto [b, lostB] = run(1);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) ASSERT_TRUE(a[i].T_wc.isApprox(b[i].T_wc, 0)) << "frame " << i;
+  (void)lostB;
+}
