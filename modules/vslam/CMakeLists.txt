@@ -4,6 +4,7 @@
 # them); MRPT only in mrpt_pose.h (CPose3DPDFGaussian conversion).
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d video calib3d)
 find_package(mrpt-poses REQUIRED)
+find_package(ZLIB REQUIRED)
 
 lightnav_add_module(vslam
   SOURCES
@@ -11,7 +12,7 @@ lightnav_add_module(vslam
     src/map.cpp src/local_ba.cpp src/tracker_options.cpp src/tracker.cpp
     src/tum_reader.cpp src/trajectory.cpp src/trajectory_plot.cpp src/mrpt_pose.cpp
   PUBLIC_DEPS lightnav::common Eigen3::Eigen mrpt::poses
-  PRIVATE_DEPS opencv_core opencv_imgproc opencv_imgcodecs opencv_features2d opencv_video opencv_calib3d)
+  PRIVATE_DEPS opencv_core opencv_imgproc opencv_imgcodecs opencv_features2d opencv_video opencv_calib3d ZLIB::ZLIB)
 # The inner loops (projections, Hamming distances, normal equations) never read errno or FP flags.
 target_compile_options(lightnav_vslam PRIVATE -fno-math-errno -fno-trapping-math)
 

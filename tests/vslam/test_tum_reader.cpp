@@ -9,6 +9,7 @@
 #include <string>
 #include <unistd.h>
 
+#include "lightnav/common/atomic_file.h"
 #include "lightnav/common/error.h"
 #include "lightnav/vslam/camera.h"
 #include "lightnav/vslam/tum_reader.h"
@@ -23,7 +24,7 @@ std::string freshDir(const std::string& name) {
   std::system(("rm -rf '" + d + "' && mkdir -p '" + d + "/rgb' '" + d + "/depth'").c_str());
   return d;
 }
-void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+void write(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
 void writePngs(const std::string& dir, const std::string& rgbName, const std::string& depthName, int w = 640, int h = 480) {
   cv::Mat rgb(h, w, CV_8UC3, cv::Scalar(10, 20, 30));
@@ -121,10 +122,22 @@ TEST(TumReader, MissingAndUnreadableImages) {
   std::remove((d + "/depth/2.png").c_str());
   EXPECT_EQ(errorOf([&] { TumSequence::open(d); }), d + "/depth/2.png (depth.txt line 3): no such image file");
   writePngs(d, "rgb/2.png", "depth/2.png");
-  write(d + "/rgb/2.png", "\x89PNG\r\n garbage");
+  write(d + "/rgb/2.png", "\x89PNG\r\n\x1a\n garbage");
   const TumSequence s = TumSequence::open(d);
   EXPECT_EQ(errorOf([&] { s.load(1, tumCamera("fr1")); }),
-            d + "/rgb/2.png (rgb.txt line 4): cannot decode the image (expected a PNG or JPEG file)");
+            d + "/rgb/2.png (rgb.txt line 4): cannot decode the image: truncated PNG (no IEND chunk)");
+  write(d + "/rgb/2.png", "GIF89a not an image");
+  EXPECT_EQ(errorOf([&] { s.load(1, tumCamera("fr1")); }),
+            d + "/rgb/2.png (rgb.txt line 4): cannot decode the image: not a PNG or JPEG file");
+  // A PNG with one flipped byte inside its image data: the chunk's CRC no longer matches.
+  writePngs(d, "rgb/2.png", "depth/2.png");
+  {
+    std::string png = lightnav::readWholeFile(d + "/rgb/2.png");
+    png[png.size() / 2] ^= 0x55;
+    write(d + "/rgb/2.png", png);
+  }
+  EXPECT_EQ(errorOf([&] { s.load(1, tumCamera("fr1")); }),
+            d + "/rgb/2.png (rgb.txt line 4): cannot decode the image: damaged PNG (CRC error in chunk IDAT)");
   // An 8-bit "depth" image.
   cv::imwrite(d + "/depth/1.png", cv::Mat(480, 640, CV_8UC3, cv::Scalar(1, 2, 3)));
   EXPECT_EQ(errorOf([&] { s.load(0, tumCamera("fr1")); }),

@@ -4,6 +4,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <sys/stat.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <cmath>
@@ -139,8 +140,45 @@ std::string describe(const cv::Mat& m) {
   return std::string(bits) + ", " + std::to_string(m.channels()) + (m.channels() == 1 ? " channel" : " channels");
 }
 
+// libpng and libjpeg print their complaints about damaged files straight to stderr, so damaged
+// files are recognised here first: a PNG must be a complete chain of chunks with correct CRCs from
+// IHDR to IEND, a JPEG must start with SOI and end with EOI. Returns "" or what is wrong.
+std::string structuralProblem(const std::string& b) {
+  static const char kPng[8] = {'\x89', 'P', 'N', 'G', '\r', '\n', '\x1a', '\n'};
+  if (b.size() >= 8 && std::memcmp(b.data(), kPng, 8) == 0) {
+    std::size_t pos = 8;
+    bool first = true;
+    while (true) {
+      if (pos + 12 > b.size()) return "truncated PNG (no IEND chunk)";
+      const auto u8 = [&](std::size_t i) { return std::uint32_t(static_cast<unsigned char>(b[i])); };
+      const std::uint32_t len = u8(pos) << 24 | u8(pos + 1) << 16 | u8(pos + 2) << 8 | u8(pos + 3);
+      if (len > b.size() - pos - 12) return "truncated PNG (a chunk runs past the end of the file)";
+      const std::string type = b.substr(pos + 4, 4);
+      if (first && type != "IHDR") return "damaged PNG (no IHDR chunk first)";
+      first = false;
+      const std::size_t crcAt = pos + 8 + len;
+      const std::uint32_t stored = u8(crcAt) << 24 | u8(crcAt + 1) << 16 | u8(crcAt + 2) << 8 | u8(crcAt + 3);
+      const std::uint32_t crc =
+          std::uint32_t(crc32(crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(b.data() + pos + 4), uInt(len + 4)));
+      if (crc != stored) return "damaged PNG (CRC error in chunk " + type + ")";
+      if (type == "IEND") return "";
+      pos = crcAt + 4;
+    }
+  }
+  if (b.size() >= 2 && static_cast<unsigned char>(b[0]) == 0xFF && static_cast<unsigned char>(b[1]) == 0xD8) {
+    std::size_t end = b.size();
+    while (end > 2 && (b[end - 1] == 0 || b[end - 1] == '\n' || b[end - 1] == '\r')) --end;  // padding
+    if (end < 4 || static_cast<unsigned char>(b[end - 2]) != 0xFF || static_cast<unsigned char>(b[end - 1]) != 0xD9)
+      return "truncated JPEG (no end-of-image marker)";
+    return "";
+  }
+  return "not a PNG or JPEG file";
+}
+
 cv::Mat decode(const std::string& path, const std::string& origin, int flags) {
   const std::string bytes = readWholeFile(path);
+  const std::string problem = structuralProblem(bytes);
+  if (!problem.empty()) throw Error(path + " (" + origin + "): cannot decode the image: " + problem);
   cv::Mat img;
   try {
     img = cv::imdecode(cv::Mat(1, int(bytes.size()), CV_8U, const_cast<char*>(bytes.data())), flags);

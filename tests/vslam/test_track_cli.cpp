@@ -1,0 +1,126 @@
+// `lightnav track` end to end: the real TUM sequence (skipped without ../shared/data), and bad
+// input (one line, exit 2, nothing written).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <sys/stat.h>
+
+#include "cli_runner.h"
+
+using namespace lightnav::testutil;
+
+namespace {
+
+const std::string kTum = std::string(LIGHTNAV_SHARED_DATA_DIR) + "/tum_fr1_rpy_head120";
+
+bool haveTum() {
+  struct stat st {};
+  return ::stat(kTum.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+int lineCount(const std::string& text) {
+  int n = 0;
+  for (char c : text) n += c == '\n';
+  return n;
+}
+
+// One line on stderr, "lightnav: error: ...", exit 2, and `out` not created.
+void expectBadInput(const std::string& args, const std::string& out, const std::string& fragment) {
+  const CliResult r = runLightnav(args + " --out " + out);
+  EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("lightnav: error: ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(fragment), std::string::npos) << "expected '" << fragment << "' in: " << r.err;
+  EXPECT_FALSE(pathExists(out)) << out << " was created for: " << args;
+}
+
+// A TUM folder of the first n frames of the shared sequence (symlinked images), without ground truth.
+std::string smallCopy(const std::string& name, int n) {
+  const std::string d = scratchDir(name);
+  std::system(("ln -s '" + kTum + "/rgb' '" + d + "/rgb' && ln -s '" + kTum + "/depth' '" + d + "/depth'").c_str());
+  std::ifstream in(kTum + "/rgbd_assoc.txt");
+  std::ofstream out(d + "/rgbd_assoc.txt");
+  std::string line;
+  for (int i = 0; i < n && std::getline(in, line); ++i) out << line << "\n";
+  return d;
+}
+
+}  // namespace
+
+TEST(TrackCli, Fr1RpyWritesTrajectoryMetricsAndFigure) {
+  if (!haveTum()) GTEST_SKIP() << "TUM data not found at " << kTum << " (../shared/data is not available here)";
+  const std::string out = scratchDir("track_fr1") + "/run";
+  const CliResult r = runLightnav("track --tum " + kTum + " --camera fr1 --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("120 frames, 0 lost"), std::string::npos) << r.err;
+  const std::string traj = readFile(out + "/trajectory.txt");
+  EXPECT_EQ(lineCount(traj), 121);  // a comment line and 120 poses
+  std::istringstream first(traj.substr(traj.find('\n') + 1));
+  double v[8];
+  for (double& x : v) ASSERT_TRUE(bool(first >> x));
+  EXPECT_NEAR(v[0], 1305031229.528748, 1e-6);  // the first colour image's stamp
+  EXPECT_NEAR(v[7], 1.0, 1e-6);                // identity at the start
+  auto m = readFlatJson(out + "/metrics.json");
+  EXPECT_EQ(m["frames"], "120");
+  EXPECT_EQ(m["lost_frames"], "0");
+  EXPECT_EQ(m["epipolar_culling"], "true");
+  ASSERT_TRUE(m.count("ate_rmse_m"));
+  EXPECT_LE(std::stod(m["ate_rmse_m"]), 0.025);
+  EXPECT_GT(std::stod(m["ate_rmse_m"]), 0.0);
+  for (const char* k : {"ms_per_frame_mean", "ms_per_frame_median", "rpe_m_per_s", "rpe_deg_per_s"}) {
+    ASSERT_TRUE(m.count(k)) << k;
+    EXPECT_GT(std::stod(m[k]), 0.0) << k;
+  }
+  EXPECT_EQ(readFile(out + "/trajectory.png").substr(1, 3), "PNG");
+  EXPECT_EQ(lineCount(readFile(out + "/frames.csv")), 121);
+}
+
+TEST(TrackCli, WithoutCullingAndWithoutGroundTruth) {
+  if (!haveTum()) GTEST_SKIP() << "TUM data not found at " << kTum << " (../shared/data is not available here)";
+  const std::string d = smallCopy("track_small", 15);
+  const std::string out = scratchDir("track_small_out") + "/run";
+  const CliResult r = runLightnav("track --tum " + d + " --camera fr1 --no-epipolar-culling --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto m = readFlatJson(out + "/metrics.json");
+  EXPECT_EQ(m["frames"], "15");
+  EXPECT_EQ(m["epipolar_culling"], "false");
+  EXPECT_EQ(m.count("ate_rmse_m"), 0u);  // no groundtruth.txt in the copy
+  EXPECT_EQ(lineCount(readFile(out + "/trajectory.txt")), 16);
+}
+
+TEST(TrackCli, BadInputIsOneLineExit2AndNothingWritten) {
+  const std::string base = scratchDir("track_bad");
+  expectBadInput("track", base + "/a", "expected --tum DIR");
+  expectBadInput("track --tum " + base + "/none --camera fr1", base + "/b", "not a directory");
+  expectBadInput("track --tum " + base + " --camera fr1", base + "/c", "no rgbd_assoc.txt and no rgb.txt");
+  expectBadInput("track --tum " + base + " --frobnicate", base + "/d", "unknown option '--frobnicate'");
+  expectBadInput("track --tum " + base + " --camera fr9", base + "/e", "--camera fr9");
+  expectBadInput("track --tum " + base, base + "/f", "cannot tell the camera");
+  expectBadInput("track --tum " + base + " --camera fr1 --set vslam.featurs=500", base + "/g", "did you mean 'features'");
+  expectBadInput("track --tum " + base + " --camera fr1 --set vslam.features=abc", base + "/h", "[vslam] features");
+  expectBadInput("track --tum " + base + " --camera fr1 --set planner.cbf.dt=1", base + "/i", "expected vslam.KEY=VALUE");
+  // Malformed folders.
+  std::ofstream(base + "/rgb.txt") << "# colour\n1.0 rgb/1.png\nnot a line\n";
+  std::ofstream(base + "/depth.txt") << "1.0 depth/1.png\n";
+  expectBadInput("track --tum " + base + " --camera fr1", base + "/j", "rgb.txt:3: expected 'timestamp filename'");
+  std::ofstream(base + "/rgb.txt") << "1.0 rgb/1.png\n";
+  expectBadInput("track --tum " + base + " --camera fr1", base + "/k", "rgb/1.png (rgb.txt line 1): no such image file");
+}
+
+TEST(TrackCli, AnUnreadableImageMidwayWritesNothing) {
+  if (!haveTum()) GTEST_SKIP() << "TUM data not found at " << kTum << " (../shared/data is not available here)";
+  // Five good frames, then a truncated PNG.
+  const std::string d = scratchDir("track_broken");
+  std::system(("mkdir -p '" + d + "/rgb' && cp '" + kTum + "/rgbd_assoc.txt' '" + d + "/' && ln -s '" + kTum + "/depth' '" + d + "/depth'").c_str());
+  std::ifstream in(kTum + "/rgbd_assoc.txt");
+  std::string line;
+  for (int i = 0; i < 6 && std::getline(in, line); ++i) {
+    const std::string rgb = line.substr(line.find(' ') + 1, line.find(' ', line.find(' ') + 1) - line.find(' ') - 1);
+    if (i < 5) std::system(("ln -s '" + kTum + "/" + rgb + "' '" + d + "/" + rgb + "'").c_str());
+    else std::ofstream(d + "/" + rgb) << "\x89PNG\r\n\x1a\n truncated";
+  }
+  std::system(("head -6 '" + kTum + "/rgbd_assoc.txt' > '" + d + "/rgbd_assoc.txt'").c_str());
+  expectBadInput("track --tum " + d + " --camera fr1", d + "/out", "cannot decode the image: truncated PNG");
+}
