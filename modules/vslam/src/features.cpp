@@ -3,6 +3,8 @@
 #include <opencv2/core.hpp>
 #include <opencv2/features2d.hpp>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -50,6 +52,49 @@ void assignGrid(FeatureSet& set, const FeatureGrid& layout) {
     const int id = r * set.grid.cols + c;
     set.grid_id[i] = id;
     set.grid.cells[std::size_t(id)].push_back(int(i));
+  }
+}
+
+double depthAt(const RgbdInput& frame, double depthFactor, int c, int r, const ExtractorOptions& o) {
+  if (c < 0 || r < 0 || c >= frame.width || r >= frame.height) return 0;
+  if (frame.depth.size() != std::size_t(frame.width) * std::size_t(frame.height)) return 0;
+  const std::uint16_t* d = frame.depth.data();
+  const double z = d[std::size_t(r) * frame.width + c] / depthFactor;
+  if (!(z >= o.min_depth && z <= o.max_depth)) return 0;
+  if (o.depth_edge > 0) {
+    std::uint16_t lo = 0xFFFF, hi = 0;
+    for (int rr = std::max(0, r - 1); rr <= std::min(frame.height - 1, r + 1); ++rr)
+      for (int cc = std::max(0, c - 1); cc <= std::min(frame.width - 1, c + 1); ++cc) {
+        const std::uint16_t v = d[std::size_t(rr) * frame.width + cc];
+        if (v == 0) return 0;  // a hole next to it: an edge of the sensor's coverage
+        lo = std::min(lo, v), hi = std::max(hi, v);
+      }
+    if ((hi - lo) / depthFactor > o.depth_edge * z) return 0;
+  }
+  return z;
+}
+
+void compensateDepthTiming(FeatureSet& set, const RgbdInput& frame, const RgbdCamera& cam, const Eigen::Vector3d& omega,
+                           const ExtractorOptions& o) {
+  if (frame.depth.size() != std::size_t(frame.width) * std::size_t(frame.height)) return;
+  const double th = omega.norm() * frame.depth_time_offset;
+  if (std::abs(th) < 1e-9) return;
+  // X_depth = R X_colour with R = exp(-[omega] dt): the camera turned by omega dt in between.
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(-th, omega.normalized()).toRotationMatrix();
+  for (Keypoint& k : set.keypoints) {
+    const Eigen::Vector3d ray((k.ox - cam.cx) / cam.fx, (k.oy - cam.cy) / cam.fy, 1.0);
+    const Eigen::Vector3d rd = R * ray;
+    k.depth = 0;
+    k.u_right = -1;
+    if (!(rd.z() > 1e-6)) continue;
+    const Eigen::Vector2d pd = cam.distort({cam.fx * rd.x() / rd.z() + cam.cx, cam.fy * rd.y() / rd.z() + cam.cy});
+    const double zd = depthAt(frame, cam.depth_factor, int(std::lround(pd.x())), int(std::lround(pd.y())), o);
+    if (!(zd > 0)) continue;
+    const double z = (R.transpose() * (rd * (zd / rd.z()))).z();
+    if (z >= o.min_depth && z <= o.max_depth) {
+      k.depth = float(z);
+      k.u_right = float(k.ux - cam.bf / z);
+    }
   }
 }
 
@@ -177,8 +222,8 @@ FeatureSet FeatureExtractor::extract(const RgbdInput& frame) const {
     if (hasDepth) {
       const int c = std::clamp(int(std::lround(k.pt.x)), 0, frame.width - 1);
       const int r = std::clamp(int(std::lround(k.pt.y)), 0, frame.height - 1);
-      const double z = frame.depth[std::size_t(r) * frame.width + c] / cam.depth_factor;
-      if (z >= im.opt.min_depth && z <= im.opt.max_depth) {
+      const double z = depthAt(frame, cam.depth_factor, c, r, im.opt);
+      if (z > 0) {
         p.depth = float(z);
         p.u_right = float(p.ux - cam.bf / z);
       }

@@ -302,10 +302,12 @@ struct Tracker::Impl {
     // the measured one).
     const bool rollingShutter = cam.readout > 0;
     Eigen::Vector3d omega = Eigen::Vector3d::Zero();
-    if (rollingShutter && initialized && haveVelocity) {
-      omega = angularRate(velocity, velocityDt);
-      correctRollingShutter(cur.features, cam, omega);
+    if (initialized && haveVelocity) omega = angularRate(velocity, velocityDt);
+    if (opt.depth_timing && in.depth_time_offset != 0 && haveVelocity) {
+      compensateDepthTiming(cur.features, in, cam, omega, opt.extractor);
+      res.features_with_depth = cur.features.withDepth();
     }
+    if (rollingShutter && initialized && haveVelocity) correctRollingShutter(cur.features, cam, omega);
     if (opt.epipolar_culling) {
       flow.pushFrame(in);
       flowPrev = flowCur;

@@ -29,6 +29,7 @@ TrackerOptions TrackerOptions::loadFrom(ConfigSection& s) {
   e.min_depth = s.number("min_depth", e.min_depth, NumberRule::atLeast(0));
   e.max_depth = s.number("max_depth", e.max_depth, pos);
   if (e.max_depth <= e.min_depth) s.fail("max_depth", "must be larger than min_depth");
+  e.depth_edge = s.number("depth_edge", e.depth_edge, NumberRule::between(0, 1));
 
   MatchOptions& f = o.frame_match;
   f.ring = int(s.integer("match_ring", f.ring, 0, 10));
@@ -44,6 +45,7 @@ TrackerOptions TrackerOptions::loadFrom(ConfigSection& s) {
   o.direction_max_rejected = s.number("direction_max_rejected", o.direction_max_rejected, NumberRule::between(0, 1));
   o.temporary_points = s.flag("temporary_points", o.temporary_points);
   o.rate_extrapolation = s.flag("rate_extrapolation", o.rate_extrapolation);
+  o.depth_timing = s.flag("depth_timing", o.depth_timing);
 
   MatchOptions& m = o.map_match;
   m.radius = s.number("map_match_radius", m.radius, pos);

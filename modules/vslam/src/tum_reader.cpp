@@ -205,6 +205,7 @@ RgbdInput TumSequence::load(std::size_t i, const RgbdCamera& camera) const {
                 " as its colour image)");
   RgbdInput in;
   in.timestamp = f.t_rgb;
+  in.depth_time_offset = f.t_depth - f.t_rgb;
   in.width = grey.cols;
   in.height = grey.rows;
   in.gray.resize(std::size_t(grey.cols) * grey.rows);

@@ -64,7 +64,14 @@ struct ExtractorOptions {
   double cell_size = 32;      // grid cell (px)
   double min_depth = 0.1;     // depths outside [min_depth, max_depth] (m) count as none
   double max_depth = 10.0;
+  // A depth whose 3x3 neighbourhood spans more than this fraction of it (an occlusion edge, where
+  // the reading may belong to either surface) counts as none; 0: no check.
+  double depth_edge = 0.0;
 };
+
+// The depth (m) at pixel (c, r) of a depth image, or 0: no reading, outside [min_depth, max_depth],
+// outside the image, or (options.depth_edge > 0) on an occlusion edge.
+double depthAt(const RgbdInput& frame, double depthFactor, int c, int r, const ExtractorOptions& options);
 
 // Reuses the cv::ORB detector between frames (OpenCV stays in the .cpp).
 class FeatureExtractor {
@@ -94,6 +101,14 @@ class FeatureExtractor {
 // data): assigns every keypoint its grid ID on `layout`'s cells. Positions outside the grid's bounds
 // are clamped into its border cells.
 void assignGrid(FeatureSet& set, const FeatureGrid& layout);
+
+// Re-reads every keypoint's depth where its scene point lies in a depth image taken
+// frame.depth_time_offset seconds after the colour image by a camera turning at `omega` (rad/s,
+// camera frame): the bearing of the keypoint's undistorted position (ox, oy) is rotated into the
+// depth image's camera, the depth read there (nearest pixel) and the point rotated back, whose z is
+// the keypoint's depth (read by depthAt). Keeps u_right in step.
+void compensateDepthTiming(FeatureSet& set, const RgbdInput& frame, const RgbdCamera& camera, const Eigen::Vector3d& omega,
+                           const ExtractorOptions& options);
 
 // Sets every keypoint's geometric position (ux, uy, u_right) from its undistorted one (ox, oy) with
 // the camera's rolling-shutter correction for a camera turning at `omega` (rad/s, camera frame),

@@ -8,7 +8,8 @@
 namespace lightnav::vslam {
 
 struct RgbdInput {
-  double timestamp = 0;               // (s)
+  double timestamp = 0;               // (s) of the colour image
+  double depth_time_offset = 0;       // (s) the depth image's time minus the colour image's
   int width = 0, height = 0;          // (px)
   std::vector<std::uint8_t> gray;     // width*height
   std::vector<std::uint16_t> depth;   // width*height, or empty

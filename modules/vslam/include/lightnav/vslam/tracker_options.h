@@ -21,7 +21,10 @@ struct TrackerOptions {
   bool temporary_points = true;
   // Rolling shutter: the angular rate at a frame extrapolated from the last two steps (else the
   // last step's mean rate).
-  bool rate_extrapolation = false;     // match the last frame's untracked close depth features too (ORB-SLAM VO points)
+  bool rate_extrapolation = false;
+  // Depth read where the keypoint's scene point is in the depth image, which may be taken a few
+  // milliseconds apart from the colour image (TUM: up to 11 ms), using the motion model's rate.
+  bool depth_timing = true;     // match the last frame's untracked close depth features too (ORB-SLAM VO points)
   // Local-map matching (points of the covisible keyframes not matched frame to frame).
   MatchOptions map_match;
   int local_keyframes = 20;         // keyframes in the local map (covisible ones first)
