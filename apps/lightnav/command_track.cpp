@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "cli_args.h"
 #include "commands.h"
@@ -15,6 +16,7 @@
 #include "lightnav/common/error.h"
 #include "lightnav/common/json_writer.h"
 #include "lightnav/common/text.h"
+#include "lightnav/vslam/render_frames.h"
 #include "lightnav/vslam/tracker.h"
 #include "lightnav/vslam/trajectory.h"
 #include "lightnav/vslam/tum_reader.h"
@@ -27,6 +29,7 @@ namespace {
 std::vector<OptionSpec> trackOptionSpecs() {
   return {
       {"tum", true, false, "DIR: a TUM RGB-D sequence folder (rgbd_assoc.txt, or rgb.txt + depth.txt; groundtruth.txt)"},
+      {"rawlog", true, false, "FILE: an MRPT rawlog of RGB-D observations (e.g. lightnav run --record); camera from the log"},
       {"camera", true, false, "fr1 | fr2 | fr3 | FILE.ini ([intrinsics] fx fy cx cy ...); default from the folder name"},
       {"config", true, false, "FILE.ini whose [vslam] section sets tracker options (other sections are ignored)"},
       {"set", true, true, "vslam.KEY=VALUE: override a tracker option (repeatable)"},
@@ -71,7 +74,7 @@ int trackCommand(const std::vector<std::string>& argv) {
   const auto specs = trackOptionSpecs();
   const Args args(argv, "track", specs);
   if (args.has("help")) {
-    std::cout << "usage: lightnav track --tum DIR [options]\n"
+    std::cout << "usage: lightnav track (--tum DIR | --rawlog FILE) [options]\n"
                  "Runs the RGB-D tracker over a recorded sequence and writes trajectory.txt (TUM format),\n"
                  "metrics.json (frames, lost frames, ms per frame and, with ground truth, ATE and RPE),\n"
                  "frames.csv (per frame) and trajectory.png (top view, estimate vs ground truth).\n"
@@ -80,8 +83,10 @@ int trackCommand(const std::vector<std::string>& argv) {
     return 0;
   }
   if (!args.positional().empty()) throw Error("track: unexpected argument '" + args.positional()[0] + "' (see lightnav track --help)");
-  if (!args.has("tum")) throw Error("track: expected --tum DIR (see lightnav track --help)");
-  const std::string dir = *args.value("tum");
+  if (args.has("tum") == args.has("rawlog")) throw Error("track: expected --tum DIR or --rawlog FILE (see lightnav track --help)");
+  const bool tum = args.has("tum");
+  const std::string input = tum ? *args.value("tum") : *args.value("rawlog");
+  if (!tum && args.has("camera")) throw Error("track: --camera is for --tum (a rawlog carries its camera's intrinsics)");
 
   // Tracker options: --config's [vslam], then --set vslam.KEY=VALUE, then --no-epipolar-culling.
   Config cfg = args.has("config") ? Config::fromFile(*args.value("config")) : Config();
@@ -94,11 +99,14 @@ int trackCommand(const std::vector<std::string>& argv) {
   if (args.has("no-epipolar-culling")) cfg.set("vslam", "epipolar_culling", "false");
   const vslam::TrackerOptions options = vslam::TrackerOptions::load(cfg);
 
-  std::string cameraArg = args.value("camera").value_or("");
-  if (cameraArg.empty()) cameraArg = cameraFromFolderName(dir);
-  if (cameraArg.empty())
-    throw Error("track: --tum " + dir + ": cannot tell the camera from the folder name (expected --camera fr1|fr2|fr3|FILE.ini)");
-  const vslam::RgbdCamera camera = vslam::cameraFromArgument(cameraArg);
+  std::optional<vslam::RgbdCamera> camera;
+  if (tum) {
+    std::string cameraArg = args.value("camera").value_or("");
+    if (cameraArg.empty()) cameraArg = cameraFromFolderName(input);
+    if (cameraArg.empty())
+      throw Error("track: --tum " + input + ": cannot tell the camera from the folder name (expected --camera fr1|fr2|fr3|FILE.ini)");
+    camera = vslam::cameraFromArgument(cameraArg);
+  }
   std::uint64_t seed = 1;
   if (const auto v = args.value("seed")) {
     const auto n = parseInteger(*v);
@@ -111,33 +119,55 @@ int trackCommand(const std::vector<std::string>& argv) {
     if (!n || *n < 1) throw Error("track: --max-frames " + *v + ": expected a positive integer");
     maxFrames = long(*n);
   }
-  const std::string out = args.value("out").value_or("runs/track-" + baseName(dir));
+  std::string stem = baseName(input);
+  if (!tum && stem.find('.') != std::string::npos) stem = stem.substr(0, stem.find('.'));
+  const std::string out = args.value("out").value_or("runs/track-" + stem);
   checkOutputDirUsable(out);
 
-  const vslam::TumSequence seq = vslam::TumSequence::open(dir);
-  const std::size_t n = maxFrames > 0 ? std::min(seq.size(), std::size_t(maxFrames)) : seq.size();
+  // The frame source: a TUM folder (checked up front) or a rawlog (streamed).
+  std::optional<vslam::TumSequence> seq;
+  std::optional<vslam::RawlogFrames> rawlog;
+  std::size_t total = 0;
+  if (tum) {
+    seq = vslam::TumSequence::open(input);
+    total = maxFrames > 0 ? std::min(seq->size(), std::size_t(maxFrames)) : seq->size();
+  } else {
+    rawlog.emplace(input);
+  }
   cv::setNumThreads(1);  // one core, as the performance targets are stated
-  vslam::Tracker tracker(camera, options, seed);
+  std::optional<vslam::Tracker> tracker;
 
   std::vector<vslam::FrameResult> results;
   std::vector<double> trackMs, loadMs;
-  ProgressBar bar(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  ProgressBar bar(total);
+  for (std::size_t i = 0;; ++i) {
+    if (maxFrames > 0 && long(i) >= maxFrames) break;
+    if (tum && i >= total) break;
     const auto t0 = std::chrono::steady_clock::now();
-    const vslam::RgbdInput frame = seq.load(i, camera);
+    vslam::RgbdInput frame;
+    if (tum) {
+      frame = seq->load(i, *camera);
+    } else {
+      vslam::RgbdCamera c;
+      if (!rawlog->next(frame, c)) break;
+      if (!camera) camera = c;
+    }
     loadMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-    results.push_back(tracker.track(frame));
+    if (!tracker) tracker.emplace(*camera, options, seed);
+    results.push_back(tracker->track(frame));
     trackMs.push_back(results.back().ms);
-    bar.update(i + 1, "frame " + std::to_string(i + 1) + "/" + std::to_string(n));
+    if (tum) bar.update(i + 1, "frame " + std::to_string(i + 1) + "/" + std::to_string(total));
   }
+  if (results.empty()) throw Error(input + ": no RGB-D observation (expected CObservation3DRangeScan frames)");
+  const std::vector<vslam::StampedPose> truth = tum ? seq->groundTruth() : rawlog->groundTruth();
 
   std::vector<vslam::StampedPose> estimate;
   std::vector<std::size_t> estimateFrame;  // result index of each estimate
   for (std::size_t i = 0; i < results.size(); ++i)
     if (results[i].state == vslam::TrackingState::Ok) estimate.push_back({results[i].timestamp, results[i].T_wc}), estimateFrame.push_back(i);
   vslam::TrajectoryErrors err;
-  const bool withTruth = seq.hasGroundTruth() && estimate.size() >= 3;
-  if (withTruth) err = vslam::evaluateTrajectory(estimate, seq.groundTruth());
+  const bool withTruth = !truth.empty() && estimate.size() >= 3;
+  if (withTruth) err = vslam::evaluateTrajectory(estimate, truth);
   std::vector<double> frameError(results.size(), std::nan(""));
   for (const auto& [k, e] : err.position_errors) frameError[estimateFrame[k]] = e;
   int lost = 0, keyframes = 0;
@@ -160,9 +190,10 @@ int trackCommand(const std::vector<std::string>& argv) {
         .cell(q.x()).cell(q.y()).cell(q.z()).cell(q.w()).cell(std::sqrt(std::max(0.0, Pc(0, 0))))
         .cell(std::sqrt(std::max(0.0, Pc(1, 1)))).cell(std::sqrt(std::max(0.0, Pc(2, 2)))).cell(frameError[r.index]);
   }
-  const vslam::TrackerStats st = tracker.stats();
+  const vslam::TrackerStats st = tracker->stats();
   JsonObject j;
-  j.add("sequence", baseName(dir)).add("camera", camera.name).add("association", seq.association())
+  j.add("sequence", stem).add("camera", camera->name).add("input", tum ? "tum" : "rawlog")
+      .add("association", tum ? seq->association() : std::string("rawlog"))
       .add("epipolar_culling", options.epipolar_culling).add("seed", (long long)seed)
       .add("frames", int(results.size())).add("tracked_frames", int(estimate.size())).add("lost_frames", lost)
       .add("keyframes", keyframes).add("maps_started", int(st.maps_started)).add("map_points", int(st.map_points))
@@ -179,20 +210,20 @@ int trackCommand(const std::vector<std::string>& argv) {
   }
   char title[256];
   if (withTruth)
-    std::snprintf(title, sizeof title, "%s: ATE RMSE %.2f cm, %d lost of %zu, %.1f ms/frame", baseName(dir).c_str(),
+    std::snprintf(title, sizeof title, "%s: ATE RMSE %.2f cm, %d lost of %zu, %.1f ms/frame", stem.c_str(),
                   err.ate_rmse_m * 100, lost, results.size(), mean(trackMs));
   else
-    std::snprintf(title, sizeof title, "%s: %d lost of %zu, %.1f ms/frame", baseName(dir).c_str(), lost, results.size(), mean(trackMs));
-  const std::string png = vslam::trajectoryPlotPng(estimate, withTruth ? seq.groundTruth() : std::vector<vslam::StampedPose>{},
+    std::snprintf(title, sizeof title, "%s: %d lost of %zu, %.1f ms/frame", stem.c_str(), lost, results.size(), mean(trackMs));
+  const std::string png = vslam::trajectoryPlotPng(estimate, withTruth ? truth : std::vector<vslam::StampedPose>{},
                                                    err.alignment, title);
 
   makeDirectories(out);
-  writeFileAtomically(joinPath(out, "trajectory.txt"), "# lightnav track " + baseName(dir) + ": timestamp tx ty tz qx qy qz qw\n" +
+  writeFileAtomically(joinPath(out, "trajectory.txt"), "# lightnav track " + stem + ": timestamp tx ty tz qx qy qz qw\n" +
                                                           vslam::formatTumTrajectory(estimate));
   writeFileAtomically(joinPath(out, "frames.csv"), frames.str());
   writeFileAtomically(joinPath(out, "trajectory.png"), png);
   writeFileAtomically(joinPath(out, "metrics.json"), j.str());
-  std::cerr << "lightnav: track " << baseName(dir) << ": " << results.size() << " frames, " << lost << " lost, "
+  std::cerr << "lightnav: track " << stem << ": " << results.size() << " frames, " << lost << " lost, "
             << formatNumber(mean(trackMs)) << " ms/frame";
   if (withTruth) std::cerr << ", ATE RMSE " << formatNumber(err.ate_rmse_m * 100) << " cm";
   std::cerr << " -> " << out << "\n";

@@ -21,8 +21,8 @@ const char* kUsage =
     "  bench-merge SHARD_DIR... --out DIR               join the outputs of bench --shard runs\n"
     "  generate --random N [--seed S] [--tables K] --out DIR   write generated rooms as scenario files\n"
     "  export-tum RUN.rawlog --out DIR                  a recorded run as a TUM RGB-D folder\n"
-    "  track --tum DIR [--camera fr1|fr2|fr3|FILE.ini] [--no-epipolar-culling] [--set vslam.KEY=VAL]... [--out DIR]\n"
-    "        RGB-D tracker on a recorded sequence: trajectory.txt, metrics.json (ATE, RPE), trajectory.png\n"
+    "  track (--tum DIR [--camera fr1|fr2|fr3|FILE.ini] | --rawlog FILE) [--no-epipolar-culling] [--set vslam.KEY=VAL]...\n"
+    "        [--out DIR]   RGB-D tracker on a recorded sequence: trajectory.txt, metrics.json (ATE, RPE), trajectory.png\n"
     "  --help | --version;  lightnav SUBCOMMAND --help\n"
     "Exit codes: 0 success, 3 run finished without reaching the goal, 2 bad input, 1 internal failure.\n";
 

@@ -18,6 +18,6 @@ target_compile_options(lightnav_vslam PRIVATE -fno-math-errno -fno-trapping-math
 
 # Rendered frames (and, through them, MRPT rawlogs) as tracker input, when the renderer is in the build.
 if(TARGET lightnav_render)
-  target_sources(lightnav_vslam PRIVATE src/render_frames.cpp)
+  target_sources(lightnav_vslam PRIVATE src/render_frames.cpp src/rawlog_frames.cpp)
   target_link_libraries(lightnav_vslam PUBLIC lightnav::render)
 endif()

@@ -10,3 +10,7 @@ lightnav_add_test(test_vslam_track_cli SOURCES test_track_cli.cpp ../end_to_end/
 target_include_directories(test_vslam_track_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../end_to_end)
 target_compile_definitions(test_vslam_track_cli PRIVATE LIGHTNAV_BINARY="$<TARGET_FILE:lightnav>")
 add_dependencies(test_vslam_track_cli lightnav)
+if(TARGET lightnav_render)
+  target_link_libraries(test_vslam_track_cli PRIVATE lightnav::render lightnav::world)
+  target_compile_definitions(test_vslam_track_cli PRIVATE LIGHTNAV_TEST_RAWLOG)
+endif()

@@ -8,6 +8,13 @@
 #include <sys/stat.h>
 
 #include "cli_runner.h"
+#ifdef LIGHTNAV_TEST_RAWLOG
+#include <cmath>
+
+#include "lightnav/render/rawlog_writer.h"
+#include "lightnav/render/renderer.h"
+#include "lightnav/world/scenario_loader.h"
+#endif
 
 using namespace lightnav::testutil;
 
@@ -124,3 +131,41 @@ TEST(TrackCli, AnUnreadableImageMidwayWritesNothing) {
   std::system(("head -6 '" + kTum + "/rgbd_assoc.txt' > '" + d + "/rgbd_assoc.txt'").c_str());
   expectBadInput("track --tum " + d + " --camera fr1", d + "/out", "cannot decode the image: truncated PNG");
 }
+
+#ifdef LIGHTNAV_TEST_RAWLOG
+// A short rendered drive of the paper room recorded as a rawlog (frames and the car's true pose)
+// and tracked from the log: no lost frames, sub-centimetre ATE (a global-shutter camera).
+TEST(TrackCli, RawlogOfARenderedDrive) {
+  using namespace lightnav;
+  const world::Scenario s = world::loadScenario(std::string(LIGHTNAV_SOURCE_DIR) + "/scenarios/paper_room.ini");
+  render::Renderer renderer(s, render::RenderOptions{});
+  const std::string d = scratchDir("track_rawlog");
+  {
+    render::RawlogWriter w(d + "/drive.rawlog");
+    for (int i = 0; i < 45; ++i) {
+      const double t = i / 30.0;
+      const Pose2 car{-4.0 + 0.3 * t * 0.7071, -4.0 + 0.3 * t * 0.7071, 0.785 + 0.3 * std::sin(2.0 * t)};
+      const render::RgbdFrame f = renderer.render(car, t, std::uint64_t(i));
+      w.writeFrame(f);
+      w.writeGroundTruth(t, car);
+    }
+    w.close();
+  }
+  const std::string out = d + "/run";
+  const CliResult r = runLightnav("track --rawlog " + d + "/drive.rawlog --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto m = readFlatJson(out + "/metrics.json");
+  EXPECT_EQ(m["frames"], "45");
+  EXPECT_EQ(m["lost_frames"], "0");
+  EXPECT_EQ(m["input"], "rawlog");
+  ASSERT_TRUE(m.count("ate_rmse_m"));
+  EXPECT_LT(std::stod(m["ate_rmse_m"]), 0.01);
+  std::remove((d + "/drive.rawlog").c_str());
+  // A damaged log: one line, exit 2, nothing written.
+  std::ofstream(d + "/bad.rawlog") << "this is not a rawlog";
+  expectBadInput("track --rawlog " + d + "/bad.rawlog", d + "/bad", "bad.rawlog");
+  expectBadInput("track --rawlog " + d + "/none.rawlog", d + "/none", "none.rawlog");
+  expectBadInput("track --rawlog " + d + "/x.rawlog --camera fr1", d + "/cam", "--camera is for --tum");
+  expectBadInput("track --rawlog a --tum b", d + "/both", "expected --tum DIR or --rawlog FILE");
+}
+#endif

@@ -52,12 +52,12 @@ std::string trajectoryPlotPng(const std::vector<StampedPose>& estimate, const st
     if (py >= top && py <= top + plot) cv::line(img, {left, py}, {left + plot, py}, cv::Scalar(230, 230, 230), 1);
   }
   cv::rectangle(img, {left, top}, {left + plot, top + plot}, cv::Scalar(120, 120, 120), 1);
-  const cv::Scalar gtColour(40, 40, 40), estColour(200, 90, 20);  // BGR: dark grey, blue
+  const cv::Scalar gtColour(150, 150, 150), estColour(200, 90, 20);  // BGR: grey, blue
   auto polyline = [&](const std::vector<cv::Point2d>& v, const cv::Scalar& c, int thick) {
     for (std::size_t k = 1; k < v.size(); ++k) cv::line(img, toPx(v[k - 1]), toPx(v[k]), c, thick, cv::LINE_AA);
     if (!v.empty()) cv::circle(img, toPx(v.front()), 5, c, 2, cv::LINE_AA);
   };
-  polyline(gt, gtColour, 2);
+  polyline(gt, cv::Scalar(160, 160, 160), 5);  // wide and light, so the estimate on top leaves it visible
   polyline(est, estColour, 2);
   cv::putText(img, title, {left, 30}, cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   int ly = 58;

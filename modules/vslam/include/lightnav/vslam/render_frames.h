@@ -2,10 +2,14 @@
 // lightnav's synthetic RGB-D frames (lightnav::render) and MRPT rawlog observations as tracker input.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include "lightnav/render/rgbd_frame.h"
 #include "lightnav/vslam/camera.h"
 #include "lightnav/vslam/rgbd_input.h"
+#include "lightnav/vslam/trajectory.h"
 
 namespace lightnav::vslam {
 
@@ -20,5 +24,29 @@ RgbdInput inputFromFrame(const render::RgbdFrame& frame);
 // The optical camera frame (x right, y down, z forward) in the world for an MRPT sensor pose
 // (x forward, y left, z up): the tracker's T_wc for ground truth comparisons.
 Eigen::Isometry3d opticalPoseInWorld(const render::Pose3& sensorInWorld);
+
+// Streams the RGB-D frames of an MRPT rawlog (CObservation3DRangeScan, through
+// render::RawlogReader, so both rawlog formats, gzip or not) as tracker input, with timestamps in
+// UNIX time as stored. Ground truth, when the log has it (lightnav recordings): each
+// CObservationRobotPose stamped like the frame before it gives the car's pose, composed with that
+// frame's sensor pose into the camera's optical frame in the world.
+// Throws lightnav::Error "FILE: ..." for a missing, damaged or truncated log, an observation without
+// a range image, or frames whose camera intrinsics change within the log.
+class RawlogFrames {
+ public:
+  explicit RawlogFrames(const std::string& path);
+  ~RawlogFrames();
+  RawlogFrames(RawlogFrames&&) noexcept;
+  RawlogFrames& operator=(RawlogFrames&&) noexcept;
+
+  // The next frame and its camera (cameraFor its intrinsics); false at the end of the log.
+  bool next(RgbdInput& frame, RgbdCamera& camera);
+  const std::vector<StampedPose>& groundTruth() const;  // read so far
+  std::size_t frames() const;                           // returned so far
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace lightnav::vslam
