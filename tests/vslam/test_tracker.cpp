@@ -125,6 +125,36 @@ TEST(Tracker, StaticSceneStaysAtTheOriginAndRecoversAfterBlankFrames) {
   EXPECT_LT(back.T_wc.translation().norm(), 1e-3);
 }
 
+TEST(Tracker, NoiseJumpsAndHolesNeverThrow) {
+  // Random noise images with random depth, jumps between unrelated textures, half-empty depth,
+  // blank frames: whatever the states, no exception and finite poses; the lost-then-new-map path
+  // is taken.
+  Tracker t(camera(), TrackerOptions{}, 3);
+  Random rng{99};
+  double time = 0;
+  int newMaps = 0;
+  for (int i = 0; i < 60; ++i) {
+    cv::Mat img;
+    RgbdInput in;
+    switch (i % 6) {
+      case 0: img = texture(10 + i); break;
+      case 1: img = texture(10 + i - 1); break;  // the same scene again
+      case 2: img = cv::Mat(480, 640, CV_8U); cv::randu(img, 0, 256); break;
+      case 3: img = cv::Mat::zeros(480, 640, CV_8U); break;
+      default: img = texture(500 + i); break;
+    }
+    in = frameOf(img, time += 0.033);
+    for (std::size_t k = 0; k < in.depth.size(); ++k) in.depth[k] = rng.uniform() < 0.5 ? 0 : std::uint16_t(rng.uniform(1000, 30000));
+    if (i % 7 == 0) in.depth.clear();
+    FrameResult r;
+    ASSERT_NO_THROW(r = t.track(in)) << "frame " << i;
+    EXPECT_TRUE(r.T_wc.matrix().allFinite()) << "frame " << i;
+    EXPECT_TRUE(r.covariance.allFinite()) << "frame " << i;
+    newMaps += r.initialized_map;
+  }
+  EXPECT_GE(newMaps, 2);
+}
+
 TEST(Tracker, PoseAsMrptGaussian) {
   Vector6d xi;
   xi << 0.5, -0.2, 1.0, 0.3, -0.4, 0.2;
