@@ -4,6 +4,7 @@
 #include "lightnav/common/text.h"
 #include "lightnav/planning/planner_registry.h"
 #include "lightnav/render/render_options.h"
+#include "lightnav/vslam/tracker_options.h"
 #include "lightnav/world/scenario_loader.h"
 #include "lightnav/world/scenario_writer.h"
 
@@ -25,8 +26,9 @@ namespace {
 void validateAlgorithmSections(const world::Scenario& s) {
   planning::validatePlannerSections(s.config);
   render::RenderOptions::fromConfig(s.config);
+  vslam::TrackerOptions::load(s.config);
   // Sections whose algorithms are not in this build yet: any key there would be silently ignored.
-  for (const char* name : {"vslam", "teb", "mapping"}) {
+  for (const char* name : {"teb", "mapping"}) {
     bool registered = false;
     for (const auto& p : planning::plannerNames()) registered |= ("planner." + p) == name;
     if (!registered) s.config.section(name).rejectUnreadKeys();
