@@ -1,0 +1,62 @@
+#pragma once
+// Builds the occupancy grid of a mapping drive from RGB-D frames, each at the camera pose the caller
+// gives (the tracker's estimate in `lightnav map`, the true pose in tests). Inside, the evidence is
+// fused in MRPT's COccupancyGridMap2D (log-odds cells, Bayesian updates); this header keeps MRPT out.
+//
+// Per frame (docs/mapping.md): every `pixel_stride`-th depth pixel is back-projected to the world.
+// Points with z in [z_min, z_max] within `range_max` (horizontal distance) are obstacle hits: legs,
+// aprons, table tops and walls, not the floor. The points are binned by bearing; along each bearing
+// the cells up to the nearest hit (or, with no hit, up to the farthest point seen) are free, but only
+// from the distance on where the camera's vertical field of view spans the whole height band (nearer,
+// an obstacle in the band could be above or below the view, so a ray passing there proves nothing).
+// A cell gets at most one update per frame, occupied winning over free.
+#include <cstdint>
+#include <memory>
+
+#include "lightnav/common/config.h"
+#include "lightnav/mapping/occupancy_grid.h"
+#include "lightnav/render/rgbd_frame.h"
+
+namespace lightnav::mapping {
+
+struct GridBuilderOptions {
+  double resolution = 0.025;    // cell side (m)
+  double z_min = 0.05;          // lowest height of an obstacle point (m): above floor noise
+  double z_max = 1.0;           // highest height of an obstacle point (m)
+  double range_max = 4.0;       // farthest horizontal distance used, hits and free space (m)
+  int pixel_stride = 2;         // every n-th pixel in both image directions
+  double hit_probability = 0.7;   // P(occupied) of one frame's hit in a cell
+  double miss_probability = 0.4;  // P(occupied) of one frame's free pass through a cell
+  bool free_needs_full_band = true;  // free only where the view spans [z_min, z_max] (see above)
+  double occupied_thresh = 0.65;  // grid()'s cell states (map_server's thresholds)
+  double free_thresh = 0.196;
+  double fill_holes_max_area = 2.0;  // (m^2) fillEnclosedHoles on grid(); 0: off
+
+  // Reads the keys above from `section` (no check for unknown keys: MappingOptions does that).
+  static GridBuilderOptions readFrom(ConfigSection& section);
+};
+
+class GridBuilder {
+ public:
+  // An empty grid (every cell unknown) over `extent`, e.g. the room plus a margin.
+  GridBuilder(const MapExtent& extent, const GridBuilderOptions& options);
+  ~GridBuilder();
+  GridBuilder(GridBuilder&&) noexcept;
+  GridBuilder& operator=(GridBuilder&&) noexcept;
+
+  // Fuses one frame's depth, the camera at `cameraInWorld` (MRPT convention, see rgbd_frame.h). The
+  // frame's own pose fields are not read. Points outside the grid are dropped.
+  void insert(const render::RgbdFrame& frame, const render::Pose3& cameraInWorld);
+
+  std::uint64_t framesInserted() const;
+  const GridBuilderOptions& options() const;
+
+  // The fused grid with the options' thresholds, enclosed holes filled (fill_holes_max_area).
+  OccupancyGrid grid() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lightnav::mapping

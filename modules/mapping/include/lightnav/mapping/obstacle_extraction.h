@@ -1,0 +1,35 @@
+#pragma once
+// Obstacles of a grid as oriented rectangles: the occupied cells (walls excluded) are grouped into
+// connected components after a dilation by merge_distance / 2, so that parts of one object a few
+// centimetres apart (a table's legs and the ring of its apron and top edge) form one obstacle; each
+// group's rectangle is the minimum-area rectangle around the corners of its own (undilated) cells.
+// The output types are lightnav's common OrientedRect (and Circle, circle_cover.h): planning's
+// MapObstacle wraps an OrientedRect, so the caller converts without mapping depending on planning.
+#include <optional>
+#include <vector>
+
+#include "lightnav/common/config.h"
+#include "lightnav/common/geometry.h"
+#include "lightnav/mapping/occupancy_grid.h"
+
+namespace lightnav::mapping {
+
+struct ObstacleExtractionOptions {
+  double merge_distance = 0.10;     // (m) occupied cells closer than this belong to one obstacle
+  double min_obstacle_area = 0.01;  // (m^2) smaller groups of cells are dropped as noise
+  double wall_margin = 0.15;        // (m) cells this close to the room's walls (or outside) are walls
+
+  static ObstacleExtractionOptions readFrom(ConfigSection& section);
+};
+
+struct ExtractedObstacle {
+  OrientedRect rect;  // length >= width, yaw in (-pi/2, pi/2]
+  int cells = 0;      // occupied cells of the group
+};
+
+// Obstacles of `grid`, ordered by their lowest cell (rows from the lowest y). With `room`, cells within
+// wall_margin of its walls or outside it are left out (the walls are not obstacles for the planners).
+std::vector<ExtractedObstacle> extractObstacles(const OccupancyGrid& grid, const ObstacleExtractionOptions& options,
+                                                const std::optional<MapExtent>& room);
+
+}  // namespace lightnav::mapping

@@ -1,0 +1,163 @@
+// Fusing depth frames into the occupancy grid (grid_builder.h describes the per-frame model).
+#include "lightnav/mapping/grid_builder.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "mrpt_grid.h"
+
+namespace lightnav::mapping {
+
+namespace {
+
+constexpr std::uint8_t kUntouched = 0, kFreeMark = 1, kHitMark = 2;
+
+// Rz(yaw) Ry(pitch) Rx(roll): the camera body frame (x forward, y left, z up) to the world.
+std::array<double, 9> rotationOf(const render::Pose3& p) {
+  const double cy = std::cos(p.yaw), sy = std::sin(p.yaw), cp = std::cos(p.pitch), sp = std::sin(p.pitch);
+  const double cr = std::cos(p.roll), sr = std::sin(p.roll);
+  return {cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
+          sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
+          -sp,     cp * sr,                cp * cr};
+}
+
+// World direction of the ray through pixel (c, r), scaled to unit z-depth.
+std::array<double, 3> rayDirection(const std::array<double, 9>& R, const render::PinholeIntrinsics& k, double c,
+                                   double r) {
+  const double body[3] = {1.0, -(c - k.cx) / k.fx, -(r - k.cy) / k.fy};
+  return {R[0] * body[0] + R[1] * body[1] + R[2] * body[2], R[3] * body[0] + R[4] * body[1] + R[5] * body[2],
+          R[6] * body[0] + R[7] * body[1] + R[8] * body[2]};
+}
+
+double elevation(const std::array<double, 3>& d) { return std::atan2(d[2], std::hypot(d[0], d[1])); }
+
+// The horizontal distance from which on the camera's view spans heights [z_min, z_max] (infinite if
+// it never does): the top image row (its lowest point, at a corner) must rise to z_max and the bottom
+// row (its highest point) fall to z_min.
+double fullBandDistance(const std::array<double, 9>& R, const render::PinholeIntrinsics& k, double zc, double z_min,
+                        double z_max) {
+  const double right = k.width - 1, bottom = k.height - 1;
+  const double top = std::min({elevation(rayDirection(R, k, 0, 0)), elevation(rayDirection(R, k, right, 0)),
+                               elevation(rayDirection(R, k, k.cx, 0))});
+  const double low = std::max({elevation(rayDirection(R, k, 0, bottom)), elevation(rayDirection(R, k, right, bottom)),
+                               elevation(rayDirection(R, k, k.cx, bottom))});
+  const double inf = std::numeric_limits<double>::infinity();
+  double d = 0;
+  if (z_max > zc) d = std::max(d, top > 0 ? (z_max - zc) / std::tan(top) : inf);
+  if (z_min < zc) d = std::max(d, low < 0 ? (zc - z_min) / std::tan(-low) : inf);
+  return d;
+}
+
+}  // namespace
+
+struct GridBuilder::Impl {
+  GridBuilderOptions options;
+  OccupancyGrid cells;  // the geometry (its occupancy is not kept up to date: `map` holds the evidence)
+  mrpt::maps::COccupancyGridMap2D map;
+  std::vector<std::uint8_t> mark;     // this frame's update of each cell
+  std::vector<std::uint32_t> touched;  // cells marked this frame
+  std::vector<double> nearestHit, farthestSeen;  // per bearing bin (m)
+  std::uint64_t frames = 0;
+
+  void markCell(const Vec2& p, std::uint8_t m) {
+    int cx, cy;
+    if (!cells.cellOf(p, cx, cy)) return;
+    const std::size_t i = cells.index(cx, cy);
+    if (mark[i] >= m) return;
+    if (mark[i] == kUntouched) touched.push_back(std::uint32_t(i));
+    mark[i] = m;
+  }
+};
+
+GridBuilder::GridBuilder(const MapExtent& extent, const GridBuilderOptions& options) : impl_(new Impl) {
+  impl_->options = options;
+  impl_->cells = OccupancyGrid::covering(extent, options.resolution);
+  impl_->cells.occupied_thresh = options.occupied_thresh;
+  impl_->cells.free_thresh = options.free_thresh;
+  copyToMrpt(impl_->cells, impl_->map);
+  impl_->cells.occupancy = {};
+  impl_->mark.assign(impl_->cells.cellCount(), kUntouched);
+}
+
+GridBuilder::~GridBuilder() = default;
+GridBuilder::GridBuilder(GridBuilder&&) noexcept = default;
+GridBuilder& GridBuilder::operator=(GridBuilder&&) noexcept = default;
+
+std::uint64_t GridBuilder::framesInserted() const { return impl_->frames; }
+const GridBuilderOptions& GridBuilder::options() const { return impl_->options; }
+
+void GridBuilder::insert(const render::RgbdFrame& frame, const render::Pose3& pose) {
+  Impl& m = *impl_;
+  const GridBuilderOptions& o = m.options;
+  const render::PinholeIntrinsics& k = frame.intrinsics;
+  const std::array<double, 9> R = rotationOf(pose);
+  const int stride = o.pixel_stride;
+
+  // Bearing bins relative to the camera's heading, `stride` pixels wide at the image centre.
+  const double halfSpan = std::atan(std::max(k.cx, k.width - 1 - k.cx) / k.fx) + 1e-6;
+  const double binWidth = stride / k.fx;
+  const int bins = int(std::ceil(2 * halfSpan / binWidth));
+  m.nearestHit.assign(std::size_t(bins), std::numeric_limits<double>::infinity());
+  m.farthestSeen.assign(std::size_t(bins), 0.0);
+  const double headingX = std::cos(pose.yaw), headingY = std::sin(pose.yaw);
+  const double rangeMax2 = o.range_max * o.range_max;
+
+  for (int r = 0; r < k.height; r += stride) {
+    const double yo = -(r - k.cy) / k.fy;
+    for (int c = 0; c < k.width; c += stride) {
+      const std::uint16_t mm = frame.depth_mm[std::size_t(r) * std::size_t(k.width) + std::size_t(c)];
+      if (mm == 0) continue;
+      const double z = mm * 0.001, xo = -(c - k.cx) / k.fx;
+      const double dx = z * (R[0] + R[1] * xo + R[2] * yo), dy = z * (R[3] + R[4] * xo + R[5] * yo);
+      const double h = pose.z + z * (R[6] + R[7] * xo + R[8] * yo);
+      const double dist2 = dx * dx + dy * dy;
+      const double bearing = std::atan2(headingX * dy - headingY * dx, headingX * dx + headingY * dy);
+      const int b = int((bearing + halfSpan) / binWidth);
+      if (b < 0 || b >= bins) continue;
+      if (dist2 > rangeMax2) {
+        m.farthestSeen[std::size_t(b)] = o.range_max;
+        continue;
+      }
+      const double dist = std::sqrt(dist2);
+      if (h >= o.z_min && h <= o.z_max) {
+        m.markCell({pose.x + dx, pose.y + dy}, kHitMark);
+        m.nearestHit[std::size_t(b)] = std::min(m.nearestHit[std::size_t(b)], dist);
+      } else {
+        m.farthestSeen[std::size_t(b)] = std::max(m.farthestSeen[std::size_t(b)], dist);
+      }
+    }
+  }
+
+  // Free space along each bin's centre bearing, up to a cell short of its nearest hit (or to the
+  // farthest point it saw), from where the view spans the whole band.
+  const double start = o.free_needs_full_band ? fullBandDistance(R, k, pose.z, o.z_min, o.z_max) : 0.0;
+  const double step = 0.5 * o.resolution;
+  for (int b = 0; b < bins; ++b) {
+    const bool hit = std::isfinite(m.nearestHit[std::size_t(b)]);
+    const double end = hit ? m.nearestHit[std::size_t(b)] - o.resolution : m.farthestSeen[std::size_t(b)];
+    if (!(end > start)) continue;
+    const double a = pose.yaw - halfSpan + (b + 0.5) * binWidth;
+    const double ux = std::cos(a), uy = std::sin(a);
+    for (double d = start; d <= end; d += step) m.markCell({pose.x + d * ux, pose.y + d * uy}, kFreeMark);
+  }
+
+  // One Bayesian update per touched cell (MRPT's cells hold free-ness: 1 - P(occupied)).
+  const float hitFreeness = float(1.0 - o.hit_probability), missFreeness = float(1.0 - o.miss_probability);
+  const int w = m.cells.width;
+  for (const std::uint32_t i : m.touched) {
+    m.map.updateCell(int(i % std::uint32_t(w)), int(i / std::uint32_t(w)), m.mark[i] == kHitMark ? hitFreeness : missFreeness);
+    m.mark[i] = kUntouched;
+  }
+  m.touched.clear();
+  ++m.frames;
+}
+
+OccupancyGrid GridBuilder::grid() const {
+  OccupancyGrid g = copyFromMrpt(impl_->map, impl_->options.occupied_thresh, impl_->options.free_thresh);
+  fillEnclosedHoles(g, impl_->options.fill_holes_max_area);
+  return g;
+}
+
+}  // namespace lightnav::mapping
