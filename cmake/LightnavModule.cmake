@@ -14,7 +14,8 @@ function(lightnav_add_module NAME)
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:include>)
   target_link_libraries(lightnav_${NAME} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
-  set_target_properties(lightnav_${NAME} PROPERTIES EXPORT_NAME ${NAME})
+  # Installed shared modules (-DBUILD_SHARED_LIBS=ON) find each other next to themselves.
+  set_target_properties(lightnav_${NAME} PROPERTIES EXPORT_NAME ${NAME} INSTALL_RPATH "$ORIGIN")
   install(TARGETS lightnav_${NAME} EXPORT lightnavTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
