@@ -20,11 +20,11 @@
 namespace lightnav::mapping {
 
 struct GridBuilderOptions {
-  double resolution = 0.025;    // cell side (m)
+  double resolution = 0.02;     // cell side (m)
   double z_min = 0.05;          // lowest height of an obstacle point (m): above floor noise
   double z_max = 1.0;           // highest height of an obstacle point (m)
   double range_max = 4.0;       // farthest horizontal distance used, hits and free space (m)
-  int pixel_stride = 2;         // every n-th pixel in both image directions
+  int pixel_stride = 4;         // every n-th pixel in both image directions
   double hit_probability = 0.7;   // P(occupied) of one frame's hit in a cell
   double miss_probability = 0.4;  // P(occupied) of one frame's free pass through a cell
   bool free_needs_full_band = true;  // free only where the view spans [z_min, z_max] (see above)

@@ -1,7 +1,8 @@
 #pragma once
 // Obstacles of a grid as oriented rectangles: the occupied cells (walls excluded) are grouped into
-// connected components after a dilation by merge_distance / 2, so that parts of one object a few
-// centimetres apart (a table's legs and the ring of its apron and top edge) form one obstacle; each
+// connected components after a dilation by r = round(merge_distance / (2 resolution)) cells (a disc),
+// so that parts at most 2r cells apart (a table's legs and the ring of its apron and top edge) form
+// one obstacle; each
 // group's rectangle is the minimum-area rectangle around the corners of its own (undilated) cells.
 // The output types are lightnav's common OrientedRect (and Circle, circle_cover.h): planning's
 // MapObstacle wraps an OrientedRect, so the caller converts without mapping depending on planning.
@@ -15,7 +16,7 @@
 namespace lightnav::mapping {
 
 struct ObstacleExtractionOptions {
-  double merge_distance = 0.10;     // (m) occupied cells closer than this belong to one obstacle
+  double merge_distance = 0.10;     // (m) occupied cells about this close belong to one obstacle
   double min_obstacle_area = 0.01;  // (m^2) smaller groups of cells are dropped as noise
   double wall_margin = 0.15;        // (m) cells this close to the room's walls (or outside) are walls
 
