@@ -6,6 +6,9 @@
 #include <cmath>
 #include <limits>
 
+#include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/poses/CPose3D.h>
+
 #include "mrpt_grid.h"
 
 namespace lightnav::mapping {
@@ -61,6 +64,26 @@ struct GridBuilder::Impl {
   std::vector<double> nearestHit, farthestSeen;  // per bearing bin (m)
   std::uint64_t frames = 0;
 
+  // The bins' nearest hits as one horizontal range scan at the camera, traced by MRPT.
+  void insertScan(const render::Pose3& pose, double halfSpan) {
+    mrpt::obs::CObservation2DRangeScan scan;
+    const std::size_t n = nearestHit.size();
+    scan.resizeScan(n);
+    scan.aperture = float(2 * halfSpan * (n - 1) / n);  // between the first and the last bin's centre
+    scan.rightToLeft = true;
+    scan.maxRange = float(options.range_max);
+    scan.sensorPose = mrpt::poses::CPose3D(pose.x, pose.y, 0, pose.yaw, 0, 0);
+    for (std::size_t b = 0; b < n; ++b) {
+      const bool hit = std::isfinite(nearestHit[b]);
+      scan.setScanRange(b, hit ? float(nearestHit[b]) : 0.f);
+      scan.setScanRangeValidity(b, hit);
+    }
+    map.insertionOptions.maxDistanceInsertion = float(options.range_max);
+    map.insertionOptions.maxOccupancyUpdateCertainty = float(options.hit_probability);
+    map.insertionOptions.maxFreenessUpdateCertainty = float(1.0 - options.miss_probability);
+    map.insertObservation(scan);
+  }
+
   void markCell(const Vec2& p, std::uint8_t m) {
     int cx, cy;
     if (!cells.cellOf(p, cx, cy)) return;
@@ -96,9 +119,10 @@ void GridBuilder::insert(const render::RgbdFrame& frame, const render::Pose3& po
   const int stride = o.pixel_stride;
 
   // Bearing bins relative to the camera's heading, `stride` pixels wide at the image centre.
-  const double halfSpan = std::atan(std::max(k.cx, k.width - 1 - k.cx) / k.fx) + 1e-6;
+  double halfSpan = std::atan(std::max(k.cx, k.width - 1 - k.cx) / k.fx) + 1e-6;
   const double binWidth = stride / k.fx;
   const int bins = int(std::ceil(2 * halfSpan / binWidth));
+  halfSpan = 0.5 * bins * binWidth;  // bins centred on the heading, as a range scan's rays
   m.nearestHit.assign(std::size_t(bins), std::numeric_limits<double>::infinity());
   m.farthestSeen.assign(std::size_t(bins), 0.0);
   const double headingX = std::cos(pose.yaw), headingY = std::sin(pose.yaw);
@@ -128,6 +152,14 @@ void GridBuilder::insert(const render::RgbdFrame& frame, const render::Pose3& po
         m.farthestSeen[std::size_t(b)] = std::max(m.farthestSeen[std::size_t(b)], dist);
       }
     }
+  }
+
+  if (o.ray_casting == GridBuilderOptions::RayCasting::MrptScan) {
+    for (const std::uint32_t i : m.touched) m.mark[i] = kUntouched;  // MRPT inserts the scan's ends itself
+    m.touched.clear();
+    m.insertScan(pose, halfSpan);
+    ++m.frames;
+    return;
   }
 
   // Free space along each bin's centre bearing, up to a cell short of its nearest hit (or to the

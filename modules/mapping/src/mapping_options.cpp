@@ -18,6 +18,9 @@ GridBuilderOptions GridBuilderOptions::readFrom(ConfigSection& s) {
   o.hit_probability = s.number("hit_probability", o.hit_probability, NumberRule::between(0.5, 0.99));
   o.miss_probability = s.number("miss_probability", o.miss_probability, NumberRule::between(0.01, 0.5));
   o.free_needs_full_band = s.flag("free_needs_full_band", o.free_needs_full_band);
+  o.ray_casting = s.choice("ray_casting", "own", {"own", "mrpt_scan"}) == "mrpt_scan"
+                      ? GridBuilderOptions::RayCasting::MrptScan
+                      : GridBuilderOptions::RayCasting::Own;
   o.occupied_thresh = s.number("occupied_thresh", o.occupied_thresh, NumberRule::between(0.5, 1.0));
   o.free_thresh = s.number("free_thresh", o.free_thresh, NumberRule::between(0.0, 0.5));
   if (o.free_thresh >= o.occupied_thresh)

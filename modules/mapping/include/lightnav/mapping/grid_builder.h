@@ -10,6 +10,11 @@
 // from the distance on where the camera's vertical field of view spans the whole height band (nearer,
 // an obstacle in the band could be above or below the view, so a ray passing there proves nothing).
 // A cell gets at most one update per frame, occupied winning over free.
+//
+// `ray_casting = mrpt_scan` instead turns each frame into one horizontal CObservation2DRangeScan (a
+// bin's range: its nearest hit; bins without a hit: invalid) and lets MRPT's insertObservation trace
+// it (free along each valid ray, its end occupied; other hits behind it are not used). It is kept to
+// measure against (docs/mapping.md): it has no notion of the height band's visibility.
 #include <cstdint>
 #include <memory>
 
@@ -28,6 +33,7 @@ struct GridBuilderOptions {
   double hit_probability = 0.7;   // P(occupied) of one frame's hit in a cell
   double miss_probability = 0.4;  // P(occupied) of one frame's free pass through a cell
   bool free_needs_full_band = true;  // free only where the view spans [z_min, z_max] (see above)
+  enum class RayCasting { Own, MrptScan } ray_casting = RayCasting::Own;
   double occupied_thresh = 0.65;  // grid()'s cell states (map_server's thresholds)
   double free_thresh = 0.196;
   double fill_holes_max_area = 2.0;  // (m^2) fillEnclosedHoles on grid(); 0: off
