@@ -158,24 +158,21 @@ TEST(GridFiles, BadYamlIsOneLineNamingTheFile) {
     text.replace(at, text.find('\n', at) - at, line);
     writeBytes(yaml, text);
   };
-  withLine("resolution", "resolutoin: 0.1");
-  expectOneLineError(load, yaml, "unknown key 'resolutoin' (did you mean 'resolution'?)");
-  withLine("resolution", "resolution: fine");
-  expectOneLineError(load, yaml, "resolution: 'fine' is not a number");
-  withLine("resolution", "resolution: -0.1");
-  expectOneLineError(load, yaml, "resolution: -0.1 out of range");
-  withLine("origin", "origin: [-1, 0.5]");
-  expectOneLineError(load, yaml, "origin: expected 3 numbers");
-  withLine("origin", "origin: [-1, 0.5, 0.3]");
-  expectOneLineError(load, yaml, "yaw 0.3 unsupported");
-  withLine("negate", "negate: 2");
-  expectOneLineError(load, yaml, "negate: '2'");
-  withLine("free_thresh", "free_thresh: 0.7");
-  expectOneLineError(load, yaml, "free_thresh must be below occupied_thresh");
-  withLine("mode", "mode: raw");
-  expectOneLineError(load, yaml, "mode: 'raw' unsupported");
-  withLine("free_thresh", "");
-  expectOneLineError(load, yaml, "missing key 'free_thresh'");
+  const struct { const char* key; const char* line; const char* error; } badLines[] = {
+      {"resolution", "resolutoin: 0.1", "unknown key 'resolutoin' (did you mean 'resolution'?)"},
+      {"resolution", "resolution: fine", "resolution: 'fine' is not a number"},
+      {"resolution", "resolution: -0.1", "resolution: -0.1 out of range"},
+      {"origin", "origin: [-1, 0.5]", "origin: expected 3 numbers"},
+      {"origin", "origin: [-1, 0.5, 0.3]", "yaw 0.3 unsupported"},
+      {"negate", "negate: 2", "negate: '2'"},
+      {"free_thresh", "free_thresh: 0.7", "free_thresh must be below occupied_thresh"},
+      {"mode", "mode: raw", "mode: 'raw' unsupported"},
+      {"free_thresh", "", "missing key 'free_thresh'"},
+  };
+  for (const auto& bad : badLines) {
+    withLine(bad.key, bad.line);
+    expectOneLineError(load, yaml, bad.error);
+  }
   writeBytes(yaml, good + "resolution: 0.1\n");
   expectOneLineError(load, yaml, "line 8: key 'resolution' given twice");
   writeBytes(yaml, good + "just words\n");
