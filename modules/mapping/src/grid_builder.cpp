@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt/poses/CPose3D.h>
@@ -117,6 +118,8 @@ void GridBuilder::insert(const render::RgbdFrame& frame, const render::Pose3& po
   const render::PinholeIntrinsics& k = frame.intrinsics;
   const std::array<double, 9> R = rotationOf(pose);
   const int stride = o.pixel_stride;
+  if (frame.depth_mm.size() != std::size_t(k.width) * std::size_t(k.height) || !(k.fx > 0) || !(k.fy > 0))
+    throw std::invalid_argument("GridBuilder::insert: the frame's depth image does not match its intrinsics");
 
   // Bearing bins relative to the camera's heading, `stride` pixels wide at the image centre.
   double halfSpan = std::atan(std::max(k.cx, k.width - 1 - k.cx) / k.fx) + 1e-6;

@@ -51,7 +51,8 @@ class GridBuilder {
   GridBuilder& operator=(GridBuilder&&) noexcept;
 
   // Fuses one frame's depth, the camera at `cameraInWorld` (MRPT convention, see rgbd_frame.h). The
-  // frame's own pose fields are not read. Points outside the grid are dropped.
+  // frame's own pose fields are not read. Points outside the grid are dropped. Throws
+  // std::invalid_argument if the depth image does not match the frame's intrinsics.
   void insert(const render::RgbdFrame& frame, const render::Pose3& cameraInWorld);
 
   std::uint64_t framesInserted() const;
