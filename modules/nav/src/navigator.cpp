@@ -10,7 +10,7 @@ Navigator::Navigator(RobotInterface& robot, planning::Controller& controller,
 NavStatus Navigator::cycle() {
   const RobotState s = robot_.state();
   last_ = CycleRecord{s, 0.0, 0.0, false};
-  if (planning::goalReached(problem_, s.pose)) {
+  if (s.pose_valid && planning::goalReached(problem_, s.pose)) {
     robot_.stop();
     return NavStatus::GoalReached;
   }
@@ -18,6 +18,15 @@ NavStatus Navigator::cycle() {
     robot_.stop();
     return NavStatus::Timeout;
   }
+  if (!s.pose_valid) {
+    if (lost_since_ < 0) lost_since_ = s.t;
+    robot_.stop();
+    if (s.t - lost_since_ > options_.max_lost_time) return NavStatus::Lost;
+    last_cmd_v_ = last_cmd_omega_ = 0;
+    robot_.waitForNextCycle(options_.control_period);
+    return NavStatus::Running;
+  }
+  lost_since_ = -1;
   if (!planning::goalPositionReached(problem_, s.pose) &&
       progress_.update(s.t, planning::distanceToGo(controller_, problem_, s.pose))) {
     robot_.stop();

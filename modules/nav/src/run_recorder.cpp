@@ -8,7 +8,6 @@
 #include "lightnav/render/camera_model.h"
 #include "lightnav/render/mrpt_observation.h"
 #include "lightnav/render/rawlog_writer.h"
-#include "lightnav/render/renderer.h"
 
 namespace lightnav::nav {
 namespace {
@@ -29,19 +28,15 @@ std::string tumPoseLine(double t, const render::Pose3& sensorInWorld) {
 
 struct RunRecorder::Impl {
   Impl(const world::Scenario& s, const std::string& d, const RecordingOptions& o)
-      : dir(d), options(o), renderer(s, render::RenderOptions::fromConfig(s.config)),
-        rng(Random(s.seed).split(kOdometryStream)), period(1.0 / s.camera.rate_hz), odometry(s.car.start) {
+      : dir(d), options(o), rng(Random(s.seed).split(kOdometryStream)), odometry(s.car.start) {
     makeDirectories(dir);
     writer = std::make_unique<render::RawlogWriter>(joinPath(dir, "run.rawlog"));
   }
   std::string dir;
   RecordingOptions options;
-  render::Renderer renderer;
   Random rng;
-  double period, nextFrame = 0;
   Pose2 odometry;  // integrated from the noisy commanded velocities, starting at the true start
   std::unique_ptr<render::RawlogWriter> writer;
-  render::RgbdFrame frame;
   std::string groundTruth = "# ground truth of the camera (optical frame) in the world: timestamp tx ty tz qx qy qz qw\n";
   std::size_t frames = 0;
 };
@@ -51,7 +46,7 @@ RunRecorder::RunRecorder(const world::Scenario& scenario, const std::string& dir
 
 RunRecorder::~RunRecorder() = default;
 
-void RunRecorder::onPhysicsStep(const sim::Simulator& sim, double dt) {
+void RunRecorder::onPhysicsStep(const sim::Simulator& sim, double dt, const render::RgbdFrame* frame) {
   Impl& im = *impl_;
   // Odometry: the commanded velocities as wheel encoders would report them, with noise.
   const double v = sim.commandedSpeed() * (1.0 + im.rng.normal(0.0, im.options.odometry_speed_noise));
@@ -59,15 +54,13 @@ void RunRecorder::onPhysicsStep(const sim::Simulator& sim, double dt) {
   im.odometry.x += v * std::cos(im.odometry.theta) * dt;
   im.odometry.y += v * std::sin(im.odometry.theta) * dt;
   im.odometry.theta = wrapToPi(im.odometry.theta + w * dt);
-  const double t = sim.time();
-  if (t + 1e-9 < im.nextFrame) return;
-  im.nextFrame += im.period;
-  im.renderer.render(sim.carPose(), t, im.frames, im.frame);
-  im.writer->writeFrame(im.frame);
+  if (!frame) return;
+  const double t = frame->timestamp;
+  im.writer->writeFrame(*frame);
   im.writer->writeOdometry(t, im.odometry, v, w);
-  im.writer->writeGroundTruth(t, sim.carPose());
+  im.writer->writeGroundTruth(t, frame->car_pose);
   // Stamped like the rawlog (UNIX time kSimulationEpoch + t), so both files line up.
-  im.groundTruth += tumPoseLine(render::kSimulationEpoch + t, im.frame.sensor_in_world);
+  im.groundTruth += tumPoseLine(render::kSimulationEpoch + t, frame->sensor_in_world);
   ++im.frames;
 }
 

@@ -32,13 +32,23 @@ std::string metricsJson(const nav::RunResult& r, std::uint64_t seed) {
       .add("plan_time_ms", r.plan_time_ms)
       .add("wall_time_s", r.wall_time_s)
       .add("real_time_factor", r.real_time_factor);
+  if (r.localization == "vslam")
+    j.add("ate_rmse_m", r.ate_rmse_m)
+        .add("max_pose_error_m", r.max_pose_error_m)
+        .add("tracked_frames", (long long)r.tracked_frames)
+        .add("lost_frames", (long long)r.lost_frames);
   return j.str();
 }
 
 std::string trajectoryCsv(const nav::RunResult& r) {
-  CsvTable t({"t", "x", "y", "theta", "v", "omega", "min_h", "clearance"});
-  for (const auto& s : r.trajectory)
+  const bool estimated = r.localization == "vslam";
+  std::vector<std::string> columns = {"t", "x", "y", "theta", "v", "omega", "min_h", "clearance"};
+  if (estimated) columns.insert(columns.end(), {"est_x", "est_y", "est_theta"});
+  CsvTable t(columns);
+  for (const auto& s : r.trajectory) {
     t.row().cell(s.t).cell(s.pose.x).cell(s.pose.y).cell(s.pose.theta).cell(s.v).cell(s.omega).cell(s.min_h).cell(s.clearance);
+    if (estimated) t.cell(s.estimate.x).cell(s.estimate.y).cell(s.estimate.theta);
+  }
   return t.str();
 }
 

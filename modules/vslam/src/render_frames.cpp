@@ -1,5 +1,6 @@
 #include "lightnav/vslam/render_frames.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace lightnav::vslam {
@@ -41,6 +42,18 @@ Eigen::Isometry3d opticalPoseInWorld(const render::Pose3& p) {
   T.linear() = Rbody * bodyFromOptical;
   T.translation() = Eigen::Vector3d(p.x, p.y, p.z);
   return T;
+}
+
+render::Pose3 sensorPoseOfOptical(const Eigen::Isometry3d& T_wc) {
+  const Eigen::Matrix3d& R = T_wc.linear();
+  Eigen::Matrix3d body;  // columns: body forward (optical z), left (-x), up (-y) in the world
+  body << R.col(2), -R.col(0), -R.col(1);
+  render::Pose3 p;
+  p.x = T_wc.translation().x(), p.y = T_wc.translation().y(), p.z = T_wc.translation().z();
+  p.yaw = std::atan2(body(1, 0), body(0, 0));
+  p.pitch = std::asin(std::clamp(-body(2, 0), -1.0, 1.0));
+  p.roll = std::atan2(body(2, 1), body(2, 2));
+  return p;
 }
 
 }  // namespace lightnav::vslam

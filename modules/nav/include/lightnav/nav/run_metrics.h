@@ -8,13 +8,16 @@
 
 namespace lightnav::nav {
 
-// One row of trajectory.csv: the true state at a control cycle and the command sent from it.
+// One row of trajectory.csv: the true state at a control cycle, the command sent from it and, with
+// vslam, the estimated pose the command was computed from.
 struct RunSample {
   double t = 0;
   Pose2 pose;               // true pose
   double v = 0, omega = 0;  // command
   double min_h = 0;         // min_i h_i of the planner's SRP circles at the true centre
   double clearance = 0;     // exact car-footprint clearance (m)
+  bool has_estimate = false;  // localization = vslam: the pose the controller saw ...
+  Pose2 estimate;             // ... (the tracker's, carried to t)
 };
 
 struct OmegaStats {

@@ -1,6 +1,7 @@
 #pragma once
-// `lightnav run --record`: while the car drives, renders the camera's RGB-D frames at [camera]
-// rate_hz from the true pose and writes run.rawlog (MRPT: every frame as a CObservation3DRangeScan, a
+// `lightnav run --record`: while the car drives, takes the camera's RGB-D frames (SimulatedCar renders
+// them at [camera] rate_hz from the true pose) and writes run.rawlog (MRPT: every frame as a
+// CObservation3DRangeScan, a
 // CObservationOdometry stream integrated from the commanded velocities with noise, and the ground
 // truth as CObservationRobotPose), plus groundtruth.txt, the camera's true pose per frame in TUM
 // format (timestamp tx ty tz qx qy qz qw, optical frame: x right, y down, z forward).
@@ -24,11 +25,12 @@ std::string tumPoseLine(double t, const render::Pose3& sensorInWorld);
 
 class RunRecorder {
  public:
-  // Throws lightnav::Error for a bad [render] section or an unwritable directory.
+  // Throws lightnav::Error for an unwritable directory.
   RunRecorder(const world::Scenario& scenario, const std::string& dir, const RecordingOptions& options = {});
   ~RunRecorder();
-  // After every physics step: integrates odometry and records a frame when one is due.
-  void onPhysicsStep(const sim::Simulator& sim, double dt);
+  // After every physics step: integrates odometry and records `frame` (the camera's frame captured
+  // at this step, or nullptr) with the odometry and the ground truth at its time.
+  void onPhysicsStep(const sim::Simulator& sim, double dt, const render::RgbdFrame* frame);
   // Closes run.rawlog and writes groundtruth.txt.
   void finish();
   std::size_t frames() const;

@@ -1,7 +1,8 @@
 #pragma once
 // One `lightnav run`: plans the global reference for a target, then drives the simulated car with
-// the planner's controller (local_planner = none) until the goal, a collision, a stall or the time
-// limit, recording ground truth and metrics.
+// the planner's controller (local_planner = none) until the goal, a collision, a stall, a lost
+// localisation or the time limit, recording ground truth and metrics. With `localization = vslam`
+// the controller sees the camera tracker's pose (VisualLocalizer), never the truth.
 #include <string>
 #include <vector>
 
@@ -23,6 +24,10 @@ struct RunResult {
   OmegaStats omega;
   int fallback_cycles = 0;     // cycles where the controller's QP was infeasible
   std::size_t recorded_frames = 0;  // RGB-D frames written with --record
+  // With localization = vslam (NaN / 0 otherwise): the tracker over the run's camera frames.
+  double ate_rmse_m = 0;       // camera positions, TUM ATE (after the rigid alignment)
+  double max_pose_error_m = 0; // largest planar error of the car pose the controller saw (no alignment)
+  std::size_t tracked_frames = 0, lost_frames = 0;
   double plan_time_ms = 0;     // global plan (wall clock)
   double wall_time_s = 0;      // the whole drive (wall clock)
   double sim_time_s = 0;

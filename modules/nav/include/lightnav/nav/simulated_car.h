@@ -1,27 +1,54 @@
 #pragma once
-// RobotInterface over the Box2D simulator, with true localisation (`localization = truth`): the
-// pose the navigator reads is the simulator's ground truth. Physics runs at its own rate in between
-// control cycles; an observer sees every physics step (for ground-truth metrics), the navigator not.
+// RobotInterface over the Box2D simulator. Its pose is the simulator's ground truth (what
+// `localization = truth` navigates on; with `vslam` a LocalizedRobot replaces it by the tracker's).
+// Physics runs at its own rate in between control cycles; an observer sees every physics step (for
+// ground-truth metrics and recording), the navigator not. With a camera attached, a frame is
+// rendered from the true pose at the first physics step at or after each camera period.
+#include <deque>
 #include <functional>
+#include <memory>
 
 #include "lightnav/nav/robot_interface.h"
 #include "lightnav/sim/simulator.h"
+
+namespace lightnav::render {
+class Renderer;
+}
 
 namespace lightnav::nav {
 
 class SimulatedCar : public RobotInterface {
  public:
-  SimulatedCar(sim::Simulator& sim, double physics_dt) : sim_(sim), physics_dt_(physics_dt) {}
+  SimulatedCar(sim::Simulator& sim, double physics_dt);
+  ~SimulatedCar() override;
+
   RobotState state() override;
   void sendVelocityCommand(double v, double omega) override;
   void waitForNextCycle(double period) override;
-  // Called after every physics step.
-  void setStepObserver(std::function<void(const sim::Simulator&)> observer) { observer_ = std::move(observer); }
+  bool nextCameraFrame(render::RgbdFrame& out) override;
+
+  // Renders the camera with `renderer` at `rate_hz`: frames numbered from 0, the first at the first
+  // physics step.
+  void attachCamera(std::unique_ptr<render::Renderer> renderer, double rate_hz);
+  // Called after every physics step, with the frame rendered at that step (nullptr if none).
+  using StepObserver = std::function<void(const sim::Simulator&, const render::RgbdFrame*)>;
+  void setStepObserver(StepObserver observer) { observer_ = std::move(observer); }
+  // Frames are queued for nextCameraFrame only when someone takes them (a tracker); a recording
+  // run sees them through the observer. Default: queued.
+  void setQueueFrames(bool queue) { queue_frames_ = queue; }
 
  private:
+  const render::RgbdFrame* captureIfDue();
+
   sim::Simulator& sim_;
   double physics_dt_;
-  std::function<void(const sim::Simulator&)> observer_;
+  StepObserver observer_;
+  std::unique_ptr<render::Renderer> renderer_;
+  double camera_period_ = 0, next_frame_t_ = 0;
+  std::uint64_t frames_ = 0;
+  bool queue_frames_ = true;
+  std::deque<render::RgbdFrame> queue_;    // captured, not taken yet
+  std::deque<render::RgbdFrame> spare_;    // taken frames' buffers, reused
 };
 
 }  // namespace lightnav::nav

@@ -24,6 +24,8 @@ RgbdInput inputFromFrame(const render::RgbdFrame& frame);
 // The optical camera frame (x right, y down, z forward) in the world for an MRPT sensor pose
 // (x forward, y left, z up): the tracker's T_wc for ground truth comparisons.
 Eigen::Isometry3d opticalPoseInWorld(const render::Pose3& sensorInWorld);
+// Its inverse: the MRPT sensor pose (yaw, pitch, roll) of an optical camera pose T_wc.
+render::Pose3 sensorPoseOfOptical(const Eigen::Isometry3d& T_wc);
 
 // Streams the RGB-D frames of an MRPT rawlog (CObservation3DRangeScan, through
 // render::RawlogReader, so both rawlog formats, gzip or not) as tracker input, with timestamps in

@@ -1,0 +1,44 @@
+#pragma once
+// `localization = vslam`: the car's pose from its camera. Each RGB-D frame goes through the RGB-D
+// tracker (lightnav::vslam, options from [vslam]); the camera pose it estimates becomes the car's
+// planar pose through the camera's mount on the car. In this build the tracker starts from the
+// known start pose (no atlas, no relocalisation yet).
+#include <memory>
+#include <vector>
+
+#include "lightnav/common/geometry.h"
+#include "lightnav/render/rgbd_frame.h"
+#include "lightnav/world/scenario.h"
+
+namespace lightnav::nav {
+
+// The tracker's estimate from one frame.
+struct CameraPoseEstimate {
+  double t = 0;        // capture time (s, simulated)
+  bool ok = false;     // tracked (false: lost; the pose is then the tracker's motion prediction)
+  Pose2 car;           // the car's planar pose implied by the camera pose
+  render::Pose3 camera;  // the camera's pose in the world (MRPT sensor convention)
+  double sigma_xy = 0; // (m) 1-sigma of the camera position in the floor plane (largest axis)
+};
+
+class VisualLocalizer {
+ public:
+  // Throws lightnav::Error for a bad [vslam] section.
+  VisualLocalizer(const world::Scenario& scenario, const render::PinholeIntrinsics& intrinsics,
+                  const render::Pose3& sensorOnCar, const Pose2& carStart);
+  ~VisualLocalizer();
+
+  // Tracks one frame (never throws for blank, textureless or depth-less frames: they are lost).
+  const CameraPoseEstimate& addFrame(const render::RgbdFrame& frame);
+  bool hasEstimate() const { return !estimates_.empty(); }
+  const CameraPoseEstimate& latest() const { return estimates_.back(); }
+  const std::vector<CameraPoseEstimate>& estimates() const { return estimates_; }
+  std::size_t lostFrames() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::vector<CameraPoseEstimate> estimates_;
+};
+
+}  // namespace lightnav::nav

@@ -1,0 +1,55 @@
+#include "lightnav/nav/visual_localizer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+
+#include "lightnav/render/camera_model.h"
+#include "lightnav/vslam/render_frames.h"
+#include "lightnav/vslam/tracker.h"
+
+namespace lightnav::nav {
+
+struct VisualLocalizer::Impl {
+  Impl(const world::Scenario& s, const render::PinholeIntrinsics& k, const render::Pose3& mount, const Pose2& start)
+      : sensorOnCar(mount),
+        tracker(vslam::cameraFor(k), vslam::TrackerOptions::load(s.config), s.seed,
+                vslam::opticalPoseInWorld(render::composeOnCar(start, mount))) {}
+  render::Pose3 sensorOnCar;
+  vslam::Tracker tracker;
+  vslam::RgbdInput input;
+  std::size_t lost = 0;
+};
+
+VisualLocalizer::VisualLocalizer(const world::Scenario& scenario, const render::PinholeIntrinsics& intrinsics,
+                                 const render::Pose3& sensorOnCar, const Pose2& carStart)
+    : impl_(std::make_unique<Impl>(scenario, intrinsics, sensorOnCar, carStart)) {}
+
+VisualLocalizer::~VisualLocalizer() = default;
+
+const CameraPoseEstimate& VisualLocalizer::addFrame(const render::RgbdFrame& frame) {
+  Impl& im = *impl_;
+  const vslam::FrameResult r = im.tracker.track(vslam::inputFromFrame(frame));
+  CameraPoseEstimate e;
+  e.t = frame.timestamp;
+  e.ok = r.state == vslam::TrackingState::Ok;
+  e.camera = vslam::sensorPoseOfOptical(r.T_wc);
+  // The car turns only about z, so the camera's heading is the car's (plus the mount's yaw) and the
+  // mount's planar offset is undone in that heading.
+  const double theta = wrapToPi(e.camera.yaw - im.sensorOnCar.yaw);
+  const double c = std::cos(theta), s = std::sin(theta);
+  e.car = {e.camera.x - (c * im.sensorOnCar.x - s * im.sensorOnCar.y),
+           e.camera.y - (s * im.sensorOnCar.x + c * im.sensorOnCar.y), theta};
+  // Position covariance: the rho block of the right perturbation, rotated into the world.
+  const Eigen::Matrix3d Pw = r.T_wc.linear() * r.covariance.topLeftCorner<3, 3>() * r.T_wc.linear().transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(Pw.topLeftCorner<2, 2>());
+  e.sigma_xy = std::sqrt(std::max(0.0, eig.eigenvalues().maxCoeff()));
+  im.lost += e.ok ? 0 : 1;
+  estimates_.push_back(e);
+  return estimates_.back();
+}
+
+std::size_t VisualLocalizer::lostFrames() const { return impl_->lost; }
+
+}  // namespace lightnav::nav
