@@ -1,10 +1,10 @@
 #pragma once
 // `lightnav run --record`: while the car drives, takes the camera's RGB-D frames (SimulatedCar renders
 // them at [camera] rate_hz from the true pose) and writes run.rawlog (MRPT: every frame as a
-// CObservation3DRangeScan, a
-// CObservationOdometry stream integrated from the commanded velocities with noise, and the ground
-// truth as CObservationRobotPose), plus groundtruth.txt, the camera's true pose per frame in TUM
-// format (timestamp tx ty tz qx qy qz qw, optical frame: x right, y down, z forward).
+// CObservation3DRangeScan, a CObservationOdometry stream integrated from the commanded velocities
+// with noise, and the ground truth as CObservationRobotPose), plus groundtruth.txt, the camera's true
+// pose per frame in TUM format (timestamp tx ty tz qx qy qz qw, optical frame: x right, y down,
+// z forward).
 // Files appear only when finish() completes (temporary names until then).
 #include <memory>
 #include <string>
