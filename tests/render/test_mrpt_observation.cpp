@@ -6,6 +6,8 @@
 #include <mrpt/obs/CObservation3DRangeScan.h>
 #include <mrpt/poses/CPose3D.h>
 
+#include <cstring>
+
 #include "lightnav/common/error.h"
 #include "lightnav/render/mrpt_observation.h"
 #include "lightnav/render/renderer.h"
@@ -131,6 +133,25 @@ TEST(MrptObservation, ConvertsRangesAndGreyImagesOfOtherCameras) {
   }
   obs.hasRangeImage = false;
   EXPECT_THROW(frameFromObservation(obs), Error);
+}
+
+// Found by fuzzing: MRPT reads a rawlog's bools as raw bytes, so a damaged file leaves values other
+// than 0 and 1 in them; reading those was undefined behaviour (UBSan: "load of value 17, which is not
+// a valid value for type 'bool'"). Any non-zero byte is true, as MRPT takes it.
+TEST(MrptObservation, FlagsWithDamagedBytesCountAsSet) {
+  mrpt::obs::CObservation3DRangeScan obs;
+  obs.rangeImage_setSize(2, 3);
+  obs.cameraParams.setIntrinsicParamsFromValues(2.0, 2.0, 1.0, 0.5);
+  for (int r = 0; r < 2; ++r)
+    for (int c = 0; c < 3; ++c) obs.rangeImage(r, c) = 1000;
+  obs.intensityImage = mrpt::img::CImage(3, 2, mrpt::img::CH_GRAY);
+  const unsigned char damaged = 17;
+  std::memcpy(&obs.hasRangeImage, &damaged, 1);
+  std::memcpy(&obs.range_is_depth, &damaged, 1);
+  std::memcpy(&obs.hasIntensityImage, &damaged, 1);
+  const RgbdFrame f = frameFromObservation(obs);
+  EXPECT_EQ(f.depthAt(0, 0), 1000);  // range_is_depth: taken as depth
+  EXPECT_EQ(f.rgb.size(), 3u * 2u * 3u);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
+#include <cstring>
 
 #include "lightnav/common/error.h"
 
@@ -25,6 +26,15 @@ mrpt::img::TCamera cameraOf(const PinholeIntrinsics& k) {
   cam.setIntrinsicParamsFromValues(k.fx, k.fy, k.cx, k.cy);
   cam.distortion = mrpt::img::DistortionModel::none;
   return cam;
+}
+
+// MRPT deserialises a bool by reading one byte into it, so a damaged rawlog can leave any value in
+// hasRangeImage and the like, and reading such a bool is undefined behaviour (found by fuzzing):
+// look at its byte instead. Any non-zero byte counts as true, as MRPT's own code takes it.
+bool flagOf(const bool& b) {
+  unsigned char byte = 0;
+  std::memcpy(&byte, &b, 1);
+  return byte != 0;
 }
 
 }  // namespace
@@ -73,7 +83,7 @@ RgbdFrame frameFromObservation(const mrpt::obs::CObservation3DRangeScan& obs, co
     throw Error(context + ": cannot load the externally stored images of this 3D range scan (expected them in the "
                           "rawlog's <name>_Images folder)");
   }
-  if (!obs.hasRangeImage || obs.rangeImage.rows() == 0)
+  if (!flagOf(obs.hasRangeImage) || obs.rangeImage.rows() == 0)
     throw Error(context + ": 3D range scan has no range image (expected a depth camera observation)");
   RgbdFrame f;
   const int W = int(obs.rangeImage.cols()), H = int(obs.rangeImage.rows());
@@ -92,7 +102,7 @@ RgbdFrame frameFromObservation(const mrpt::obs::CObservation3DRangeScan& obs, co
   for (int r = 0; r < H; ++r) {
     for (int c = 0; c < W; ++c) {
       double z = obs.rangeImage(r, c) * toMetres;
-      if (!obs.range_is_depth) {  // a range along the pixel's ray: divide by the ray's length per unit depth
+      if (!flagOf(obs.range_is_depth)) {  // a range along the pixel's ray: divide by the ray's length per unit depth
         const double x = (c - f.intrinsics.cx) / f.intrinsics.fx, y = (r - f.intrinsics.cy) / f.intrinsics.fy;
         z /= std::sqrt(1 + x * x + y * y);
       }
@@ -101,7 +111,7 @@ RgbdFrame frameFromObservation(const mrpt::obs::CObservation3DRangeScan& obs, co
     }
   }
 
-  if (obs.hasIntensityImage) {
+  if (flagOf(obs.hasIntensityImage)) {
     const cv::Mat& img = obs.intensityImage.asCvMatRef();
     if (img.cols != W || img.rows != H)
       throw Error(context + ": colour image is " + std::to_string(img.cols) + "x" + std::to_string(img.rows) +
