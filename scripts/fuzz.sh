@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (tests/fuzz/) in build-fuzz/ with clang, -DLIGHTNAV_FUZZ=ON
+# (-fsanitize=fuzzer,address,undefined; only the reader modules) and runs each for SECONDS
+# (default 60) on its committed seeds (tests/fuzz/corpus/<target>/, read only) plus a working
+# corpus in build-fuzz/corpus/<target>/ that grows from run to run. Exits non-zero at the first
+# crash, sanitizer report, leak, uncaught non-lightnav::Error exception or slow input (> 10 s);
+# the input is saved as build-fuzz/artifacts/<target>/crash-* (or leak-, timeout-, oom-) and can
+# be replayed with: build-fuzz/tests/fuzz/fuzz_<target> FILE
+#   scripts/fuzz.sh [SECONDS] [TARGET...]        (targets: scenario tum rawlog; default all)
+# Long runs, docs/RELIABILITY.md: scripts/fuzz.sh 3600 rawlog, or the binary with -jobs=N.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+secs="${1:-60}"
+shift || true
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(scenario tum rawlog)
+dir=build-fuzz
+gen=()
+command -v ninja >/dev/null 2>&1 && gen=(-G Ninja)
+cmake -S . -B "$dir" "${gen[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+  -DLIGHTNAV_FUZZ=ON >/dev/null
+cmake --build "$dir" -j"$(nproc)" --target "${targets[@]/#/fuzz_}"
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:${ASAN_OPTIONS:-}"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
+for t in "${targets[@]}"; do
+  mkdir -p "$dir/corpus/$t" "$dir/artifacts/$t" "$dir/logs"
+  log="$dir/logs/$t.log"
+  echo "== fuzz_$t for ${secs} s (log: $log)"
+  if ! "$dir/tests/fuzz/fuzz_$t" -max_total_time="$secs" -timeout=10 -print_final_stats=1 \
+       -artifact_prefix="$dir/artifacts/$t/" "$dir/corpus/$t" "tests/fuzz/corpus/$t" >"$log" 2>&1; then
+    tail -n 60 "$log"
+    echo "fuzz: fuzz_$t FAILED: see $log and $dir/artifacts/$t/" >&2
+    exit 1
+  fi
+  grep -E "^(stat::number_of_executed_units|stat::peak_rss_mb)|^#[0-9]+ +DONE" "$log" | tr '\n' ' '
+  echo
+done
