@@ -27,5 +27,6 @@ endfunction()
 
 lightnav_add_fuzz_target(fuzz_scenario SOURCES fuzz_scenario.cpp DEPS lightnav::world lightnav::render lightnav::vslam)
 lightnav_add_fuzz_target(fuzz_tum SOURCES fuzz_tum.cpp DEPS lightnav::vslam)
-# allocation_cap.cpp: single allocations above 1 GiB fail with bad_alloc (see the file).
+# allocation_cap.cpp: a memory budget (256 MiB per allocation, 1 GiB live) and a throwing
+# mrpt::aligned_malloc (see the file).
 lightnav_add_fuzz_target(fuzz_rawlog SOURCES fuzz_rawlog.cpp allocation_cap.cpp DEPS lightnav::vslam)

@@ -1,37 +1,47 @@
-// Linked into fuzz_rawlog: no single allocation above 1 GiB succeeds. Global operator new/delete
-// refuse it with std::bad_alloc, and under AddressSanitizer malloc returns null for it (so OpenCV's
-// cv::Mat::create throws cv::Exception), as on a small robot computer or under a memory limit.
-// mrpt::aligned_malloc (MRPT's matrices and aligned vectors) is replaced in this program by one that
-// throws std::bad_alloc instead of returning null: see "Known limits" in docs/RELIABILITY.md. MRPT
-// 2.5's aligned allocator hands a null pointer to std::vector, which then writes through it, so a
-// damaged rawlog declaring a huge range image crashes any MRPT program (lightnav track and
-// export-tum too: SIGSEGV); lightnav cannot see the declared size before MRPT allocates. The
-// replacement emulates the MRPT fix (throw, as operator new does) so that fuzzing goes on past
-// that known defect.
+// Linked into fuzz_rawlog: a memory budget, as on a small robot computer or under `ulimit -v`. An
+// allocation fails with std::bad_alloc when it alone exceeds 256 MiB or when it would take the bytes
+// live through operator new and mrpt::aligned_malloc past 1 GiB; under AddressSanitizer malloc also
+// returns null above 256 MiB (so OpenCV's cv::Mat::create throws cv::Exception). libFuzzer's own 2 GiB
+// limit then never trips on what an input merely declares.
 //
-// Why: MRPT's deserialisation sizes strings, vectors, matrices and images (cv::Mat) from the counts
-// the file declares and allocates them before reading the data, so a damaged rawlog can ask for
-// gigabytes before the read runs short. Outside the sanitizers that allocation either fails
-// (bad_alloc or cv::Exception), which RawlogReader reports as lightnav::Error, or succeeds
-// transiently and the short read is reported. AddressSanitizer's own operator new never throws (it
-// reports out-of-memory and aborts) and libFuzzer reports any malloc above its limit, so without
-// this cap fuzzing would stop at the first such input instead of checking that the rejection path
-// itself is clean (no leak, no crash). docs/RELIABILITY.md "Fuzzing" says more.
+// Why: MRPT's deserialisation sizes strings, vectors, matrices and images from the counts the file
+// declares and allocates (strings and vectors zero-filled) before reading the data, so a damaged
+// rawlog of a few KB can ask for gigabytes, in one allocation or in several (a 2.7 KB input: 2.4 GB
+// in several) before the read runs short. Outside the sanitizers an allocation either fails
+// (bad_alloc, cv::Exception), which RawlogReader reports as lightnav::Error, or succeeds for a moment
+// and the short read is reported. AddressSanitizer's operator new never throws (it reports
+// out-of-memory and aborts) and libFuzzer stops above 2 GiB, so without a budget fuzzing would stop at
+// the first such input instead of checking that the rejection path itself is clean (no leak, no
+// crash).
+//
+// mrpt::aligned_malloc / aligned_free (MRPT's matrices and aligned vectors) are replaced in this
+// program too, and the replacement throws std::bad_alloc instead of returning null: MRPT 2.5's
+// aligned allocator hands a null pointer to std::vector, which then writes through it, so a damaged
+// rawlog declaring a huge range image crashes any MRPT program (lightnav track and export-tum too:
+// SIGSEGV), and lightnav cannot see the declared size before MRPT allocates. Throwing emulates the
+// MRPT fix so that fuzzing goes on past that known defect ("Bugs found" in docs/RELIABILITY.md).
+#include <malloc.h>
+
+#include <atomic>
 #include <cstddef>
 #include <cstdlib>
+#include <cstring>
 #include <new>
 
 namespace {
 
-constexpr std::size_t kMaxAllocation = std::size_t(1) << 30;
+constexpr std::size_t kMaxAllocation = std::size_t(256) << 20;
+constexpr std::size_t kMaxLive = std::size_t(1) << 30;
+std::atomic<std::size_t> live{0};  // usable bytes of the blocks handed out below, not yet freed
 
 void* allocate(std::size_t n, std::size_t align) {
-  if (n > kMaxAllocation) throw std::bad_alloc();
+  if (n > kMaxAllocation || live.load(std::memory_order_relaxed) + n > kMaxLive) throw std::bad_alloc();
   if (n == 0) n = 1;
   void* p = nullptr;
   if (align <= alignof(std::max_align_t)) p = std::malloc(n);
   else if (::posix_memalign(&p, align, n) != 0) p = nullptr;
   if (!p) throw std::bad_alloc();
+  live.fetch_add(::malloc_usable_size(p), std::memory_order_relaxed);
   return p;
 }
 void* allocateNoThrow(std::size_t n, std::size_t align) noexcept {
@@ -40,6 +50,11 @@ void* allocateNoThrow(std::size_t n, std::size_t align) noexcept {
   } catch (const std::bad_alloc&) {
     return nullptr;
   }
+}
+void release(void* p) noexcept {
+  if (!p) return;
+  live.fetch_sub(::malloc_usable_size(p), std::memory_order_relaxed);
+  std::free(p);
 }
 
 }  // namespace
@@ -54,30 +69,34 @@ void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noe
 void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept { return allocateNoThrow(n, std::size_t(a)); }
 
 namespace mrpt {
-// The MRPT 2.5 definition (libmrpt-core) rounds the size up to a multiple of the alignment and calls
-// aligned_alloc; this one does the same and throws where that returns null.
+// The MRPT 2.5 definitions (libmrpt-core): aligned_malloc rounds the size up to a multiple of the
+// alignment and calls aligned_alloc, aligned_free calls free. These do the same within the budget and
+// throw where aligned_alloc would return null.
 void* aligned_malloc(std::size_t size, std::size_t alignment) {
-  if (size > kMaxAllocation) throw std::bad_alloc();
   if (alignment != 0 && size % alignment != 0) size = (size / alignment + 1) * alignment;
-  void* p = ::aligned_alloc(alignment, size);
-  if (!p) throw std::bad_alloc();
+  return allocate(size, alignment);
+}
+void* aligned_calloc(std::size_t bytes, std::size_t alignment) {
+  void* p = aligned_malloc(bytes, alignment);
+  std::memset(p, 0, bytes);
   return p;
 }
+void aligned_free(void* p) { release(p); }
 }  // namespace mrpt
 
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete(void* p) noexcept { release(p); }
+void operator delete[](void* p) noexcept { release(p); }
+void operator delete(void* p, std::size_t) noexcept { release(p); }
+void operator delete[](void* p, std::size_t) noexcept { release(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { release(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { release(p); }
+void operator delete(void* p, std::align_val_t) noexcept { release(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { release(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { release(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { release(p); }
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { release(p); }
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { release(p); }
 
-// AddressSanitizer's defaults for this program (ASAN_OPTIONS adds to them): malloc above 1 GiB
+// AddressSanitizer's defaults for this program (ASAN_OPTIONS adds to them): malloc above 256 MiB
 // returns null instead of aborting.
-extern "C" const char* __asan_default_options() { return "allocator_may_return_null=1:max_allocation_size_mb=1024"; }
+extern "C" const char* __asan_default_options() { return "allocator_may_return_null=1:max_allocation_size_mb=256"; }

@@ -2,6 +2,8 @@
 // rawlog shapes lightnav must read besides its own recordings. Writes, in the current folder,
 //   head3.rawlog      the recording's first three objects, uncompressed
 //   sf_format.rawlog  the actions + sensory frames format (odometry action, scan + pose per frame)
+//   sf_only.rawlog    sensory frames without actions (fuzz_rawlog skips inputs naming
+//                     CActionRobotMovement2D, a known MRPT crash)
 //   variants.rawlog   a range (not depth) image with grey intensity, a scan without intensity, and
 //                     one whose intrinsics differ from the first
 //   make_rawlog_seeds RECORDING.rawlog[.gz]
@@ -46,6 +48,16 @@ int main(int argc, char** argv) {
       mov.computeFromOdometry(poses::CPose2D(0.05, 0, 0.01), obs::CActionRobotMovement2D::TMotionModelOptions());
       acts.insert(mov);
       a << acts;
+      obs::CSensoryFrame sf;
+      sf.insert(scans[i]);
+      sf.insert(poses[i]);
+      a << sf;
+    }
+  }
+  {  // sensory frames only
+    io::CFileOutputStream f("sf_only.rawlog");
+    auto a = serialization::archiveFrom(f);
+    for (int i = 0; i < 2; ++i) {
       obs::CSensoryFrame sf;
       sf.insert(scans[i]);
       sf.insert(poses[i]);
