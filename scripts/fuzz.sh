@@ -26,7 +26,9 @@ for t in "${targets[@]}"; do
   mkdir -p "$dir/corpus/$t" "$dir/artifacts/$t" "$dir/logs"
   log="$dir/logs/$t.log"
   echo "== fuzz_$t for ${secs} s (log: $log)"
-  if ! "$dir/tests/fuzz/fuzz_$t" -max_total_time="$secs" -timeout=10 -print_final_stats=1 \
+  # -rss_limit_mb: AddressSanitizer keeps freed memory (quarantine, caches); fuzz_rawlog's budget
+  # (tests/fuzz/allocation_cap.cpp) allows 1 GiB live, so its resident size reaches about 1.9 GB.
+  if ! "$dir/tests/fuzz/fuzz_$t" -max_total_time="$secs" -timeout=10 -rss_limit_mb=3072 -print_final_stats=1 \
        -artifact_prefix="$dir/artifacts/$t/" "$dir/corpus/$t" "tests/fuzz/corpus/$t" >"$log" 2>&1; then
     tail -n 60 "$log"
     echo "fuzz: fuzz_$t FAILED: see $log and $dir/artifacts/$t/" >&2

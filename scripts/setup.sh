@@ -11,8 +11,9 @@ PACKAGES=(
   libeigen3-dev libopencv-dev libbox2d-dev
   coinor-libipopt-dev                          # Ipopt 3.11 (MUMPS)
   libgtest-dev libgmock-dev libbenchmark-dev
-  clang libclang-rt-14-dev llvm                # scripts/fuzz.sh: clang 14, libFuzzer + sanitizer runtimes
-                                               # (only Recommended by clang-14), llvm-symbolizer
+  clang libclang-rt-14-dev llvm libjpeg-dev    # scripts/fuzz.sh: clang 14, libFuzzer + sanitizer runtimes
+                                               # (only Recommended by clang-14), llvm-symbolizer;
+                                               # jpeglib.h for tests/fuzz/jpeg_error_handler.cpp
 )
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends "${PACKAGES[@]}" >/dev/null

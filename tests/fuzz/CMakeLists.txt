@@ -29,4 +29,6 @@ lightnav_add_fuzz_target(fuzz_scenario SOURCES fuzz_scenario.cpp DEPS lightnav::
 lightnav_add_fuzz_target(fuzz_tum SOURCES fuzz_tum.cpp DEPS lightnav::vslam)
 # allocation_cap.cpp: a memory budget (256 MiB per allocation, 1 GiB live) and a throwing
 # mrpt::aligned_malloc (see the file).
-lightnav_add_fuzz_target(fuzz_rawlog SOURCES fuzz_rawlog.cpp allocation_cap.cpp DEPS lightnav::vslam)
+# jpeg_error_handler.cpp: libjpeg's error_exit throws instead of calling exit() (see the file).
+lightnav_add_fuzz_target(fuzz_rawlog SOURCES fuzz_rawlog.cpp allocation_cap.cpp jpeg_error_handler.cpp
+  DEPS lightnav::vslam ${CMAKE_DL_LIBS})

@@ -1,8 +1,8 @@
 // Linked into fuzz_rawlog: a memory budget, as on a small robot computer or under `ulimit -v`. An
 // allocation fails with std::bad_alloc when it alone exceeds 256 MiB or when it would take the bytes
 // live through operator new and mrpt::aligned_malloc past 1 GiB; under AddressSanitizer malloc also
-// returns null above 256 MiB (so OpenCV's cv::Mat::create throws cv::Exception). libFuzzer's own 2 GiB
-// limit then never trips on what an input merely declares.
+// returns null above 256 MiB (so OpenCV's cv::Mat::create throws cv::Exception). libFuzzer's memory limit
+// then never trips on what an input merely declares.
 //
 // Why: MRPT's deserialisation sizes strings, vectors, matrices and images from the counts the file
 // declares and allocates (strings and vectors zero-filled) before reading the data, so a damaged
@@ -10,7 +10,7 @@
 // in several) before the read runs short. Outside the sanitizers an allocation either fails
 // (bad_alloc, cv::Exception), which RawlogReader reports as lightnav::Error, or succeeds for a moment
 // and the short read is reported. AddressSanitizer's operator new never throws (it reports
-// out-of-memory and aborts) and libFuzzer stops above 2 GiB, so without a budget fuzzing would stop at
+// out-of-memory and aborts) and libFuzzer stops at its memory limit, so without a budget fuzzing would stop at
 // the first such input instead of checking that the rejection path itself is clean (no leak, no
 // crash).
 //
@@ -100,3 +100,11 @@ void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcep
 // AddressSanitizer's defaults for this program (ASAN_OPTIONS adds to them): malloc above 256 MiB
 // returns null instead of aborting.
 extern "C" const char* __asan_default_options() { return "allocator_may_return_null=1:max_allocation_size_mb=256"; }
+
+// LeakSanitizer's suppressions for this program: known MRPT 2.5 leaks on its error paths, not
+// lightnav's ("Bugs found" in docs/RELIABILITY.md): libjpeg's decompressor abandoned when
+// jpeg_error_handler.cpp throws, and the pixel-label object TPixelLabelInfoBase::readAndBuildFromStream
+// allocates and drops when its read fails.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libjpeg.so\nleak:TPixelLabelInfoBase::readAndBuildFromStream\n";
+}

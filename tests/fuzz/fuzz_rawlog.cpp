@@ -9,8 +9,9 @@
 // rawlog-edit --info fails the same way). Remove the skips once MRPT is fixed:
 // - inputs naming mrpt::obs::CActionRobotMovement2D: a damaged odometry action without its pose PDF
 //   makes MRPT read through a null pointer (SIGSEGV);
-// - an mrpt::img::CImage in a serialisation version other than 9 (the one MRPT 2.5 writes): the old
-//   versions hold JPEG data, and libjpeg's default error handler calls exit() on a damaged one.
+// - an mrpt::img::CImage in a serialisation version other than 9 (the one MRPT 2.5 writes), whose
+//   JPEG data MRPT decodes with libjpeg's default error handler, which calls exit() on damage. JPEG
+//   data in version 9 images goes through jpeg_error_handler.cpp instead (it throws, see there).
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
