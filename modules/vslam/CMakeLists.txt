@@ -1,7 +1,8 @@
 # lightnav::vslam — the RGB-D tracker (docs/tracker.md): ORB features over a cell grid, grid matching,
-# LK + RANSAC epipolar outlier culling, motion-only and local bundle adjustment, keyframes; TUM
-# sequence reading and trajectory evaluation. OpenCV stays out of the public headers (Eigen is in
-# them); MRPT only in mrpt_pose.h (CPose3DPDFGaussian conversion).
+# LK + RANSAC epipolar outlier culling, motion-only, local and full bundle adjustment, keyframes, the
+# atlas (save/load) and relocalisation in it; TUM sequence reading and trajectory evaluation. OpenCV
+# stays out of the public headers (Eigen is in them); MRPT only in mrpt_pose.h (CPose3DPDFGaussian
+# conversion).
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d video calib3d)
 find_package(mrpt-poses REQUIRED)
 find_package(ZLIB REQUIRED)
@@ -9,7 +10,8 @@ find_package(ZLIB REQUIRED)
 lightnav_add_module(vslam
   SOURCES
     src/se3.cpp src/camera.cpp src/features.cpp src/matching.cpp src/epipolar.cpp src/pose_optimizer.cpp
-    src/map.cpp src/local_ba.cpp src/tracker_options.cpp src/tracker.cpp
+    src/map.cpp src/local_ba.cpp src/full_ba.cpp src/atlas.cpp src/atlas_file.cpp
+    src/tracker_options.cpp src/tracker.cpp
     src/tum_reader.cpp src/trajectory.cpp src/trajectory_plot.cpp src/mrpt_pose.cpp
   PUBLIC_DEPS lightnav::common Eigen3::Eigen mrpt::poses
   PRIVATE_DEPS opencv_core opencv_imgproc opencv_imgcodecs opencv_features2d opencv_video opencv_calib3d ZLIB::ZLIB)

@@ -2,9 +2,12 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <map>
 #include <set>
 #include <unordered_map>
 
@@ -12,6 +15,9 @@
 
 namespace lightnav::vslam::detail {
 namespace {
+
+// Up to this many optimised keyframes the reduced camera system is solved dense (every local BA).
+constexpr int kDenseMaxPoses = 32;
 
 struct Obs {
   int kf;          // keyframe id
@@ -54,40 +60,11 @@ bool residual(const RgbdCamera& cam, const Eigen::Isometry3d& T, const Eigen::Ve
 
 }  // namespace
 
-LocalBaReport localBundleAdjustment(Map& map, int kfId, const RgbdCamera& cam, const std::vector<double>& invSigma2,
-                                    double scaleFactor, int levels, const LocalBaOptions& opt) {
-  LocalBaReport rep;
-  std::vector<int> local = {kfId};
-  for (int k : map.bestCovisible(kfId, std::size_t(std::max(0, opt.max_keyframes - 1)))) local.push_back(k);
-  std::set<int> localSet(local.begin(), local.end());
-
-  // Points: those of the local keyframes; seen by >= 2 keyframes -> optimised, else moved (eq. 5).
-  std::vector<int> ptIds, followers;
-  std::set<int> seen;
-  for (int k : local)
-    for (int p : map.keyframes[std::size_t(k)].points) {
-      if (p < 0 || map.points[std::size_t(p)].bad || !seen.insert(p).second) continue;
-      (map.points[std::size_t(p)].observations.size() >= 2 ? ptIds : followers).push_back(p);
-    }
-  std::sort(ptIds.begin(), ptIds.end());
-  std::sort(followers.begin(), followers.end());
-
-  // Fixed keyframes: other observers of the optimised points; the gauge: keyframe 0 of the map and,
-  // if nothing else is fixed, the oldest local keyframe.
-  std::set<int> fixedSet;
-  for (int p : ptIds)
-    for (const auto& o : map.points[std::size_t(p)].observations)
-      if (!localSet.count(o.first) && !map.keyframes[std::size_t(o.first)].bad) fixedSet.insert(o.first);
-  std::sort(local.begin(), local.end());
-  if (localSet.count(0)) {
-    fixedSet.insert(0);
-  } else if (fixedSet.empty()) {
-    fixedSet.insert(local.front());
-  }
+void bundleAdjust(Map& map, const std::vector<int>& variable, const std::set<int>& fixedSet, const std::vector<int>& ptIds,
+                  const RgbdCamera& cam, const std::vector<double>& invSigma2, const LocalBaOptions& opt, LocalBaReport& rep) {
   Problem pb;
   std::unordered_map<int, int> poseIndex;
-  for (int k : local) {
-    if (fixedSet.count(k)) continue;
+  for (int k : variable) {
     poseIndex[k] = int(pb.poses.size());
     pb.poses.push_back(map.keyframes[std::size_t(k)].T_cw);
     pb.poseKf.push_back(k);
@@ -98,7 +75,7 @@ LocalBaReport localBundleAdjustment(Map& map, int kfId, const RgbdCamera& cam, c
     const MapPoint& mp = map.points[std::size_t(ptIds[j])];
     pb.points.push_back(mp.X);
     for (const auto& [k, idx] : mp.observations) {
-      if (!localSet.count(k) && !fixedSet.count(k)) continue;
+      if (!poseIndex.count(k) && !fixedSet.count(k)) continue;
       const Keypoint& kp = map.keyframes[std::size_t(k)].features.keypoints[std::size_t(idx)];
       Obs o;
       o.kf = k;
@@ -118,9 +95,6 @@ LocalBaReport localBundleAdjustment(Map& map, int kfId, const RgbdCamera& cam, c
   rep.points = int(pb.points.size());
   rep.observations = int(pb.obs.size());
   const int nP = int(pb.poses.size());
-
-  std::vector<Eigen::Isometry3d> oldPose(map.keyframes.size());
-  for (int k : local) oldPose[std::size_t(k)] = map.keyframes[std::size_t(k)].T_cw;
 
   const auto poseOf = [&](const Obs& o, const std::vector<Eigen::Isometry3d>& poses) -> const Eigen::Isometry3d& {
     return o.pose >= 0 ? poses[std::size_t(o.pose)] : pb.fixed.at(o.kf);
@@ -173,13 +147,19 @@ LocalBaReport localBundleAdjustment(Map& map, int kfId, const RgbdCamera& cam, c
         }
         bool improved = false;
         for (int tries = 0; tries < 5 && !improved; ++tries) {
-          // Schur complement on the points.
-          Eigen::MatrixXd S = Eigen::MatrixXd::Zero(6 * nP, 6 * nP);
+          // Schur complement on the points. The reduced camera system is dense for a local BA's few
+          // keyframes; for many (the full BA) only the blocks of keyframes sharing points are
+          // filled, so it is assembled and factorised sparse.
+          const bool dense = nP <= kDenseMaxPoses;
+          Eigen::MatrixXd S;
+          std::map<std::pair<int, int>, Matrix6d> blocks;  // sparse: (row, col) block -> value
+          if (dense) S = Eigen::MatrixXd::Zero(6 * nP, 6 * nP);
           Eigen::VectorXd rhs = Eigen::VectorXd::Zero(6 * nP);
           for (int a = 0; a < nP; ++a) {
             Matrix6d H = Hpp[std::size_t(a)];
             H.diagonal() += lambda * H.diagonal().cwiseMax(1e-6);
-            S.block<6, 6>(6 * a, 6 * a) = H;
+            if (dense) S.block<6, 6>(6 * a, 6 * a) = H;
+            else blocks[{a, a}] = H;
             rhs.segment<6>(6 * a) = -gp[std::size_t(a)];
           }
           std::vector<Eigen::Matrix3d> Vinv(pb.points.size());
@@ -197,11 +177,31 @@ LocalBaReport localBundleAdjustment(Map& map, int kfId, const RgbdCamera& cam, c
               for (int ib : ol) {
                 const Obs& ob = pb.obs[std::size_t(ib)];
                 if (!ob.inlier || ob.pose < 0) continue;
-                S.block<6, 6>(6 * oa.pose, 6 * ob.pose).noalias() -= WV * W[std::size_t(ib)].transpose();
+                if (dense) {
+                  S.block<6, 6>(6 * oa.pose, 6 * ob.pose).noalias() -= WV * W[std::size_t(ib)].transpose();
+                } else if (oa.pose >= ob.pose) {  // lower triangle only
+                  auto it = blocks.try_emplace({oa.pose, ob.pose}, Matrix6d::Zero()).first;
+                  it->second.noalias() -= WV * W[std::size_t(ib)].transpose();
+                }
               }
             }
           }
-          const Eigen::VectorXd dp = S.ldlt().solve(rhs);
+          Eigen::VectorXd dp;
+          if (dense) {
+            dp = S.ldlt().solve(rhs);
+          } else {
+            std::vector<Eigen::Triplet<double>> trip;
+            trip.reserve(blocks.size() * 36);
+            for (const auto& [rc, M] : blocks)
+              for (int r = 0; r < 6; ++r)
+                for (int c = 0; c < 6; ++c)
+                  if (rc.first != rc.second || r >= c) trip.emplace_back(6 * rc.first + r, 6 * rc.second + c, M(r, c));
+            Eigen::SparseMatrix<double> Ssp(6 * nP, 6 * nP);
+            Ssp.setFromTriplets(trip.begin(), trip.end());
+            const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt(Ssp);
+            if (ldlt.info() == Eigen::Success) dp = ldlt.solve(rhs);
+            else dp = Eigen::VectorXd::Constant(6 * nP, std::numeric_limits<double>::quiet_NaN());
+          }
           if (!dp.allFinite()) {
             lambda *= 10;
             continue;
@@ -233,6 +233,7 @@ LocalBaReport localBundleAdjustment(Map& map, int kfId, const RgbdCamera& cam, c
         if (!improved) break;
       }
       if (pass == 0) {
+        rep.chi2_first_pass = totalCost(pb.poses, pb.points);
         // Outliers: out of the chi^2 bound or behind the camera; they leave the second pass.
         Eigen::Vector3d r;
         for (Obs& o : pb.obs) {
@@ -252,6 +253,53 @@ LocalBaReport localBundleAdjustment(Map& map, int kfId, const RgbdCamera& cam, c
     map.eraseObservation(ptIds[std::size_t(o.point)], o.kf);
     ++rep.outliers_removed;
   }
+  // Write back: poses, points; erase outlier observations.
+  for (int a = 0; a < nP; ++a) map.keyframes[std::size_t(pb.poseKf[std::size_t(a)])].T_cw = pb.poses[std::size_t(a)];
+  for (std::size_t j = 0; j < ptIds.size(); ++j) map.points[std::size_t(ptIds[j])].X = pb.points[j];
+  for (const Obs& o : pb.obs) {
+    if (o.inlier) continue;
+    map.eraseObservation(ptIds[std::size_t(o.point)], o.kf);
+    ++rep.outliers_removed;
+  }
+}
+
+LocalBaReport localBundleAdjustment(Map& map, int kfId, const RgbdCamera& cam, const std::vector<double>& invSigma2,
+                                    double scaleFactor, int levels, const LocalBaOptions& opt) {
+  LocalBaReport rep;
+  std::vector<int> local = {kfId};
+  for (int k : map.bestCovisible(kfId, std::size_t(std::max(0, opt.max_keyframes - 1)))) local.push_back(k);
+  std::set<int> localSet(local.begin(), local.end());
+
+  // Points: those of the local keyframes; seen by >= 2 keyframes -> optimised, else moved (eq. 5).
+  std::vector<int> ptIds, followers;
+  std::set<int> seen;
+  for (int k : local)
+    for (int p : map.keyframes[std::size_t(k)].points) {
+      if (p < 0 || map.points[std::size_t(p)].bad || !seen.insert(p).second) continue;
+      (map.points[std::size_t(p)].observations.size() >= 2 ? ptIds : followers).push_back(p);
+    }
+  std::sort(ptIds.begin(), ptIds.end());
+  std::sort(followers.begin(), followers.end());
+
+  // Fixed keyframes: other observers of the optimised points; the gauge: keyframe 0 of the map and,
+  // if nothing else is fixed, the oldest local keyframe.
+  std::set<int> fixedSet;
+  for (int p : ptIds)
+    for (const auto& o : map.points[std::size_t(p)].observations)
+      if (!localSet.count(o.first) && !map.keyframes[std::size_t(o.first)].bad) fixedSet.insert(o.first);
+  std::sort(local.begin(), local.end());
+  if (localSet.count(0)) {
+    fixedSet.insert(0);
+  } else if (fixedSet.empty()) {
+    fixedSet.insert(local.front());
+  }
+  std::vector<int> variable;
+  for (int k : local)
+    if (!fixedSet.count(k)) variable.push_back(k);
+  std::vector<Eigen::Isometry3d> oldPose(map.keyframes.size());
+  for (int k : local) oldPose[std::size_t(k)] = map.keyframes[std::size_t(k)].T_cw;
+  bundleAdjust(map, variable, fixedSet, ptIds, cam, invSigma2, opt, rep);
+
   // Eq. 5 for the points that were not optimised: X' = T_wr_corrected (T_rw X).
   for (int p : followers) {
     MapPoint& mp = map.points[std::size_t(p)];

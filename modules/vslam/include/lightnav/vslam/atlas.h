@@ -1,0 +1,85 @@
+#pragma once
+// The atlas: a tracker's map kept after a sequence (docs/tracker.md, "Atlas and relocalisation") --
+// its keyframes (pose, ORB features with level, depth and u_R, descriptors), map points (position,
+// descriptor, observations, viewing direction, scale-invariance distances) and covisibility, with
+// the camera and pyramid it was built with. A Tracker exports it (Tracker::atlas()), a full bundle
+// adjustment refines it, it is saved to and loaded from a directory (one file, `atlas.bin`:
+// versioned and CRC-32 checked; format in docs/tracker.md), and a Tracker constructed with it starts
+// by relocalising in it.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lightnav/vslam/camera.h"
+#include "lightnav/vslam/features.h"
+#include "lightnav/vslam/trajectory.h"
+
+namespace lightnav::vslam {
+
+class Tracker;
+namespace detail {
+struct AtlasAccess;
+}
+
+struct GlobalBaOptions {
+  int iterations = 10;              // Levenberg-Marquardt steps before and again after dropping outliers
+  double chi2_mono = 5.991, chi2_stereo = 7.815;  // outlier bounds and Huber thresholds
+};
+
+struct GlobalBaReport {
+  int keyframes = 0;                // optimised (all good keyframes but the origin)
+  int fixed_keyframes = 0;          // 1: the origin keyframe
+  int origin_keyframe = -1;         // its index in keyframePoses()
+  int points = 0, observations = 0; // points seen by >= 2 keyframes, their observations
+  int moved_with_reference = 0;     // points seen by one keyframe, moved with it
+  int outliers_removed = 0;         // observations erased
+  // Robust (Huber) reprojection cost: of all observations before, of the same after the first pass,
+  // of the remaining inliers at the end.
+  double cost_before = 0, cost_first_pass = 0, cost_after = 0;
+  double ms = 0;
+};
+
+class Atlas {
+ public:
+  Atlas();  // empty (no keyframes)
+  ~Atlas();
+  Atlas(const Atlas&);
+  Atlas& operator=(const Atlas&);
+  Atlas(Atlas&&) noexcept;
+  Atlas& operator=(Atlas&&) noexcept;
+
+  static constexpr const char* kFileName = "atlas.bin";
+  static constexpr std::uint32_t kFormatVersion = 1;
+
+  std::size_t keyframeCount() const;
+  std::size_t pointCount() const;
+  // Keyframe camera poses (timestamp of the frame, T_wc), in keyframe order: for plots and checks.
+  std::vector<StampedPose> keyframePoses() const;
+  std::vector<Eigen::Vector3d> pointPositions() const;   // world positions, in point order
+  std::vector<Descriptor> pointDescriptors() const;      // in point order
+  const RgbdCamera& camera() const;
+  int pyramidLevels() const;
+  double pyramidScale() const;
+
+  // The robust reprojection cost of all observations (what the full BA minimises).
+  double reprojectionCost(const GlobalBaOptions& options = {}) const;
+  // Full BA over all keyframes and points, the origin (first) keyframe fixed.
+  GlobalBaReport globalBundleAdjustment(const GlobalBaOptions& options = {});
+
+  // Writes DIR/atlas.bin (DIR is created; the file is replaced atomically). Throws lightnav::Error.
+  void save(const std::string& dir) const;
+  // Reads DIR/atlas.bin. A missing, truncated, corrupt (checksum) or inconsistent file or another
+  // format version: lightnav::Error "DIR/atlas.bin: what is wrong" (one line).
+  static Atlas load(const std::string& dir);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  friend class Tracker;
+  friend struct detail::AtlasAccess;
+};
+
+}  // namespace lightnav::vslam
