@@ -16,8 +16,10 @@
 #include "lightnav/vslam/features.h"
 #include "lightnav/vslam/matching.h"
 #include "lightnav/vslam/pose_optimizer.h"
+#include "atlas_data.h"
 #include "local_ba.h"
 #include "map.h"
+#include "relocalizer.h"
 
 namespace lightnav::vslam {
 
@@ -71,10 +73,37 @@ struct Tracker::Impl {
   int refKf = -1;
   std::vector<int> recentPoints;  // candidates for map-point culling
   TrackerStats stats;
+  // With an atlas: relocalise in `map` (instead of starting a new one) when lost.
+  bool hasAtlas = false;
+  bool relocalizing = false;
+  std::unique_ptr<detail::Relocalizer> reloc;
 
   Impl(const RgbdCamera& c, const TrackerOptions& o)
       : cam(c), opt(o), extractor(c, o.extractor), flow(c, o.flow) {
     for (int l = 0; l < o.extractor.levels; ++l) invSigma2.push_back(extractor.levelInvSigma2(l));
+  }
+
+  // Relocalisation of `cur` in the map; on success `cur` has its pose and matched points.
+  bool relocalize(Frame& cur, FrameResult& res) {
+    ++stats.reloc_attempts;
+    const detail::RelocResult r = reloc->relocalize(map, cur.features, mix(seed ^ mix(std::uint64_t(cur.id) + 0x2545F491ull)));
+    res.reloc_candidates = r.candidates_tried;
+    if (!r.ok) return false;
+    cur.T_cw = r.T_cw;
+    cur.points = r.points;
+    cur.outlier.assign(cur.features.size(), 0);
+    for (int p : cur.points)
+      if (p >= 0) ++map.points[std::size_t(p)].found;
+    res.inliers = r.inliers;
+    res.map_matches = r.inliers;
+    refKf = r.keyframe;
+    lastKfFrame = cur.id;
+    haveVelocity = false;
+    lastOmega = Eigen::Vector3d::Zero();
+    backfillKf = -1;
+    relocalizing = false;
+    ++stats.relocalizations;
+    return true;
   }
 
   int weight(const MapPoint& mp) const { return mp.observationWeight(map.keyframes); }
@@ -159,6 +188,7 @@ struct Tracker::Impl {
       ++created;
     }
     map.updateCovisibility(id);
+    if (reloc) reloc->addKeyFrame(map, id);
     lastKfFrame = f.id;
     refKf = id;
     stats.keyframes = map.keyframes.size();
@@ -329,6 +359,22 @@ struct Tracker::Impl {
     if (res.features < opt.min_features) return lost("no texture");
     if (res.features_with_depth < opt.min_depth_features) return lost("no depth");
 
+    if (hasAtlas && (relocalizing || lostInRow >= opt.lost_reset_frames)) {
+      relocalizing = true;
+      if (!relocalize(cur, res)) return lost("relocalizing");
+      res.state = TrackingState::Ok;
+      res.relocalized = true;
+      res.T_wc = cur.T_cw.inverse();
+      std::vector<PoseObservation> obs;
+      for (std::size_t i = 0; i < cur.points.size(); ++i)
+        if (cur.points[i] >= 0) obs.push_back(observation(cur, int(i), map.points[std::size_t(cur.points[i])].X));
+      const PoseOptimizationResult po = optimizePose(cam, obs, cur.T_cw, opt.pose);
+      const Eigen::LDLT<Matrix6d> ldlt(po.information);
+      if (ldlt.info() == Eigen::Success && ldlt.isPositive()) res.covariance = ldlt.solve(Matrix6d::Identity());
+      lostInRow = 0;
+      last = std::move(cur);
+      return finish(res);
+    }
     if (!initialized || lostInRow >= opt.lost_reset_frames) {
       startMap(cur, Tpred);
       lastOmega = Eigen::Vector3d::Zero();
@@ -558,6 +604,33 @@ Tracker::Tracker(const RgbdCamera& camera, const TrackerOptions& options, std::u
                 "x" + std::to_string(g.rows) + " grid for a " + std::to_string(camera.width) + "x" +
                 std::to_string(camera.height) + " image (expected at least 2x2 cells)");
 }
+Tracker::Tracker(const RgbdCamera& camera, const TrackerOptions& options, const Atlas& atlas, std::uint64_t seed)
+    : Tracker(camera, options, seed) {
+  const detail::AtlasData& d = detail::AtlasAccess::data(atlas);
+  const RgbdCamera& a = d.camera;
+  if (atlas.keyframeCount() == 0) throw Error("atlas: no keyframes to relocalise in");
+  if (a.width != camera.width || a.height != camera.height || a.fx != camera.fx || a.fy != camera.fy || a.cx != camera.cx ||
+      a.cy != camera.cy)
+    throw Error("atlas: built with another camera (" + std::to_string(a.width) + "x" + std::to_string(a.height) + ", fx " +
+                std::to_string(a.fx) + ") than the tracker's (" + std::to_string(camera.width) + "x" +
+                std::to_string(camera.height) + ", fx " + std::to_string(camera.fx) + ")");
+  if (d.levels != options.extractor.levels || d.scale != options.extractor.scale)
+    throw Error("atlas: built with " + std::to_string(d.levels) + " pyramid levels of scale " + std::to_string(d.scale) +
+                "; [vslam] levels and scale must match");
+  Impl& m = *impl_;
+  m.map = d.map;
+  m.hasAtlas = true;
+  m.relocalizing = true;
+  m.initialized = true;
+  m.stats.keyframes = m.map.keyframes.size();
+  m.reloc = std::make_unique<detail::Relocalizer>(camera, options, m.invSigma2);
+  if (d.reloc_index && d.reloc_index->vocabulary == options.reloc.vocabulary) {
+    m.reloc->use(*d.reloc_index);
+  } else {
+    m.reloc->build(m.map);
+    d.reloc_index = std::make_shared<const detail::RelocIndex>(m.reloc->index());
+  }
+}
 Tracker::~Tracker() = default;
 Tracker::Tracker(Tracker&&) noexcept = default;
 Tracker& Tracker::operator=(Tracker&&) noexcept = default;
@@ -570,6 +643,15 @@ TrackerStats Tracker::stats() const {
   return s;
 }
 const RgbdCamera& Tracker::camera() const { return impl_->cam; }
+bool Tracker::relocalizing() const { return impl_->relocalizing; }
+Atlas Tracker::atlas() const {
+  detail::AtlasData d;
+  d.camera = impl_->cam;
+  d.levels = impl_->opt.extractor.levels;
+  d.scale = impl_->opt.extractor.scale;
+  d.map = detail::compactMap(impl_->map);
+  return detail::AtlasAccess::make(std::move(d));
+}
 const TrackerOptions& Tracker::options() const { return impl_->opt; }
 
 }  // namespace lightnav::vslam

@@ -90,6 +90,14 @@ TrackerOptions TrackerOptions::loadFrom(ConfigSection& s) {
   o.local_ba_iterations = int(s.integer("local_ba_iterations", o.local_ba_iterations, 1, 100));
   o.map_point_culling = s.flag("map_point_culling", o.map_point_culling);
   o.lost_reset_frames = int(s.integer("lost_reset_frames", o.lost_reset_frames, 1, 100000));
+  RelocalizationOptions& r = o.reloc;
+  r.vocabulary = int(s.integer("reloc_vocabulary", r.vocabulary, 16, 65536));
+  r.candidates = int(s.integer("reloc_candidates", r.candidates, 1, 1000));
+  r.covisible = int(s.integer("reloc_covisible", r.covisible, 0, 100));
+  r.max_distance = int(s.integer("reloc_max_distance", r.max_distance, 1, 256));
+  r.ratio = s.number("reloc_ratio", r.ratio, NumberRule::between(0.1, 1.0));
+  r.ransac_iterations = int(s.integer("reloc_ransac_iterations", r.ransac_iterations, 1, 100000));
+  r.min_inliers = int(s.integer("reloc_min_inliers", r.min_inliers, 6, 10000));
   s.rejectUnreadKeys();
   return o;
 }

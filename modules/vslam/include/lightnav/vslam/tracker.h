@@ -17,6 +17,9 @@
 // A frame is lost when it has too few features (no texture), too few depth readings (no depth) or
 // too few inliers; then the next frames are matched against the last tracked frame with a wider
 // search, and after `lost_reset_frames` lost frames a new map starts at the last pose.
+// With an atlas (atlas.h): the tracker starts relocalising in it (no start pose), and after
+// `lost_reset_frames` lost frames it relocalises in it again instead of starting a new map; once
+// relocalised it tracks against the atlas's points and adds keyframes and points to that map.
 // Deterministic: OpenCV's RNG is re-seeded from (seed, frame number) before each frame's RANSAC.
 // Not thread-safe; one Tracker per sequence.
 #include <Eigen/Core>
@@ -25,6 +28,7 @@
 #include <memory>
 #include <string>
 
+#include "lightnav/vslam/atlas.h"
 #include "lightnav/vslam/camera.h"
 #include "lightnav/vslam/rgbd_input.h"
 #include "lightnav/vslam/se3.h"
@@ -40,7 +44,9 @@ struct FrameResult {
   double timestamp = 0;
   std::uint64_t index = 0;                // frame number from 0
   TrackingState state = TrackingState::Lost;
-  std::string reason;                     // for lost frames: "no texture", "no depth", "too few inliers"
+  // For lost frames: "no texture", "no depth", "too few inliers", or (with an atlas, until the frame
+  // is found in it) "relocalizing".
+  std::string reason;
   // The camera pose in the world (the first frame's camera, unless an initial pose was given):
   // X_w = T_wc X_c. For lost frames: the motion model's prediction (not a measurement).
   Eigen::Isometry3d T_wc = Eigen::Isometry3d::Identity();
@@ -49,6 +55,8 @@ struct FrameResult {
   Matrix6d covariance = Matrix6d::Zero();
   bool keyframe = false;                  // a keyframe was created from this frame
   bool initialized_map = false;           // this frame started a (new) map
+  bool relocalized = false;               // this frame was relocalised in the atlas (state ok)
+  int reloc_candidates = 0;               // keyframes tried by the relocalisation this frame
   int features = 0, features_with_depth = 0;
   int frame_matches = 0;                  // frame-to-frame matches after the checks
   int rejected_direction = 0;             // frame-to-frame matches dropped by the direction check
@@ -64,6 +72,8 @@ struct TrackerStats {
   std::size_t keyframes = 0, map_points = 0, maps_started = 0;
   double local_ba_ms_total = 0;
   std::size_t local_ba_runs = 0;
+  std::size_t relocalizations = 0;        // frames relocalised in the atlas
+  std::size_t reloc_attempts = 0;         // frames on which relocalisation was tried
 };
 
 class Tracker {
@@ -71,6 +81,10 @@ class Tracker {
   // Throws lightnav::Error if the options are inconsistent with the camera (e.g. grid too coarse).
   Tracker(const RgbdCamera& camera, const TrackerOptions& options, std::uint64_t seed = 1,
           const Eigen::Isometry3d& initialPose = Eigen::Isometry3d::Identity());
+  // Relocalising in `atlas` (copied): the first frames are matched against it until one gives a pose
+  // (FrameResult::relocalized). Throws lightnav::Error if the atlas is empty or was built with
+  // another camera (size, intrinsics) or pyramid (levels, scale) than `camera` and `options`.
+  Tracker(const RgbdCamera& camera, const TrackerOptions& options, const Atlas& atlas, std::uint64_t seed = 1);
   ~Tracker();
   Tracker(Tracker&&) noexcept;
   Tracker& operator=(Tracker&&) noexcept;
@@ -80,6 +94,9 @@ class Tracker {
   FrameResult track(const RgbdInput& frame);
 
   TrackerStats stats() const;
+  // The current map as an atlas (keyframes, good points, covisibility; camera and pyramid).
+  Atlas atlas() const;
+  bool relocalizing() const;              // the next frame will be relocalised in the atlas
   const RgbdCamera& camera() const;
   const TrackerOptions& options() const;
 

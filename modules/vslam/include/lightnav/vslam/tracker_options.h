@@ -9,6 +9,17 @@
 
 namespace lightnav::vslam {
 
+// Relocalisation in an atlas (docs/tracker.md "Atlas and relocalisation").
+struct RelocalizationOptions {
+  int vocabulary = 512;          // words of the retrieval vocabulary (k-majority over the atlas descriptors)
+  int candidates = 5;            // keyframes tried per frame, best retrieval score first
+  int covisible = 4;             // each candidate's best covisible keyframes whose points are matched too
+  int max_distance = 64;         // Hamming bound of a query-to-map-point match
+  double ratio = 0.8;            // best < ratio * second best
+  int ransac_iterations = 200;   // 3D-3D RANSAC hypotheses (fewer when the inlier ratio allows)
+  int min_inliers = 50;          // inliers of the final motion-only BA needed to accept the pose
+};
+
 struct TrackerOptions {
   ExtractorOptions extractor;       // features, levels, scale, fast_threshold, oversample, cell_size, min/max_depth
 
@@ -57,7 +68,9 @@ struct TrackerOptions {
   int local_ba_iterations = 5;      // Gauss-Newton steps before and after removing outliers
   bool map_point_culling = true;    // drop new points seen by too few keyframes (ORB-SLAM)
 
-  int lost_reset_frames = 5;        // lost this many frames in a row: start a new map at the last pose
+  // Lost this many frames in a row: start a new map at the last pose or, with an atlas, relocalise in it.
+  int lost_reset_frames = 5;
+  RelocalizationOptions reloc;
 
   TrackerOptions();  // the defaults (map_match: radius 4 px, ratio 0.8, no direction check)
 
