@@ -1,18 +1,17 @@
 // Linked into fuzz_rawlog: a memory budget, as on a small robot computer or under `ulimit -v`. An
 // allocation fails with std::bad_alloc when it alone exceeds 256 MiB or when it would take the bytes
 // live through operator new and mrpt::aligned_malloc past 1 GiB; under AddressSanitizer malloc also
-// returns null above 256 MiB (so OpenCV's cv::Mat::create throws cv::Exception). libFuzzer's memory limit
-// then never trips on what an input merely declares.
+// returns null above 256 MiB (so OpenCV's cv::Mat::create throws cv::Exception). libFuzzer's memory
+// limit then never trips on what an input merely declares.
 //
 // Why: MRPT's deserialisation sizes strings, vectors, matrices and images from the counts the file
 // declares and allocates (strings and vectors zero-filled) before reading the data, so a damaged
-// rawlog of a few KB can ask for gigabytes, in one allocation or in several (a 2.7 KB input: 2.4 GB
-// in several) before the read runs short. Outside the sanitizers an allocation either fails
-// (bad_alloc, cv::Exception), which RawlogReader reports as lightnav::Error, or succeeds for a moment
-// and the short read is reported. AddressSanitizer's operator new never throws (it reports
-// out-of-memory and aborts) and libFuzzer stops at its memory limit, so without a budget fuzzing would stop at
-// the first such input instead of checking that the rejection path itself is clean (no leak, no
-// crash).
+// rawlog of a few KB can ask for gigabytes, in one allocation or in several (a 2.7 KB input: 2.4 GB)
+// before the read runs short. Outside the sanitizers an allocation either fails (bad_alloc,
+// cv::Exception), which RawlogReader reports as lightnav::Error, or succeeds for a moment and the
+// short read is reported. AddressSanitizer's operator new never throws (it reports out-of-memory and
+// aborts) and libFuzzer stops at its memory limit, so without a budget fuzzing would stop at the
+// first such input instead of checking that the rejection path itself is clean (no leak, no crash).
 //
 // mrpt::aligned_malloc / aligned_free (MRPT's matrices and aligned vectors) are replaced in this
 // program too, and the replacement throws std::bad_alloc instead of returning null: MRPT 2.5's

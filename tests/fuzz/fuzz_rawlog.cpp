@@ -7,8 +7,9 @@
 // Two kinds of input are skipped, known MRPT 2.5 defects that stop the process before lightnav sees
 // anything (tests/fuzz/known_mrpt_crashes/, docs/RELIABILITY.md "Bugs found"; MRPT's own
 // rawlog-edit --info fails the same way). Remove the skips once MRPT is fixed:
-// - inputs naming mrpt::obs::CActionRobotMovement2D: a damaged odometry action without its pose PDF
-//   makes MRPT read through a null pointer (SIGSEGV);
+// - inputs naming mrpt::obs::CActionRobotMovement2D or mrpt::obs::CActionCollection: a damaged
+//   odometry action without its pose PDF, or an action collection holding a null action, makes MRPT
+//   read through a null pointer (SIGSEGV);
 // - an mrpt::img::CImage in a serialisation version other than 9 (the one MRPT 2.5 writes), whose
 //   JPEG data MRPT decodes with libjpeg's default error handler, which calls exit() on damage. JPEG
 //   data in version 9 images goes through jpeg_error_handler.cpp instead (it throws, see there).
@@ -26,8 +27,10 @@ using namespace lightnav;
 namespace {
 
 bool knownMrptCrash(const std::uint8_t* data, std::size_t size) {
-  static const char kAction[] = "CActionRobotMovement2D", kImage[] = "mrpt::img::CImage";
-  if (::memmem(data, size, kAction, sizeof kAction - 1)) return true;
+  static const char kAction[] = "CActionRobotMovement2D", kActions[] = "CActionCollection",
+                    kImage[] = "mrpt::img::CImage";
+  if (::memmem(data, size, kAction, sizeof kAction - 1) || ::memmem(data, size, kActions, sizeof kActions - 1))
+    return true;
   const std::uint8_t* end = data + size;
   for (const std::uint8_t* p = data; p < end;) {
     const void* hit = ::memmem(p, std::size_t(end - p), kImage, sizeof kImage - 1);
