@@ -253,14 +253,6 @@ void bundleAdjust(Map& map, const std::vector<int>& variable, const std::set<int
     map.eraseObservation(ptIds[std::size_t(o.point)], o.kf);
     ++rep.outliers_removed;
   }
-  // Write back: poses, points; erase outlier observations.
-  for (int a = 0; a < nP; ++a) map.keyframes[std::size_t(pb.poseKf[std::size_t(a)])].T_cw = pb.poses[std::size_t(a)];
-  for (std::size_t j = 0; j < ptIds.size(); ++j) map.points[std::size_t(ptIds[j])].X = pb.points[j];
-  for (const Obs& o : pb.obs) {
-    if (o.inlier) continue;
-    map.eraseObservation(ptIds[std::size_t(o.point)], o.kf);
-    ++rep.outliers_removed;
-  }
 }
 
 LocalBaReport localBundleAdjustment(Map& map, int kfId, const RgbdCamera& cam, const std::vector<double>& invSigma2,
