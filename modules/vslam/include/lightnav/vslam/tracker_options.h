@@ -12,12 +12,12 @@ namespace lightnav::vslam {
 // Relocalisation in an atlas (docs/tracker.md "Atlas and relocalisation").
 struct RelocalizationOptions {
   int vocabulary = 512;          // words of the retrieval vocabulary (k-majority over the atlas descriptors)
-  int candidates = 5;            // keyframes tried per frame, best retrieval score first
+  int candidates = 10;           // keyframes tried per frame, best retrieval score first
   int covisible = 4;             // each candidate's best covisible keyframes whose points are matched too
   int max_distance = 64;         // Hamming bound of a query-to-map-point match
   double ratio = 0.8;            // best < ratio * second best
   int ransac_iterations = 200;   // 3D-3D RANSAC hypotheses (fewer when the inlier ratio allows)
-  int min_inliers = 50;          // inliers of the final motion-only BA needed to accept the pose
+  int min_inliers = 30;          // inliers of the final motion-only BA needed to accept the pose
 };
 
 struct TrackerOptions {
