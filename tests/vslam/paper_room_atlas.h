@@ -1,0 +1,119 @@
+#pragma once
+// Shared by test_atlas.cpp and bench/vslam/bench_reloc.cpp: the paper room's mapping drive (frames
+// rendered at true poses, tracked from the known first pose), the atlas it gives, and random free
+// query poses. Public headers only.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "lightnav/common/geometry.h"
+#include "lightnav/common/random.h"
+#include "lightnav/render/renderer.h"
+#include "lightnav/vslam/atlas.h"
+#include "lightnav/vslam/render_frames.h"
+#include "lightnav/vslam/tracker.h"
+#include "lightnav/world/scenario_loader.h"
+
+namespace paper_room {
+
+using namespace lightnav;
+
+inline world::Scenario scenario() { return world::loadScenario(std::string(LIGHTNAV_SOURCE_DIR) + "/scenarios/paper_room.ini"); }
+
+// A waypoint; spin = true: a full turn in place there after arriving.
+struct Waypoint {
+  double x, y;
+  bool spin;
+};
+
+// Car poses along the waypoints: turn in place toward the next one, drive straight to it (v m/s,
+// w rad/s, `rate` frames per second).
+inline std::vector<Pose2> routePoses(const std::vector<Waypoint>& wps, double yaw0, double v, double w, double rate) {
+  std::vector<Pose2> out;
+  double x = wps[0].x, y = wps[0].y, yaw = yaw0;
+  out.push_back({x, y, yaw});
+  const double ds = v / rate, da = w / rate;
+  const auto turnBy = [&](double d) {
+    const int n = int(std::ceil(std::abs(d) / da));
+    const double y0 = yaw;
+    for (int i = 1; i <= n; ++i) out.push_back({x, y, y0 + d * i / n});
+    yaw = y0 + d;
+  };
+  for (std::size_t k = 1; k < wps.size(); ++k) {
+    const double dx = wps[k].x - x, dy = wps[k].y - y, L = std::hypot(dx, dy);
+    if (L > 1e-9) {
+      turnBy(wrapToPi(std::atan2(dy, dx) - yaw));
+      const int n = int(std::ceil(L / ds));
+      const double x0 = x, y0 = y;
+      for (int i = 1; i <= n; ++i) out.push_back({x0 + dx * i / n, y0 + dy * i / n, yaw});
+      x = wps[k].x, y = wps[k].y;
+    }
+    if (wps[k].spin) turnBy(2 * kPi);
+  }
+  return out;
+}
+
+// The mapping drive: the corridor loop around the tables, 0.8 m from the walls, 34 m (1355 frames
+// at 15 Hz, 0.4 m/s, turns at 0.8 rad/s). Full turns in place at the corners were tried: the tracker
+// drifts by about 8 degrees in each (docs/tracker.md), so the atlas would be unusable.
+inline std::vector<Pose2> mappingRoute() {
+  const double o = 4.2;
+  return routePoses({{-o, -o, false}, {o, -o, false}, {o, o, false}, {-o, o, false}, {-o, -o, false}}, 0.0, 0.4, 0.8, 15.0);
+}
+
+struct MappingRun {
+  vslam::Atlas atlas;
+  std::vector<vslam::StampedPose> truth;     // true optical camera pose per frame (t = frame time)
+  std::vector<vslam::StampedPose> estimate;  // the tracker's, per frame
+  int frames = 0, lost = 0;
+};
+
+// progress: a line to stderr every 300 frames (frames, lost, keyframes, seconds so far).
+inline MappingRun mapRoom(render::Renderer& renderer, const std::vector<Pose2>& route, std::uint64_t seed = 1,
+                          bool progress = false) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const vslam::RgbdCamera cam = vslam::cameraFor(renderer.intrinsics());
+  MappingRun run;
+  render::RgbdFrame f;
+  std::unique_ptr<vslam::Tracker> tracker;
+  for (std::size_t k = 0; k < route.size(); ++k) {
+    const double t = double(k) / 15.0;
+    renderer.render(route[k], t, k, f);
+    const Eigen::Isometry3d Twc = vslam::opticalPoseInWorld(f.sensor_in_world);
+    if (!tracker) tracker = std::make_unique<vslam::Tracker>(cam, vslam::TrackerOptions(), seed, Twc);
+    const vslam::FrameResult r = tracker->track(vslam::inputFromFrame(f));
+    run.truth.push_back({t, Twc});
+    run.estimate.push_back({t, r.T_wc});
+    ++run.frames;
+    run.lost += r.state != vslam::TrackingState::Ok;
+    if (progress && (k % 300 == 299 || k + 1 == route.size()))
+      std::fprintf(stderr, "mapping: %zu/%zu frames, %d lost, %zu keyframes, %.1f s\n", k + 1, route.size(), run.lost,
+                   tracker->stats().keyframes,
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  run.atlas = tracker->atlas();
+  return run;
+}
+
+// Free camera poses: x, y uniform in the room with 0.3 m from the walls, outside every table's
+// footprint grown by 0.3 m; yaw uniform; the camera at the car's mount height, level.
+inline std::vector<render::Pose3> randomFreePoses(const world::Scenario& s, int n, std::uint64_t seed) {
+  Random rng(seed);
+  std::vector<render::Pose3> out;
+  while (int(out.size()) < n) {
+    const double x = rng.uniform(-4.7, 4.7), y = rng.uniform(-4.7, 4.7);
+    bool free = true;
+    for (const world::Obstacle& o : s.obstacles)  // axis-aligned in the paper room
+      free = free && !(std::abs(x - o.center.x) < 0.5 * o.length + 0.3 && std::abs(y - o.center.y) < 0.5 * o.width + 0.3);
+    if (!free) continue;
+    render::Pose3 p;
+    p.x = x, p.y = y, p.z = 0.25, p.yaw = rng.uniform(-kPi, kPi);
+    out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace paper_room

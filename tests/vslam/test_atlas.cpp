@@ -1,0 +1,267 @@
+// The atlas (save/load, strict loading, full BA) and relocalisation in it, on the paper room
+// (docs/tracker.md "Atlas and relocalisation"). The atlas is built once by a mapping drive (rendered
+// frames at true poses, the tracker estimating its own poses from the known first pose).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "lightnav/common/error.h"
+#include "paper_room_atlas.h"
+
+namespace {
+
+using namespace lightnav;
+using namespace lightnav::vslam;
+
+std::string scratchDir(const std::string& name) {
+  const std::string d = std::string(LIGHTNAV_BINARY_DIR) + "/test_scratch/atlas_" + name;
+  std::system(("rm -rf '" + d + "' && mkdir -p '" + d + "'").c_str());
+  return d;
+}
+
+std::string readBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+void writeBytes(const std::string& path, const std::string& b) { std::ofstream(path, std::ios::binary) << b; }
+
+struct Shared {
+  world::Scenario scenario = paper_room::scenario();
+  render::Renderer renderer{scenario, render::RenderOptions{}};
+  paper_room::MappingRun run;
+  Atlas refined;            // after the full BA
+  GlobalBaReport ba;
+  double costBefore = 0, costAfter = 0;
+  Shared() {
+    run = paper_room::mapRoom(renderer, paper_room::mappingRoute());
+    refined = run.atlas;
+    costBefore = refined.reprojectionCost();
+    ba = refined.globalBundleAdjustment();
+    costAfter = refined.reprojectionCost();
+  }
+};
+Shared& shared() {
+  static Shared s;
+  return s;
+}
+
+double angleDeg(const Eigen::Matrix3d& R) { return rad2deg(Eigen::AngleAxisd(R).angle()); }
+
+TEST(Atlas, MappingDriveBuildsAnAtlas) {
+  const Shared& s = shared();
+  std::printf("mapping drive: %d frames, %d lost, %zu keyframes, %zu points\n", s.run.frames, s.run.lost,
+              s.run.atlas.keyframeCount(), s.run.atlas.pointCount());
+  EXPECT_EQ(s.run.lost, 0);
+  EXPECT_GT(s.run.atlas.keyframeCount(), 30u);
+  EXPECT_GT(s.run.atlas.pointCount(), 5000u);
+  // Keyframe poses against the truth at their frame times (no loop closing: the drift of the drive).
+  const auto worstError = [&](const Atlas& a) {
+    double worst = 0;
+    for (const StampedPose& k : a.keyframePoses()) {
+      const std::size_t f = std::size_t(std::lround(k.t * 15.0));
+      worst = std::max(worst, (k.T_wc.translation() - s.run.truth[f].T_wc.translation()).norm());
+    }
+    return worst;
+  };
+  const double before = worstError(s.run.atlas), after = worstError(s.refined);
+  std::printf("keyframe position error: max %.3f m before the full BA, %.3f m after\n", before, after);
+  EXPECT_LT(before, 1.0);
+  EXPECT_LT(after, 1.0);
+}
+
+TEST(Atlas, FullBundleAdjustmentLowersTheCostAndKeepsTheOrigin) {
+  const Shared& s = shared();
+  std::printf("full BA: %d keyframes (+%d fixed), %d points, %d observations, %d outliers, cost %.1f -> %.1f (first pass) "
+              "-> %.1f, %.0f ms\n",
+              s.ba.keyframes, s.ba.fixed_keyframes, s.ba.points, s.ba.observations, s.ba.outliers_removed, s.ba.cost_before,
+              s.ba.cost_first_pass, s.ba.cost_after, s.ba.ms);
+  EXPECT_EQ(s.ba.fixed_keyframes, 1);
+  EXPECT_EQ(s.ba.origin_keyframe, 0);
+  EXPECT_EQ(s.ba.keyframes + 1, int(s.run.atlas.keyframeCount()));
+  EXPECT_LT(s.ba.cost_first_pass, s.ba.cost_before);  // same observations
+  EXPECT_LT(s.costAfter, s.costBefore);
+  const auto before = s.run.atlas.keyframePoses(), after = s.refined.keyframePoses();
+  ASSERT_EQ(before.size(), after.size());
+  EXPECT_TRUE(before[0].T_wc.matrix() == after[0].T_wc.matrix());  // bit-identical
+  double moved = 0;
+  for (std::size_t i = 1; i < before.size(); ++i) moved = std::max(moved, (before[i].T_wc.translation() - after[i].T_wc.translation()).norm());
+  EXPECT_GT(moved, 0.0);
+}
+
+TEST(Atlas, SaveLoadRoundTrip) {
+  const Atlas& a = shared().refined;
+  const std::string d = scratchDir("roundtrip");
+  a.save(d + "/one");
+  const Atlas b = Atlas::load(d + "/one");
+  ASSERT_EQ(a.keyframeCount(), b.keyframeCount());
+  ASSERT_EQ(a.pointCount(), b.pointCount());
+  const auto ka = a.keyframePoses(), kb = b.keyframePoses();
+  for (std::size_t i = 0; i < ka.size(); ++i) {
+    EXPECT_EQ(ka[i].t, kb[i].t);
+    EXPECT_TRUE(ka[i].T_wc.matrix() == kb[i].T_wc.matrix()) << i;
+  }
+  EXPECT_TRUE(a.pointPositions() == b.pointPositions());
+  EXPECT_TRUE(a.pointDescriptors() == b.pointDescriptors());
+  EXPECT_EQ(a.reprojectionCost(), b.reprojectionCost());
+  EXPECT_EQ(b.camera().fx, a.camera().fx);
+  b.save(d + "/two");
+  EXPECT_EQ(readBytes(d + "/one/atlas.bin"), readBytes(d + "/two/atlas.bin"));
+}
+
+void expectLoadError(const std::string& dir, const std::string& fragment) {
+  try {
+    Atlas::load(dir);
+    ADD_FAILURE() << "no error for " << dir << " (" << fragment << ")";
+  } catch (const Error& e) {
+    const std::string w = e.what();
+    EXPECT_EQ(w.find('\n'), std::string::npos) << w;
+    EXPECT_EQ(w.rfind(dir + "/atlas.bin: ", 0), 0u) << w;
+    EXPECT_NE(w.find(fragment), std::string::npos) << w;
+  }
+}
+
+TEST(Atlas, DamagedFilesAreOneLineErrors) {
+  const std::string d = scratchDir("damaged");
+  shared().run.atlas.save(d + "/good");
+  const std::string good = readBytes(d + "/good/atlas.bin");
+  ASSERT_GT(good.size(), 1000u);
+  const auto variant = [&](const std::string& name, const std::string& bytes) {
+    std::system(("mkdir -p '" + d + "/" + name + "'").c_str());
+    writeBytes(d + "/" + name + "/atlas.bin", bytes);
+    return d + "/" + name;
+  };
+  expectLoadError(d + "/missing", "no such file");
+  expectLoadError(variant("empty", ""), "truncated");
+  expectLoadError(variant("header", good.substr(0, 20)), "truncated");
+  expectLoadError(variant("half", good.substr(0, good.size() / 2)), "truncated");
+  expectLoadError(variant("cut", good.substr(0, good.size() - 1)), "truncated");
+  expectLoadError(variant("longer", good + "x"), "trailing bytes");
+  std::string magic = good;
+  magic[0] = 'X';
+  expectLoadError(variant("magic", magic), "wrong magic");
+  std::string version = good;
+  version[8] = 2;
+  expectLoadError(variant("version", version), "format version 2");
+  // A bit flipped anywhere in the payload: the CRC.
+  for (std::size_t at : {std::size_t(24), std::size_t(100), good.size() / 3, good.size() - 1}) {
+    std::string flip = good;
+    flip[at] = char(flip[at] ^ 0x10);
+    expectLoadError(variant("flip" + std::to_string(at), flip), "CRC-32");
+  }
+  // A huge length field: rejected before anything is allocated.
+  std::string len = good;
+  for (int i = 16; i < 24; ++i) len[std::size_t(i)] = char(0xff);
+  expectLoadError(variant("length", len), "truncated");
+}
+
+// Relocalisation near the mapped route (offsets up to 0.3 m and 20 degrees from random route
+// frames): the relocaliser's own accuracy, in the atlas's frame (the truth carried into it by the
+// tracker's estimate at that route frame, which removes the mapping drift). Issue 6's must-show
+// (100 random free poses, errors against the truth) is measured by bench_reloc (docs/tracker.md).
+TEST(Relocalization, NearTheRouteInTheAtlasFrame) {
+  Shared& s = shared();
+  const RgbdCamera cam = cameraFor(s.renderer.intrinsics());
+  Random rng(5);
+  const int n = 60;
+  int ok = 0, good = 0;
+  std::vector<double> errPos, errDeg, ms;
+  render::RgbdFrame f;
+  for (int q = 0; q < n; ++q) {
+    const std::size_t k = std::size_t(rng.uniform(0, double(s.run.truth.size() - 1)));
+    render::Pose3 p = sensorPoseOfOptical(s.run.truth[k].T_wc);
+    p.x += rng.uniform(-0.3, 0.3), p.y += rng.uniform(-0.3, 0.3), p.yaw += rng.uniform(-0.35, 0.35);
+    s.renderer.renderFromPose(p, 0, 100000 + std::uint64_t(q), f);
+    const Eigen::Isometry3d inAtlas = s.run.estimate[k].T_wc * s.run.truth[k].T_wc.inverse() * opticalPoseInWorld(p);
+    Tracker t(cam, TrackerOptions(), s.refined, 1);
+    const FrameResult r = t.track(inputFromFrame(f));
+    ms.push_back(r.ms);
+    if (!r.relocalized) continue;
+    ++ok;
+    const double e = (r.T_wc.translation() - inAtlas.translation()).norm();
+    const double a = angleDeg(r.T_wc.linear().transpose() * inAtlas.linear());
+    errPos.push_back(e), errDeg.push_back(a);
+    good += e <= 0.05 && a <= 2.0;
+    if (!(e <= 0.05 && a <= 2.0)) std::printf("  query %d near frame %zu: error %.3f m %.2f deg, %d inliers\n", q, k, e, a, r.inliers);
+  }
+  const auto quantile = [](std::vector<double> v, double p) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, std::size_t(p * double(v.size())))];
+  };
+  std::printf("near the route: relocalised %d/%d, within 5 cm and 2 deg %d; position error median %.1f mm, 90%% %.1f mm; "
+              "angle median %.2f deg; track() median %.1f ms\n",
+              ok, n, good, 1e3 * quantile(errPos, 0.5), 1e3 * quantile(errPos, 0.9), quantile(errDeg, 0.5), quantile(ms, 0.5));
+  EXPECT_GE(ok, n * 7 / 10);
+  EXPECT_GE(good, ok * 95 / 100);
+  EXPECT_LT(quantile(errPos, 0.5), 0.02);
+}
+
+// No false positive: a textureless frame and a frame of random texture with flat depth.
+TEST(Relocalization, UnrelatedFramesDoNotRelocalise) {
+  Shared& s = shared();
+  const RgbdCamera cam = cameraFor(s.renderer.intrinsics());
+  Tracker t(cam, TrackerOptions(), s.refined, 1);
+  RgbdInput blank;
+  blank.width = cam.width, blank.height = cam.height;
+  blank.gray.assign(std::size_t(cam.width * cam.height), 128);
+  blank.depth.assign(std::size_t(cam.width * cam.height), 2000);
+  FrameResult r = t.track(blank);
+  EXPECT_FALSE(r.relocalized);
+  EXPECT_EQ(r.state, TrackingState::Lost);
+  RgbdInput noise = blank;
+  Random rng(3);
+  for (auto& g : noise.gray) g = std::uint8_t(rng.nextU64() & 0xff);
+  for (int k = 0; k < 5; ++k) {
+    noise.timestamp = 0.1 * (k + 1);
+    r = t.track(noise);
+    EXPECT_FALSE(r.relocalized);
+    EXPECT_EQ(r.state, TrackingState::Lost);
+    EXPECT_EQ(r.reason, "relocalizing");
+  }
+  EXPECT_TRUE(t.relocalizing());
+}
+
+// Relocalised, the tracker goes on tracking a short drive against the atlas; a blank stretch makes
+// it lose track, and it relocalises again instead of starting a new map.
+TEST(Relocalization, TrackingContinuesAndRecoversMidRun) {
+  Shared& s = shared();
+  const RgbdCamera cam = cameraFor(s.renderer.intrinsics());
+  Tracker t(cam, TrackerOptions(), s.refined, 1);
+  render::RgbdFrame f;
+  double worst = 0;
+  int relocalised = 0;
+  for (int k = 0; k < 45; ++k) {
+    const double tt = k / 30.0;
+    const Pose2 car{-3.6 + 0.3 * tt, -4.1 + 0.05 * tt, 0.15 + 0.2 * std::sin(2.0 * tt)};
+    s.renderer.render(car, tt, std::uint64_t(200000 + k), f);
+    RgbdInput in = inputFromFrame(f);
+    if (k >= 30 && k < 37) std::fill(in.gray.begin(), in.gray.end(), std::uint8_t(90));  // a blank stretch
+    const FrameResult r = t.track(in);
+    relocalised += r.relocalized;
+    if (k == 0) {
+      EXPECT_TRUE(r.relocalized) << r.reason;
+    }
+    if (k < 30 || k >= 37) {
+      ASSERT_EQ(r.state, TrackingState::Ok) << "frame " << k << ": " << r.reason;
+      worst = std::max(worst, (r.T_wc.translation() - opticalPoseInWorld(f.sensor_in_world).translation()).norm());
+    }
+  }
+  std::printf("drive after relocalisation: max position error %.1f mm, %d relocalisations\n", 1000 * worst, relocalised);
+  EXPECT_LT(worst, 0.05);
+  EXPECT_EQ(relocalised, 2);
+  EXPECT_EQ(t.stats().maps_started, 0u);
+}
+
+TEST(Relocalization, AtlasOfAnotherCameraIsAnError) {
+  RgbdCamera other = shared().refined.camera();
+  other.fx *= 1.1;
+  EXPECT_THROW(Tracker(other, TrackerOptions(), shared().refined, 1), Error);
+  EXPECT_THROW(Tracker(other, TrackerOptions(), Atlas(), 1), Error);
+}
+
+}  // namespace
