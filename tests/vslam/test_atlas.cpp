@@ -265,3 +265,31 @@ TEST(Relocalization, AtlasOfAnotherCameraIsAnError) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Relocalization, OptionsAreReadAndValidated) {
+  using namespace lightnav;
+  Config ok;
+  ok.set("vslam", "reloc_candidates", "3");
+  ok.set("vslam", "reloc_min_inliers", "40");
+  ok.set("vslam", "reloc_ratio", "0.7");
+  const vslam::TrackerOptions o = vslam::TrackerOptions::load(ok);
+  EXPECT_EQ(o.reloc.candidates, 3);
+  EXPECT_EQ(o.reloc.min_inliers, 40);
+  EXPECT_EQ(o.reloc.ratio, 0.7);
+  for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
+           {"reloc_candidates", "0"}, {"reloc_min_inliers", "2"}, {"reloc_ratio", "1.5"}, {"reloc_vocabulary", "x"},
+           {"reloc_max_distance", "300"}, {"reloc_ransac_iterations", "0"}, {"reloc_covisible", "-1"}}) {
+    Config bad;
+    bad.set("vslam", key, value);
+    try {
+      vslam::TrackerOptions::load(bad);
+      ADD_FAILURE() << key << " = " << value << " accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("[vslam] " + key), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
