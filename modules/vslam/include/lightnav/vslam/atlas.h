@@ -5,7 +5,9 @@
 // the camera and pyramid it was built with. A Tracker exports it (Tracker::atlas()), a full bundle
 // adjustment refines it, it is saved to and loaded from a directory (one file, `atlas.bin`:
 // versioned and CRC-32 checked; format in docs/tracker.md), and a Tracker constructed with it starts
-// by relocalising in it.
+// by relocalising in it (in the atlas's world frame: the mapping tracker's, i.e. its initialPose's).
+// Not thread-safe: the first Tracker constructed from an Atlas stores the relocalisation index it
+// builds in the atlas (shared by its copies), so construct trackers from one Atlas in one thread.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
