@@ -5,18 +5,12 @@
 #include <limits>
 
 #include "lightnav/common/error.h"
-#include "lightnav/nav/localized_robot.h"
 #include "lightnav/nav/navigator.h"
 #include "lightnav/nav/run_recorder.h"
-#include "lightnav/nav/simulated_car.h"
-#include "lightnav/nav/visual_localizer.h"
 #include "lightnav/planning/planner_registry.h"
 #include "lightnav/planning/scenario_problem.h"
 #include "lightnav/planning/srp.h"
-#include "lightnav/render/renderer.h"
-#include "lightnav/sim/simulator.h"
-#include "lightnav/vslam/render_frames.h"
-#include "lightnav/vslam/trajectory.h"
+#include "simulated_rig.h"
 
 namespace lightnav::nav {
 namespace {
@@ -37,17 +31,6 @@ const char* toString(NavStatus st) {
     case NavStatus::Running: break;
   }
   return "timeout";
-}
-
-// The tracker's camera poses against the true ones of the same frames (TUM ATE conventions).
-void evaluateTracking(const VisualLocalizer& localizer, const std::vector<vslam::StampedPose>& truth, RunResult& r) {
-  std::vector<vslam::StampedPose> estimate;
-  for (const CameraPoseEstimate& e : localizer.estimates())
-    estimate.push_back({e.t, vslam::opticalPoseInWorld(e.camera)});
-  r.tracked_frames = estimate.size() - localizer.lostFrames();
-  r.lost_frames = localizer.lostFrames();
-  r.ate_rmse_m = estimate.size() >= 3 ? vslam::evaluateTrajectory(estimate, truth).ate_rmse_m
-                                      : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace
@@ -71,32 +54,16 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
   r.plan_time_ms = r.plan.plan_time_ms;
   auto controller = planner->makeController(r.problem, r.plan);
 
-  sim::Simulator simulator(s);
-  const double physicsDt = 1.0 / s.run.physics_rate_hz;
-  SimulatedCar car(simulator, physicsDt);
-  const bool vslamLocalization = s.run.localization == "vslam";
-  const bool recording = !options.record_dir.empty();
-  std::unique_ptr<VisualLocalizer> localizer;
-  std::unique_ptr<LocalizedRobot> localized;
-  if (vslamLocalization || recording) {
-    auto renderer = std::make_unique<render::Renderer>(s, render::RenderOptions::fromConfig(s.config));
-    if (vslamLocalization) {
-      localizer = std::make_unique<VisualLocalizer>(s, renderer->intrinsics(), renderer->sensorOnCar(), s.car.start);
-      localized = std::make_unique<LocalizedRobot>(car, *localizer, s.car.start);
-    }
-    car.attachCamera(std::move(renderer), s.camera.rate_hz);
-    car.setQueueFrames(vslamLocalization);
-  }
+  detail::SimulatedRig rig(s, !options.record_dir.empty(), s.run.localization == "vslam");
+  sim::Simulator& simulator = rig.simulator();
   std::unique_ptr<RunRecorder> recorder;
-  if (recording) recorder = std::make_unique<RunRecorder>(s, options.record_dir);
-  std::vector<vslam::StampedPose> cameraTruth;  // per camera frame, for the tracker's ATE
-  r.min_clearance_m = simulator.clearance();
-  car.setStepObserver([&](const sim::Simulator& sm, const render::RgbdFrame* frame) {
-    r.min_clearance_m = std::min(r.min_clearance_m, sm.clearance());
-    if (recorder) recorder->onPhysicsStep(sm, physicsDt, frame);
-    if (frame && localizer) cameraTruth.push_back({frame->timestamp, vslam::opticalPoseInWorld(frame->sensor_in_world)});
-  });
-  RobotInterface& robot = localized ? static_cast<RobotInterface&>(*localized) : car;
+  if (!options.record_dir.empty()) {
+    recorder = std::make_unique<RunRecorder>(s, options.record_dir);
+    rig.setStepHook([&](const sim::Simulator& sm, const render::RgbdFrame* frame) {
+      recorder->onPhysicsStep(sm, rig.physicsDt(), frame);
+    });
+  }
+  RobotInterface& robot = rig.robot();
   Navigator nav(robot, *controller, r.problem, {1.0 / s.run.control_rate_hz, s.run.max_time});
 
   r.min_h = std::numeric_limits<double>::infinity();
@@ -111,7 +78,7 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
     r.min_h = std::min(r.min_h, h);
     r.fallback_cycles += c.fallback ? 1 : 0;
     RunSample sample{c.state.t, truePose, c.v, c.omega, h, simulator.clearance(), false, {}};
-    if (localized) {
+    if (rig.localized()) {
       sample.has_estimate = true;
       sample.estimate = c.state.pose;
       r.max_pose_error_m = std::max(r.max_pose_error_m, (truePose.position() - c.state.pose.position()).norm());
@@ -119,7 +86,7 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
     r.trajectory.push_back(sample);
     if (simulator.collisionCount() > 0 && s.run.stop_on_collision && status == NavStatus::Running) {
       collided = true;
-      car.stop();
+      robot.stop();
       const Pose2 p = simulator.carPose();
       const double hh = planning::minSrpBarrier(r.srp_circles, p.position());
       r.min_h = std::min(r.min_h, hh);
@@ -132,8 +99,12 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
     r.recorded_frames = recorder->frames();
   }
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  r.ate_rmse_m = std::numeric_limits<double>::quiet_NaN();
-  if (localizer) evaluateTracking(*localizer, cameraTruth, r);
+  r.min_clearance_m = rig.minClearance();
+  r.ate_rmse_m = rig.trackerAteRmse();
+  if (const VisualLocalizer* loc = rig.localizer()) {
+    r.lost_frames = loc->lostFrames();
+    r.tracked_frames = loc->estimates().size() - r.lost_frames;
+  }
   r.sim_time_s = simulator.time();
   r.real_time_factor = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
   r.collisions = simulator.collisionCount();

@@ -1,0 +1,37 @@
+#include "simulated_rig.h"
+
+#include <limits>
+
+#include "lightnav/render/renderer.h"
+#include "lightnav/vslam/render_frames.h"
+
+namespace lightnav::nav::detail {
+
+SimulatedRig::SimulatedRig(const world::Scenario& s, bool camera, bool localize)
+    : simulator_(s), physics_dt_(1.0 / s.run.physics_rate_hz), car_(simulator_, physics_dt_),
+      min_clearance_(simulator_.clearance()) {
+  if (camera || localize) {
+    auto renderer = std::make_unique<render::Renderer>(s, render::RenderOptions::fromConfig(s.config));
+    if (localize) {
+      localizer_ = std::make_unique<VisualLocalizer>(s, renderer->intrinsics(), renderer->sensorOnCar(), s.car.start);
+      localized_ = std::make_unique<LocalizedRobot>(car_, *localizer_, s.car.start);
+    }
+    car_.attachCamera(std::move(renderer), s.camera.rate_hz);
+    car_.setQueueFrames(localize);
+  }
+  car_.setStepObserver([this](const sim::Simulator& sm, const render::RgbdFrame* frame) {
+    min_clearance_ = std::min(min_clearance_, sm.clearance());
+    if (frame && localizer_) camera_truth_.push_back({frame->timestamp, vslam::opticalPoseInWorld(frame->sensor_in_world)});
+    if (hook_) hook_(sm, frame);
+  });
+}
+
+double SimulatedRig::trackerAteRmse() const {
+  if (!localizer_) return std::numeric_limits<double>::quiet_NaN();
+  std::vector<vslam::StampedPose> estimate;
+  for (const CameraPoseEstimate& e : localizer_->estimates()) estimate.push_back({e.t, vslam::opticalPoseInWorld(e.camera)});
+  return estimate.size() >= 3 ? vslam::evaluateTrajectory(estimate, camera_truth_).ate_rmse_m
+                              : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace lightnav::nav::detail

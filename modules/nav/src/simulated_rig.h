@@ -1,0 +1,50 @@
+#pragma once
+// (internal) The simulated car a drive needs: the Box2D world, the car with its camera when one is
+// wanted, and with `localize` the camera localisation the navigator drives on. It watches every
+// physics step for the ground truth of the metrics (clearance, the camera's true poses).
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "lightnav/nav/localized_robot.h"
+#include "lightnav/nav/simulated_car.h"
+#include "lightnav/nav/visual_localizer.h"
+#include "lightnav/sim/simulator.h"
+#include "lightnav/vslam/trajectory.h"
+#include "lightnav/world/scenario.h"
+
+namespace lightnav::nav::detail {
+
+class SimulatedRig {
+ public:
+  // Throws lightnav::Error for a bad [render] or [vslam] section.
+  SimulatedRig(const world::Scenario& s, bool camera, bool localize);
+
+  // What the navigator drives: the car itself, or the car seen through its camera localisation.
+  RobotInterface& robot() { return localized_ ? static_cast<RobotInterface&>(*localized_) : car_; }
+  sim::Simulator& simulator() { return simulator_; }
+  SimulatedCar& car() { return car_; }
+  LocalizedRobot* localized() { return localized_.get(); }
+  const VisualLocalizer* localizer() const { return localizer_.get(); }
+  double physicsDt() const { return physics_dt_; }
+  double minClearance() const { return min_clearance_; }
+
+  // Also called after every physics step (e.g. the recorder).
+  void setStepHook(SimulatedCar::StepObserver hook) { hook_ = std::move(hook); }
+
+  // The tracker's camera poses against the true ones of the same frames (TUM ATE, NaN with fewer
+  // than 3 frames).
+  double trackerAteRmse() const;
+
+ private:
+  sim::Simulator simulator_;
+  double physics_dt_;
+  SimulatedCar car_;
+  std::unique_ptr<VisualLocalizer> localizer_;
+  std::unique_ptr<LocalizedRobot> localized_;
+  std::vector<vslam::StampedPose> camera_truth_;
+  double min_clearance_;
+  SimulatedCar::StepObserver hook_;
+};
+
+}  // namespace lightnav::nav::detail
