@@ -13,5 +13,6 @@ int benchMergeCommand(const std::vector<std::string>& args);
 int generateCommand(const std::vector<std::string>& args);
 int exportTumCommand(const std::vector<std::string>& args);
 int trackCommand(const std::vector<std::string>& args);
+int mapCommand(const std::vector<std::string>& args);
 
 }  // namespace lightnav::cli

@@ -23,6 +23,8 @@ const char* kUsage =
     "  export-tum RUN.rawlog --out DIR                  a recorded run as a TUM RGB-D folder\n"
     "  track (--tum DIR [--camera fr1|fr2|fr3|FILE.ini] | --rawlog FILE) [--no-epipolar-culling] [--set vslam.KEY=VAL]...\n"
     "        [--out DIR]   RGB-D tracker on a recorded sequence: trajectory.txt, metrics.json (ATE, RPE), trajectory.png\n"
+    "  map SCENARIO.ini [--seed N] [--set mapping.KEY=VAL]... [--out DIR]\n"
+    "        mapping drive on the tracker's pose: grid.pgm/yaml/gridmap, costmap.png, obstacles.csv, metrics.json\n"
     "  --help | --version;  lightnav SUBCOMMAND --help\n"
     "Exit codes: 0 success, 3 run finished without reaching the goal, 2 bad input, 1 internal failure.\n";
 
@@ -55,8 +57,9 @@ int main(int argc, char** argv) {
     if (cmd == "generate") return lightnav::cli::generateCommand(rest);
     if (cmd == "export-tum") return lightnav::cli::exportTumCommand(rest);
     if (cmd == "track") return lightnav::cli::trackCommand(rest);
+    if (cmd == "map") return lightnav::cli::mapCommand(rest);
     throw lightnav::Error("unknown subcommand '" + cmd + "'" +
-                          lightnav::didYouMeanHint(cmd, {"run", "plan", "bench", "bench-merge", "generate", "export-tum", "track"}) +
+                          lightnav::didYouMeanHint(cmd, {"run", "plan", "bench", "bench-merge", "generate", "export-tum", "track", "map"}) +
                           " (see lightnav --help)");
   } catch (const lightnav::Error& e) {
     std::cerr << "lightnav: error: " << e.what() << "\n";

@@ -4,6 +4,8 @@
 #include "lightnav/common/text.h"
 #include "lightnav/planning/planner_registry.h"
 #include "lightnav/render/render_options.h"
+#include "lightnav/mapping/mapping_options.h"
+#include "lightnav/nav/mapping_route.h"
 #include "lightnav/vslam/tracker_options.h"
 #include "lightnav/world/scenario_loader.h"
 #include "lightnav/world/scenario_writer.h"
@@ -27,8 +29,13 @@ void validateAlgorithmSections(const world::Scenario& s) {
   planning::validatePlannerSections(s.config);
   render::RenderOptions::fromConfig(s.config);
   vslam::TrackerOptions::load(s.config);
+  {  // [mapping]: the drive's route keys, then every mapping algorithm's (unknown keys rejected)
+    ConfigSection mappingSection = s.config.section("mapping");
+    nav::MappingRouteOptions::readFrom(mappingSection, s);
+    mapping::MappingOptions::loadFrom(mappingSection);
+  }
   // Sections whose algorithms are not in this build yet: any key there would be silently ignored.
-  for (const char* name : {"teb", "mapping"}) {
+  for (const char* name : {"teb"}) {
     bool registered = false;
     for (const auto& p : planning::plannerNames()) registered |= ("planner." + p) == name;
     if (!registered) s.config.section(name).rejectUnreadKeys();

@@ -6,7 +6,10 @@ namespace lightnav::nav {
 
 RobotState LocalizedRobot::state() {
   RobotState s = car_.state();
-  while (car_.nextCameraFrame(frame_)) localizer_.addFrame(frame_);
+  while (car_.nextCameraFrame(frame_)) {
+    const CameraPoseEstimate& e = localizer_.addFrame(frame_);
+    if (observer_) observer_(frame_, e);
+  }
   if (!localizer_.hasEstimate()) {
     s.pose = start_;
     return s;

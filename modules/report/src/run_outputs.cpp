@@ -40,12 +40,13 @@ std::string metricsJson(const nav::RunResult& r, std::uint64_t seed) {
   return j.str();
 }
 
-std::string trajectoryCsv(const nav::RunResult& r) {
-  const bool estimated = r.localization == "vslam";
+std::string trajectoryCsv(const nav::RunResult& r) { return trajectoryCsv(r.trajectory, r.localization == "vslam"); }
+
+std::string trajectoryCsv(const std::vector<nav::RunSample>& samples, bool estimated) {
   std::vector<std::string> columns = {"t", "x", "y", "theta", "v", "omega", "min_h", "clearance"};
   if (estimated) columns.insert(columns.end(), {"est_x", "est_y", "est_theta"});
   CsvTable t(columns);
-  for (const auto& s : r.trajectory) {
+  for (const auto& s : samples) {
     t.row().cell(s.t).cell(s.pose.x).cell(s.pose.y).cell(s.pose.theta).cell(s.v).cell(s.omega).cell(s.min_h).cell(s.clearance);
     if (estimated) t.cell(s.estimate.x).cell(s.estimate.y).cell(s.estimate.theta);
   }

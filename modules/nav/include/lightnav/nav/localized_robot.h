@@ -4,6 +4,8 @@
 // latest estimate carried forward to the present by the wheel speeds (a frame is up to one camera
 // period old). While the tracker is lost the pose is marked invalid. The navigator above it cannot
 // tell it from any other car.
+#include <functional>
+
 #include "lightnav/nav/robot_interface.h"
 #include "lightnav/nav/visual_localizer.h"
 
@@ -21,12 +23,16 @@ class LocalizedRobot : public RobotInterface {
   void waitForNextCycle(double period) override { car_.waitForNextCycle(period); }
   // The frames are the localizer's; none are passed on.
   bool nextCameraFrame(render::RgbdFrame&) override { return false; }
+  // Called with every frame right after it was tracked (e.g. to build a map at the estimated pose).
+  using TrackedFrameObserver = std::function<void(const render::RgbdFrame&, const CameraPoseEstimate&)>;
+  void setTrackedFrameObserver(TrackedFrameObserver observer) { observer_ = std::move(observer); }
 
  private:
   RobotInterface& car_;
   VisualLocalizer& localizer_;
   Pose2 start_;
   render::RgbdFrame frame_;  // reused buffers
+  TrackedFrameObserver observer_;
 };
 
 }  // namespace lightnav::nav

@@ -13,6 +13,8 @@ namespace lightnav::report {
 // differ between two runs of the same scenario and seed.
 std::string metricsJson(const nav::RunResult& r, std::uint64_t seed);
 std::string trajectoryCsv(const nav::RunResult& r);
+// trajectory.csv rows; `estimated` adds est_x, est_y, est_theta (the pose the car drove on).
+std::string trajectoryCsv(const std::vector<nav::RunSample>& samples, bool estimated);
 std::string planCsv(const planning::PlanResult& plan);
 // The top-view figure of a run (plan and driven path), or of a plan alone when `run` is null.
 std::string trajectoryPng(const world::Scenario& s, const planning::PlanningProblem& problem,

@@ -1,0 +1,63 @@
+// lightnav map: the mapping drive (nav/mapping_drive.h) and its files (report/map_outputs.h).
+#include <cstdio>
+#include <iostream>
+
+#include "cli_args.h"
+#include "commands.h"
+#include "lightnav/common/error.h"
+#include "lightnav/nav/mapping_drive.h"
+#include "lightnav/nav/mapping_route.h"
+#include "lightnav/report/map_outputs.h"
+#include "output_dir.h"
+#include "scenario_args.h"
+
+namespace lightnav::cli {
+namespace {
+
+std::vector<OptionSpec> mapOptionSpecs() {
+  std::vector<OptionSpec> specs = {
+      {"seed", true, false, "N: overrides [scenario] seed"},
+      {"set", true, true, "SECTION.KEY=VALUE: override any scenario key (repeatable), e.g. mapping.route=..."},
+      {"out", true, false, "DIR for the map's files (default runs/<scenario>-map)"},
+      {"help", false, false, "show this help"},
+  };
+  return specs;
+}
+
+}  // namespace
+
+int mapCommand(const std::vector<std::string>& argv) {
+  const auto specs = mapOptionSpecs();
+  const Args args(argv, "map", specs);
+  if (args.has("help")) {
+    std::cout << "usage: lightnav map SCENARIO.ini [options]\n"
+                 "Drives the car along the [mapping] route (default: a loop along the walls, then lanes across the\n"
+                 "room) on the camera tracker's pose and builds the map from the camera's depth at the estimated\n"
+                 "poses: grid.pgm + grid.yaml (ROS map_server), grid.gridmap (MRPT), costmap.png, obstacles.csv,\n"
+                 "route.csv, trajectory.csv, map.png, metrics.json. Exit 0: route done; 3: stopped (collision or\n"
+                 "lost: see metrics.json reason); 2: bad input.\n\n"
+              << optionsHelp(specs);
+    return 0;
+  }
+  if (args.positional().size() != 1) throw Error("map: expected one SCENARIO.ini (see lightnav map --help)");
+  const world::Scenario s = loadScenarioFromArgs(args.positional()[0], args);  // --seed, --set
+  ConfigSection section = s.config.section("mapping");
+  const nav::MappingRouteOptions routeOptions = nav::MappingRouteOptions::readFrom(section, s);
+  const mapping::MappingOptions options = mapping::MappingOptions::loadFrom(section);
+  const std::vector<Vec2> route = nav::mappingRoute(s, routeOptions);
+  if (route.empty()) throw Error(s.source + ": [mapping] the default route has no free waypoint (set route = x1 y1 ...)");
+  const std::string dir = args.value("out").value_or("runs/" + s.name + "-map");
+  checkOutputDirUsable(dir);
+
+  const nav::MappingDriveResult r = nav::runMappingDrive(s, options, route);
+  report::writeMapOutputs(dir, s, r, options);
+  char line[400];
+  std::snprintf(line, sizeof line,
+                "lightnav: %s map: %s, %d of %zu waypoints, %zu frames (%zu lost), tracker ATE %.2f cm, %d collision(s) -> %s\n",
+                s.name.c_str(), r.reason.c_str(), r.waypoints_reached, route.size(), r.frames, r.lost_frames,
+                r.ate_rmse_m * 100, r.collisions, dir.c_str());
+  std::cerr << line;
+  return r.reason == "done" ? 0 : 3;
+}
+
+}  // namespace lightnav::cli

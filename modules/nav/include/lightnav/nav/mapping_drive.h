@@ -1,0 +1,38 @@
+#pragma once
+// `lightnav map`: the mapping drive. The car visits the route's waypoints in turn (mapping_route.h)
+// on the camera tracker's pose, as in `run --localization vslam`; each tracked frame's depth goes into
+// the occupancy grid at the camera pose the tracker estimated (never the true one). Between
+// waypoints the scenario's planner plans on the scenario's obstacles: the route stands for an
+// operator who knows the room and steers the car through it, as in the paper's mapping run; what the
+// map contains comes only from the camera.
+#include <string>
+#include <vector>
+
+#include "lightnav/mapping/mapping_options.h"
+#include "lightnav/mapping/occupancy_grid.h"
+#include "lightnav/nav/run_metrics.h"
+#include "lightnav/world/scenario.h"
+
+namespace lightnav::nav {
+
+struct MappingDriveResult {
+  std::vector<Vec2> route;
+  int waypoints_reached = 0;
+  int waypoints_skipped = 0;    // legs that ended in a deadlock or their time budget
+  std::string reason;           // done | collision | lost
+  int collisions = 0;
+  double min_clearance_m = 0;
+  std::size_t frames = 0, lost_frames = 0, frames_mapped = 0;
+  double ate_rmse_m = 0;        // the tracker over the drive (TUM ATE of the camera positions)
+  double max_pose_error_m = 0;  // largest planar error of the pose the car drove on
+  double sim_time_s = 0, wall_time_s = 0, real_time_factor = 0;
+  double path_length_m = 0;
+  mapping::OccupancyGrid grid;
+  std::vector<RunSample> trajectory;  // every control cycle: true pose, command, estimate
+};
+
+// Throws lightnav::Error for bad [mapping], [render], [vslam] or planner sections.
+MappingDriveResult runMappingDrive(const world::Scenario& scenario, const mapping::MappingOptions& options,
+                                   const std::vector<Vec2>& route);
+
+}  // namespace lightnav::nav

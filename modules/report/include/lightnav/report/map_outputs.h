@@ -1,0 +1,23 @@
+#pragma once
+// The files of `lightnav map` (DESIGN.md "Command line"): the grid (grid.pgm + grid.yaml, the ROS
+// map_server pair, and MRPT's grid.gridmap), costmap.png, obstacles.csv (the extracted rectangles
+// and their SRP circles), route.csv, trajectory.csv (true and estimated poses), map.png (the
+// estimated drive over the true room) and metrics.json, last: its presence marks a complete folder.
+// Each file is written atomically.
+#include <string>
+#include <vector>
+
+#include "lightnav/mapping/map_evaluation.h"
+#include "lightnav/mapping/mapping_options.h"
+#include "lightnav/nav/mapping_drive.h"
+
+namespace lightnav::report {
+
+std::string mapMetricsJson(const world::Scenario& s, const nav::MappingDriveResult& r,
+                           const std::vector<mapping::ExtractedObstacle>& found, const mapping::MapEvaluation& e);
+std::string obstaclesCsv(const std::vector<mapping::ExtractedObstacle>& found, const mapping::CircleCoverOptions& circles);
+
+void writeMapOutputs(const std::string& dir, const world::Scenario& s, const nav::MappingDriveResult& r,
+                     const mapping::MappingOptions& options);
+
+}  // namespace lightnav::report

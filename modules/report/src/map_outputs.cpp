@@ -1,0 +1,110 @@
+#include "lightnav/report/map_outputs.h"
+
+#include "lightnav/common/atomic_file.h"
+#include "lightnav/common/csv_writer.h"
+#include "lightnav/common/json_writer.h"
+#include "lightnav/mapping/circle_cover.h"
+#include "lightnav/mapping/costmap.h"
+#include "lightnav/mapping/costmap_image.h"
+#include "lightnav/mapping/grid_files.h"
+#include "lightnav/report/run_outputs.h"
+#include "lightnav/report/top_view.h"
+
+namespace lightnav::report {
+namespace {
+
+mapping::MapExtent roomOf(const world::Scenario& s) {
+  return {-s.room.size_x / 2, s.room.size_x / 2, -s.room.size_y / 2, s.room.size_y / 2};
+}
+
+std::string mapPng(const world::Scenario& s, const nav::MappingDriveResult& r,
+                   const std::vector<mapping::ExtractedObstacle>& found) {
+  TopView view(s);
+  view.drawTitle(s.name + "  mapping drive  " + r.reason);
+  view.drawObstacles(s);
+  std::vector<Circle> circles;
+  for (const auto& o : found) circles.push_back(mapping::enclosingCircle(o.rect));
+  view.drawCircles(circles, {230, 140, 40}, "mapped obstacle's enclosing circle");
+  std::vector<Vec2> truth, estimate;
+  for (const auto& p : r.trajectory) {
+    truth.push_back(p.pose.position());
+    estimate.push_back(p.estimate.position());
+  }
+  view.drawPath(truth, {200, 30, 30}, 3, "driven (truth)");
+  view.drawPath(estimate, {40, 90, 220}, 1, "tracker's estimate");
+  for (const Vec2& w : r.route) view.drawMarker(w, {170, 0, 170}, "");
+  return view.encodePng();
+}
+
+}  // namespace
+
+std::string mapMetricsJson(const world::Scenario& s, const nav::MappingDriveResult& r,
+                           const std::vector<mapping::ExtractedObstacle>& found, const mapping::MapEvaluation& e) {
+  JsonObject j;
+  j.add("scenario", s.name)
+      .add("seed", (long long)s.seed)
+      .add("reason", r.reason)
+      .add("waypoints", (long long)r.route.size())
+      .add("waypoints_reached", r.waypoints_reached)
+      .add("waypoints_skipped", r.waypoints_skipped)
+      .add("collisions", r.collisions)
+      .add("min_clearance_m", r.min_clearance_m)
+      .add("path_length_m", r.path_length_m)
+      .add("frames", (long long)r.frames)
+      .add("lost_frames", (long long)r.lost_frames)
+      .add("frames_mapped", (long long)r.frames_mapped)
+      .add("ate_rmse_m", r.ate_rmse_m)
+      .add("max_pose_error_m", r.max_pose_error_m)
+      .add("grid_width", r.grid.width)
+      .add("grid_height", r.grid.height)
+      .add("grid_resolution_m", r.grid.resolution)
+      .add("obstacles_found", (long long)found.size())
+      .add("occupied_iou", e.occupied_iou)
+      .add("max_centre_error_m", e.max_centre_error_m)
+      .add("max_size_error_m", e.max_size_error_m)
+      .add("sim_time_s", r.sim_time_s)
+      .add("wall_time_s", r.wall_time_s)
+      .add("real_time_factor", r.real_time_factor);
+  return j.str();
+}
+
+std::string obstaclesCsv(const std::vector<mapping::ExtractedObstacle>& found, const mapping::CircleCoverOptions& cover) {
+  CsvTable t({"obstacle", "center_x", "center_y", "length", "width", "yaw_deg", "cells", "circle", "circle_x",
+              "circle_y", "circle_r"});
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    const auto& o = found[i];
+    const auto circles = mapping::coverCircles(o.rect, cover);
+    for (std::size_t k = 0; k < circles.size(); ++k)
+      t.row()
+          .cell(double(i))
+          .cell(o.rect.center.x)
+          .cell(o.rect.center.y)
+          .cell(o.rect.length)
+          .cell(o.rect.width)
+          .cell(rad2deg(o.rect.yaw))
+          .cell(double(o.cells))
+          .cell(double(k))
+          .cell(circles[k].center.x)
+          .cell(circles[k].center.y)
+          .cell(circles[k].radius);
+  }
+  return t.str();
+}
+
+void writeMapOutputs(const std::string& dir, const world::Scenario& s, const nav::MappingDriveResult& r,
+                     const mapping::MappingOptions& options) {
+  makeDirectories(dir);
+  const auto found = mapping::extractObstacles(r.grid, options.extraction, roomOf(s));
+  const mapping::MapEvaluation e = mapping::evaluateMap(r.grid, found, s, options.extraction.wall_margin);
+  mapping::saveGrid(dir, r.grid);
+  mapping::writeCostmapImage(joinPath(dir, "costmap.png"), mapping::inflate(r.grid, options.costmap));
+  writeFileAtomically(joinPath(dir, "obstacles.csv"), obstaclesCsv(found, options.circles));
+  CsvTable route({"waypoint", "x", "y"});
+  for (std::size_t i = 0; i < r.route.size(); ++i) route.row().cell(double(i)).cell(r.route[i].x).cell(r.route[i].y);
+  writeFileAtomically(joinPath(dir, "route.csv"), route.str());
+  writeFileAtomically(joinPath(dir, "trajectory.csv"), trajectoryCsv(r.trajectory, true));
+  writeFileAtomically(joinPath(dir, "map.png"), mapPng(s, r, found));
+  writeFileAtomically(joinPath(dir, "metrics.json"), mapMetricsJson(s, r, found, e));
+}
+
+}  // namespace lightnav::report

@@ -1,0 +1,89 @@
+// lightnav map: a mapping drive on the tracker's pose writes the grid (map_server pair + MRPT
+// .gridmap), the costmap and the extracted obstacles; the tables the route passes are found where
+// they are. Bad routes are bad input (exit 2, nothing written).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "cli_runner.h"
+#include "lightnav/mapping/grid_files.h"
+
+using namespace lightnav::testutil;
+
+namespace {
+
+const std::string kRoom = std::string(LIGHTNAV_SOURCE_DIR) + "/scenarios/paper_room.ini";
+
+struct Rect {
+  double x, y, length, width;
+};
+
+std::vector<Rect> obstacleRows(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<Rect> out;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::istringstream f(line);
+    std::string cell;
+    while (std::getline(f, cell, ',')) v.push_back(std::stod(cell));
+    if (v.size() == 11 && v[7] == 0) out.push_back({v[1], v[2], v[3], v[4]});  // first circle row per obstacle
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(MapCommand, ShortDriveMapsTheTablesItPasses) {
+  const std::string dir = scratchDir("map_short") + "/m";
+  // Up the aisle at x = -1.5, then along y = -1.5 to the west wall: the four tables at (-3|0, -3|0).
+  const CliResult r = runLightnav("map " + kRoom + " --set \"mapping.route=-1.5 -4.25 -1.5 -1.5 -4.25 -1.5\" --out " + dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto m = readFlatJson(dir + "/metrics.json");
+  EXPECT_EQ(m["reason"], "done");
+  EXPECT_EQ(m["waypoints_reached"], "3");
+  EXPECT_EQ(m["collisions"], "0");
+  EXPECT_EQ(m["lost_frames"], "0");
+  EXPECT_EQ(m["frames_mapped"], m["frames"]);
+  EXPECT_LT(std::stod(m["ate_rmse_m"]), 0.03);
+  for (const char* f : {"grid.pgm", "grid.yaml", "grid.gridmap", "costmap.png", "obstacles.csv", "route.csv",
+                        "trajectory.csv", "map.png"})
+    EXPECT_TRUE(pathExists(dir + "/" + f)) << f;
+  // The map_server pair and MRPT's file hold the same grid.
+  const auto a = lightnav::mapping::loadGrid(dir), b = lightnav::mapping::loadGridMap(dir + "/grid.gridmap");
+  ASSERT_EQ(a.width, b.width);
+  ASSERT_EQ(a.height, b.height);
+  std::size_t differ = 0;
+  for (int cy = 0; cy < a.height; ++cy)
+    for (int cx = 0; cx < a.width; ++cx) differ += a.state(cx, cy) != b.state(cx, cy);
+  EXPECT_EQ(differ, 0u);
+  // Each of the four tables next to the route: one rectangle within 10 cm (centre and size).
+  const auto found = obstacleRows(readFile(dir + "/obstacles.csv"));
+  for (const auto& [tx, ty] : std::vector<std::pair<double, double>>{{-3, -3}, {0, -3}, {-3, 0}, {0, 0}}) {
+    double best = 1e9;
+    Rect bestRect{};
+    for (const Rect& f : found)
+      if (std::hypot(f.x - tx, f.y - ty) < best) best = std::hypot(f.x - tx, f.y - ty), bestRect = f;
+    EXPECT_LT(best, 0.10) << "table at " << tx << ", " << ty;
+    EXPECT_NEAR(bestRect.length, 1.0, 0.10);
+    EXPECT_NEAR(bestRect.width, 1.0, 0.10);
+  }
+}
+
+TEST(MapCommand, BadRoutesAreBadInput) {
+  const std::string dir = scratchDir("map_bad");
+  const CliResult odd = runLightnav("map " + kRoom + " --set \"mapping.route=-1.5 -4.25 -1.5\" --out " + dir + "/a");
+  EXPECT_EQ(odd.exit_code, 2);
+  EXPECT_NE(odd.err.find("route"), std::string::npos) << odd.err;
+  const CliResult inTable = runLightnav("map " + kRoom + " --set \"mapping.route=-3 -3\" --out " + dir + "/b");
+  EXPECT_EQ(inTable.exit_code, 2);
+  EXPECT_NE(inTable.err.find("inside an obstacle"), std::string::npos) << inTable.err;
+  const CliResult unknown = runLightnav("map " + kRoom + " --set mapping.rout=1 --out " + dir + "/c");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_FALSE(pathExists(dir + "/a"));
+  EXPECT_FALSE(pathExists(dir + "/b"));
+  EXPECT_FALSE(pathExists(dir + "/c"));
+}
