@@ -17,7 +17,7 @@ namespace {
 std::vector<OptionSpec> runOptionSpecs() {
   auto specs = scenarioOptionSpecs();
   specs.push_back({"out", true, false, "DIR for the outputs (default runs/<scenario>-<target>-<planner>; with --target all, the parent of those)"});
-  specs.push_back({"atlas", true, false, "DIR of a saved map (atlas) for relocalisation"});
+  specs.push_back({"atlas", true, false, "DIR written by lightnav map: the planners see its mapped obstacles, not the scenario's"});
   specs.push_back({"record", false, false, "also write run.rawlog (RGB-D frames, odometry, ground truth) and groundtruth.txt"});
   specs.push_back({"help", false, false, "show this help"});
   return specs;
@@ -43,7 +43,6 @@ int runCommand(const std::vector<std::string>& argv) {
     return 0;
   }
   if (args.positional().size() != 1) throw Error("run: expected one SCENARIO.ini (see lightnav run --help)");
-  if (args.has("atlas")) throw Error("run: --atlas is not available in this build yet (relocalisation comes with the mapping stage)");
   const world::Scenario s = loadScenarioFromArgs(args.positional()[0], args);
   const auto targets = selectTargets(s, args);
   const bool many = args.value("target").value_or("") == "all";
@@ -62,6 +61,7 @@ int runCommand(const std::vector<std::string>& argv) {
     const std::string dir = runDir(t);
     nav::RunOptions options;
     if (args.has("record")) options.record_dir = dir;
+    if (const auto atlas = args.value("atlas")) options.map_dir = *atlas;
     const nav::RunResult r = nav::runScenario(s, t, options);
     report::writeRunOutputs(dir, s, r);
     failures += r.goal_reached ? 0 : 1;

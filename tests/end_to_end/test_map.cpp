@@ -71,6 +71,14 @@ TEST(MapCommand, ShortDriveMapsTheTablesItPasses) {
     EXPECT_NEAR(bestRect.length, 1.0, 0.10);
     EXPECT_NEAR(bestRect.width, 1.0, 0.10);
   }
+  // run --atlas: the planners see the mapped obstacles (t1's path runs between the mapped tables).
+  const CliResult run = runLightnav("run " + kRoom + " --target t1 --atlas " + dir + " --out " + dir + "-run");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(readFlatJson(dir + "-run/metrics.json")["collisions"], "0");
+  const CliResult missing = runLightnav("run " + kRoom + " --target t1 --atlas " + dir + "-none --out " + dir + "-bad");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("grid.yaml"), std::string::npos) << missing.err;
+  EXPECT_FALSE(pathExists(dir + "-bad/metrics.json"));
 }
 
 TEST(MapCommand, BadRoutesAreBadInput) {

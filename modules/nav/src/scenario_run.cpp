@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "lightnav/common/error.h"
+#include "lightnav/nav/mapped_obstacles.h"
 #include "lightnav/nav/navigator.h"
 #include "lightnav/nav/run_recorder.h"
 #include "lightnav/planning/planner_registry.h"
@@ -47,6 +48,7 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
   r.localization = s.run.localization;
   r.local_planner = s.run.local_planner;
   r.problem = planning::problemFromScenario(s, *target);
+  if (!options.map_dir.empty()) r.problem.obstacles = mappedObstacles(options.map_dir, s);
   r.srp_circles = planning::srpCircles(r.problem.obstacles, r.problem.vehicle.safe_radius);
 
   auto planner = planning::makePlanner(s.run.planner, s.config);

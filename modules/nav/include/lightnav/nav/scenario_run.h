@@ -41,6 +41,9 @@ struct RunResult {
 
 struct RunOptions {
   std::string record_dir;  // non-empty: record run.rawlog and groundtruth.txt there (run_recorder.h)
+  // non-empty: a `lightnav map` folder; the planners see its mapped obstacles instead of the
+  // scenario's (mapped_obstacles.h)
+  std::string map_dir;
 };
 
 // Runs `scenario` toward target `target_name` (which must exist). Throws lightnav::Error for bad
