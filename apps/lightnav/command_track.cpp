@@ -14,6 +14,7 @@
 #include "lightnav/common/config.h"
 #include "lightnav/common/csv_writer.h"
 #include "lightnav/common/error.h"
+#include "lightnav/common/interrupt.h"
 #include "lightnav/common/json_writer.h"
 #include "lightnav/common/text.h"
 #include "lightnav/vslam/render_frames.h"
@@ -141,6 +142,7 @@ int trackCommand(const std::vector<std::string>& argv) {
   std::vector<double> trackMs, loadMs;
   ProgressBar bar(total);
   for (std::size_t i = 0;; ++i) {
+    throwIfInterrupted();
     if (maxFrames > 0 && long(i) >= maxFrames) break;
     if (tum && i >= total) break;
     const auto t0 = std::chrono::steady_clock::now();

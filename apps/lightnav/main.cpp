@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "lightnav/common/error.h"
+#include "lightnav/common/interrupt.h"
 #include "lightnav/common/text.h"
 
 namespace {
@@ -35,6 +36,7 @@ std::string firstLine(const std::string& s) { return s.substr(0, s.find('\n')); 
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
+  lightnav::installInterruptHandlers();
   try {
     if (args.empty()) {
       std::cerr << kUsage;
@@ -64,6 +66,9 @@ int main(int argc, char** argv) {
   } catch (const lightnav::Error& e) {
     std::cerr << "lightnav: error: " << e.what() << "\n";
     return 2;
+  } catch (const lightnav::Interrupted&) {
+    std::cerr << "lightnav: interrupted: outputs completed so far are kept, nothing partial was written\n";
+    return 130;
   } catch (const std::exception& e) {
     std::cerr << "lightnav: internal error: " << firstLine(e.what()) << "\n";
     return 1;

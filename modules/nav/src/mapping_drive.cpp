@@ -3,6 +3,7 @@
 #include <chrono>
 #include <limits>
 
+#include "lightnav/common/interrupt.h"
 #include "lightnav/mapping/grid_builder.h"
 #include "lightnav/nav/navigator.h"
 #include "lightnav/planning/planner_registry.h"
@@ -45,6 +46,7 @@ MappingDriveResult runMappingDrive(const world::Scenario& s, const mapping::Mapp
     Navigator nav(robot, *controller, problem, {1.0 / s.run.control_rate_hz, now.t + s.run.max_time});
     NavStatus status = NavStatus::Running;
     while (status == NavStatus::Running) {
+      throwIfInterrupted();
       const Pose2 truePose = simulator.carPose();
       status = nav.cycle();
       const CycleRecord& c = nav.last();

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "lightnav/common/error.h"
+#include "lightnav/common/interrupt.h"
 #include "lightnav/nav/mapped_obstacles.h"
 #include "lightnav/nav/navigator.h"
 #include "lightnav/nav/run_recorder.h"
@@ -73,6 +74,7 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
   NavStatus status = NavStatus::Running;
   bool collided = false;
   while (status == NavStatus::Running) {
+    throwIfInterrupted();
     const Pose2 truePose = simulator.carPose();  // at the cycle's start, where the robot's state is read
     status = nav.cycle();
     const CycleRecord& c = nav.last();
