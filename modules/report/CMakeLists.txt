@@ -1,4 +1,4 @@
 lightnav_add_module(report
   SOURCES src/top_view.cpp src/run_outputs.cpp src/bench_report.cpp src/map_outputs.cpp
   PUBLIC_DEPS lightnav::nav
-  PRIVATE_DEPS opencv_core opencv_imgproc opencv_imgcodecs)
+  PRIVATE_DEPS lightnav::vslam opencv_core opencv_imgproc opencv_imgcodecs)

@@ -8,6 +8,7 @@
 #include "lightnav/nav/navigator.h"
 #include "lightnav/planning/planner_registry.h"
 #include "lightnav/planning/scenario_problem.h"
+#include "lightnav/vslam/atlas.h"
 #include "simulated_rig.h"
 
 namespace lightnav::nav {
@@ -76,6 +77,13 @@ MappingDriveResult runMappingDrive(const world::Scenario& s, const mapping::Mapp
   r.ate_rmse_m = rig.trackerAteRmse();
   r.path_length_m = drivenPathLength(r.trajectory);
   r.grid = grid.grid();
+  auto atlas = std::make_shared<vslam::Atlas>(rig.localizer()->atlas());
+  const vslam::GlobalBaReport ba = atlas->globalBundleAdjustment();
+  r.atlas_keyframes = atlas->keyframeCount();
+  r.atlas_points = atlas->pointCount();
+  r.ba_cost_before = ba.cost_before;
+  r.ba_cost_after = ba.cost_after;
+  r.atlas = std::move(atlas);
   return r;
 }
 

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "lightnav/common/error.h"
 #include "lightnav/common/interrupt.h"
@@ -35,6 +36,25 @@ const char* toString(NavStatus st) {
   return "timeout";
 }
 
+// The start-up search with an atlas: the car turns in place (at half its turn-rate limit, one full
+// turn at most) until a frame is found in the atlas. Appends the cycles to r.trajectory; false if no
+// frame was.
+bool relocalizeAtStart(RobotInterface& robot, sim::Simulator& simulator, const world::Scenario& s, RunResult& r) {
+  const double period = 1.0 / s.run.control_rate_hz, rate = 0.5 * s.car.omega_max;
+  const double limit = simulator.time() + 2 * kPi / rate + 1.0;
+  for (;;) {
+    throwIfInterrupted();
+    const Pose2 truePose = simulator.carPose();
+    const RobotState st = robot.state();
+    if (st.pose_valid) return true;
+    if (st.t > limit || simulator.collisionCount() > 0) return false;
+    robot.sendVelocityCommand(0.0, rate);
+    r.trajectory.push_back({st.t, truePose, 0.0, rate, planning::minSrpBarrier(r.srp_circles, truePose.position()),
+                            simulator.clearance(), true, st.pose});
+    robot.waitForNextCycle(period);
+  }
+}
+
 }  // namespace
 
 RunResult runScenario(const world::Scenario& s, const std::string& target_name, const RunOptions& options) {
@@ -51,13 +71,12 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
   r.problem = planning::problemFromScenario(s, *target);
   if (!options.map_dir.empty()) r.problem.obstacles = mappedObstacles(options.map_dir, s);
   r.srp_circles = planning::srpCircles(r.problem.obstacles, r.problem.vehicle.safe_radius);
-
   auto planner = planning::makePlanner(s.run.planner, s.config);
-  r.plan = planner->plan(r.problem);
-  r.plan_time_ms = r.plan.plan_time_ms;
-  auto controller = planner->makeController(r.problem, r.plan);
 
-  detail::SimulatedRig rig(s, !options.record_dir.empty(), s.run.localization == "vslam");
+  const bool vslamLocalization = s.run.localization == "vslam";
+  std::optional<vslam::Atlas> atlas;
+  if (vslamLocalization && !options.map_dir.empty()) atlas = vslam::Atlas::load(options.map_dir);
+  detail::SimulatedRig rig(s, !options.record_dir.empty(), vslamLocalization, atlas ? &*atlas : nullptr);
   sim::Simulator& simulator = rig.simulator();
   std::unique_ptr<RunRecorder> recorder;
   if (!options.record_dir.empty()) {
@@ -67,17 +86,28 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
     });
   }
   RobotInterface& robot = rig.robot();
-  Navigator nav(robot, *controller, r.problem, {1.0 / s.run.control_rate_hz, s.run.max_time});
-
   r.min_h = std::numeric_limits<double>::infinity();
   const auto t0 = std::chrono::steady_clock::now();
-  NavStatus status = NavStatus::Running;
+
+  // Without an atlas the car knows its start pose; with one it must first find itself in it, and the
+  // global plan starts where it found itself.
+  const bool located = !atlas || relocalizeAtStart(robot, simulator, s, r);
+  if (atlas && located) r.problem.start = robot.state().pose;
+  NavStatus status = located ? NavStatus::Running : NavStatus::Lost;
   bool collided = false;
+  std::unique_ptr<planning::Controller> controller;
+  std::optional<Navigator> nav;
+  if (located) {
+    r.plan = planner->plan(r.problem);
+    r.plan_time_ms = r.plan.plan_time_ms;
+    controller = planner->makeController(r.problem, r.plan);
+    nav.emplace(robot, *controller, r.problem, NavigatorOptions{1.0 / s.run.control_rate_hz, s.run.max_time});
+  }
   while (status == NavStatus::Running) {
     throwIfInterrupted();
     const Pose2 truePose = simulator.carPose();  // at the cycle's start, where the robot's state is read
-    status = nav.cycle();
-    const CycleRecord& c = nav.last();
+    status = nav->cycle();
+    const CycleRecord& c = nav->last();
     const double h = planning::minSrpBarrier(r.srp_circles, truePose.position());
     r.min_h = std::min(r.min_h, h);
     r.fallback_cycles += c.fallback ? 1 : 0;
@@ -98,6 +128,7 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
       break;
     }
   }
+  for (const RunSample& p : r.trajectory) r.min_h = std::min(r.min_h, p.min_h);
   if (recorder) {
     recorder->finish();
     r.recorded_frames = recorder->frames();
@@ -105,6 +136,7 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.min_clearance_m = rig.minClearance();
   r.ate_rmse_m = rig.trackerAteRmse();
+  rig.relocalizationError(r.reloc_error_m, r.reloc_error_deg, r.reloc_time_s);
   if (const VisualLocalizer* loc = rig.localizer()) {
     r.lost_frames = loc->lostFrames();
     r.tracked_frames = loc->estimates().size() - r.lost_frames;

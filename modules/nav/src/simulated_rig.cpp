@@ -7,13 +7,14 @@
 
 namespace lightnav::nav::detail {
 
-SimulatedRig::SimulatedRig(const world::Scenario& s, bool camera, bool localize)
+SimulatedRig::SimulatedRig(const world::Scenario& s, bool camera, bool localize, const vslam::Atlas* atlas)
     : simulator_(s), physics_dt_(1.0 / s.run.physics_rate_hz), car_(simulator_, physics_dt_),
       min_clearance_(simulator_.clearance()) {
   if (camera || localize) {
     auto renderer = std::make_unique<render::Renderer>(s, render::RenderOptions::fromConfig(s.config));
     if (localize) {
-      localizer_ = std::make_unique<VisualLocalizer>(s, renderer->intrinsics(), renderer->sensorOnCar(), s.car.start);
+      localizer_ = atlas ? std::make_unique<VisualLocalizer>(s, renderer->intrinsics(), renderer->sensorOnCar(), *atlas)
+                         : std::make_unique<VisualLocalizer>(s, renderer->intrinsics(), renderer->sensorOnCar(), s.car.start);
       localized_ = std::make_unique<LocalizedRobot>(car_, *localizer_, s.car.start);
     }
     car_.attachCamera(std::move(renderer), s.camera.rate_hz);
@@ -29,9 +30,22 @@ SimulatedRig::SimulatedRig(const world::Scenario& s, bool camera, bool localize)
 double SimulatedRig::trackerAteRmse() const {
   if (!localizer_) return std::numeric_limits<double>::quiet_NaN();
   std::vector<vslam::StampedPose> estimate;
-  for (const CameraPoseEstimate& e : localizer_->estimates()) estimate.push_back({e.t, vslam::opticalPoseInWorld(e.camera)});
+  for (const CameraPoseEstimate& e : localizer_->estimates())
+    if (e.ok) estimate.push_back({e.t, vslam::opticalPoseInWorld(e.camera)});
   return estimate.size() >= 3 ? vslam::evaluateTrajectory(estimate, camera_truth_).ate_rmse_m
                               : std::numeric_limits<double>::quiet_NaN();
+}
+
+void SimulatedRig::relocalizationError(double& position_m, double& angle_deg, double& time_s) const {
+  position_m = angle_deg = time_s = std::numeric_limits<double>::quiet_NaN();
+  if (!localizer_ || localizer_->firstRelocalizedFrame() < 0) return;
+  const std::size_t i = std::size_t(localizer_->firstRelocalizedFrame());
+  if (i >= camera_truth_.size()) return;
+  const CameraPoseEstimate& e = localizer_->estimates()[i];
+  const Eigen::Isometry3d est = vslam::opticalPoseInWorld(e.camera), truth = camera_truth_[i].T_wc;
+  position_m = (est.translation() - truth.translation()).norm();
+  angle_deg = rad2deg(Eigen::AngleAxisd(est.linear().transpose() * truth.linear()).angle());
+  time_s = e.t;
 }
 
 }  // namespace lightnav::nav::detail

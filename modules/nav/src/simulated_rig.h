@@ -10,6 +10,7 @@
 #include "lightnav/nav/simulated_car.h"
 #include "lightnav/nav/visual_localizer.h"
 #include "lightnav/sim/simulator.h"
+#include "lightnav/vslam/atlas.h"
 #include "lightnav/vslam/trajectory.h"
 #include "lightnav/world/scenario.h"
 
@@ -17,8 +18,9 @@ namespace lightnav::nav::detail {
 
 class SimulatedRig {
  public:
-  // Throws lightnav::Error for a bad [render] or [vslam] section.
-  SimulatedRig(const world::Scenario& s, bool camera, bool localize);
+  // Throws lightnav::Error for a bad [render] or [vslam] section. With `atlas` (and `localize`) the
+  // localisation starts by relocalising in it instead of at the known start pose.
+  SimulatedRig(const world::Scenario& s, bool camera, bool localize, const vslam::Atlas* atlas = nullptr);
 
   // What the navigator drives: the car itself, or the car seen through its camera localisation.
   RobotInterface& robot() { return localized_ ? static_cast<RobotInterface&>(*localized_) : car_; }
@@ -32,9 +34,12 @@ class SimulatedRig {
   // Also called after every physics step (e.g. the recorder).
   void setStepHook(SimulatedCar::StepObserver hook) { hook_ = std::move(hook); }
 
-  // The tracker's camera poses against the true ones of the same frames (TUM ATE, NaN with fewer
-  // than 3 frames).
+  // The tracker's camera poses of the tracked (ok) frames against the true ones of the same frames
+  // (TUM ATE, NaN with fewer than 3).
   double trackerAteRmse() const;
+  // Error of the first pose relocalised in the atlas: position (m) and rotation angle (deg); NaN if
+  // none was. `time_s`: when (simulated time).
+  void relocalizationError(double& position_m, double& angle_deg, double& time_s) const;
 
  private:
   sim::Simulator simulator_;

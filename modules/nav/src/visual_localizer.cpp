@@ -16,6 +16,9 @@ struct VisualLocalizer::Impl {
       : sensorOnCar(mount),
         tracker(vslam::cameraFor(k), vslam::TrackerOptions::load(s.config), s.seed,
                 vslam::opticalPoseInWorld(render::composeOnCar(start, mount))) {}
+  Impl(const world::Scenario& s, const render::PinholeIntrinsics& k, const render::Pose3& mount,
+       const vslam::Atlas& atlas)
+      : sensorOnCar(mount), tracker(vslam::cameraFor(k), vslam::TrackerOptions::load(s.config), atlas, s.seed) {}
   render::Pose3 sensorOnCar;
   vslam::Tracker tracker;
   vslam::RgbdInput input;
@@ -26,7 +29,13 @@ VisualLocalizer::VisualLocalizer(const world::Scenario& scenario, const render::
                                  const render::Pose3& sensorOnCar, const Pose2& carStart)
     : impl_(std::make_unique<Impl>(scenario, intrinsics, sensorOnCar, carStart)) {}
 
+VisualLocalizer::VisualLocalizer(const world::Scenario& scenario, const render::PinholeIntrinsics& intrinsics,
+                                 const render::Pose3& sensorOnCar, const vslam::Atlas& atlas)
+    : impl_(std::make_unique<Impl>(scenario, intrinsics, sensorOnCar, atlas)) {}
+
 VisualLocalizer::~VisualLocalizer() = default;
+
+vslam::Atlas VisualLocalizer::atlas() const { return impl_->tracker.atlas(); }
 
 const CameraPoseEstimate& VisualLocalizer::addFrame(const render::RgbdFrame& frame) {
   Impl& im = *impl_;
@@ -46,6 +55,7 @@ const CameraPoseEstimate& VisualLocalizer::addFrame(const render::RgbdFrame& fra
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(Pw.topLeftCorner<2, 2>());
   e.sigma_xy = std::sqrt(std::max(0.0, eig.eigenvalues().maxCoeff()));
   im.lost += e.ok ? 0 : 1;
+  if (r.relocalized && first_relocalized_ < 0) first_relocalized_ = long(estimates_.size());
   estimates_.push_back(e);
   return estimates_.back();
 }

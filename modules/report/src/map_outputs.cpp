@@ -9,6 +9,7 @@
 #include "lightnav/mapping/grid_files.h"
 #include "lightnav/report/run_outputs.h"
 #include "lightnav/report/top_view.h"
+#include "lightnav/vslam/atlas.h"
 
 namespace lightnav::report {
 namespace {
@@ -62,6 +63,10 @@ std::string mapMetricsJson(const world::Scenario& s, const nav::MappingDriveResu
       .add("occupied_iou", e.occupied_iou)
       .add("max_centre_error_m", e.max_centre_error_m)
       .add("max_size_error_m", e.max_size_error_m)
+      .add("atlas_keyframes", (long long)r.atlas_keyframes)
+      .add("atlas_points", (long long)r.atlas_points)
+      .add("full_ba_cost_before", r.ba_cost_before)
+      .add("full_ba_cost_after", r.ba_cost_after)
       .add("sim_time_s", r.sim_time_s)
       .add("wall_time_s", r.wall_time_s)
       .add("real_time_factor", r.real_time_factor);
@@ -97,6 +102,7 @@ void writeMapOutputs(const std::string& dir, const world::Scenario& s, const nav
   const auto found = mapping::extractObstacles(r.grid, options.extraction, roomOf(s));
   const mapping::MapEvaluation e = mapping::evaluateMap(r.grid, found, s, options.extraction.wall_margin);
   mapping::saveGrid(dir, r.grid);
+  if (r.atlas) r.atlas->save(dir);
   mapping::writeCostmapImage(joinPath(dir, "costmap.png"), mapping::inflate(r.grid, options.costmap));
   writeFileAtomically(joinPath(dir, "obstacles.csv"), obstaclesCsv(found, options.circles));
   CsvTable route({"waypoint", "x", "y"});

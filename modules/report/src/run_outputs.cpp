@@ -36,7 +36,10 @@ std::string metricsJson(const nav::RunResult& r, std::uint64_t seed) {
     j.add("ate_rmse_m", r.ate_rmse_m)
         .add("max_pose_error_m", r.max_pose_error_m)
         .add("tracked_frames", (long long)r.tracked_frames)
-        .add("lost_frames", (long long)r.lost_frames);
+        .add("lost_frames", (long long)r.lost_frames)
+        .add("reloc_error_m", r.reloc_error_m)
+        .add("reloc_error_deg", r.reloc_error_deg)
+        .add("reloc_time_s", r.reloc_time_s);
   return j.str();
 }
 

@@ -5,6 +5,7 @@
 // waypoints the scenario's planner plans on the scenario's obstacles: the route stands for an
 // operator who knows the room and steers the car through it, as in the paper's mapping run; what the
 // map contains comes only from the camera.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,10 @@
 #include "lightnav/mapping/occupancy_grid.h"
 #include "lightnav/nav/run_metrics.h"
 #include "lightnav/world/scenario.h"
+
+namespace lightnav::vslam {
+class Atlas;
+}
 
 namespace lightnav::nav {
 
@@ -28,6 +33,11 @@ struct MappingDriveResult {
   double sim_time_s = 0, wall_time_s = 0, real_time_factor = 0;
   double path_length_m = 0;
   mapping::OccupancyGrid grid;
+  // The tracker's map after the drive, refined by a full BA (origin keyframe fixed): `run --atlas`
+  // relocalises in it.
+  std::shared_ptr<const vslam::Atlas> atlas;
+  std::size_t atlas_keyframes = 0, atlas_points = 0;
+  double ba_cost_before = 0, ba_cost_after = 0;  // robust reprojection cost of the full BA
   std::vector<RunSample> trajectory;  // every control cycle: true pose, command, estimate
 };
 

@@ -28,6 +28,8 @@ struct RunResult {
   double ate_rmse_m = 0;       // camera positions, TUM ATE (after the rigid alignment)
   double max_pose_error_m = 0; // largest planar error of the car pose the controller saw (no alignment)
   std::size_t tracked_frames = 0, lost_frames = 0;
+  // With --atlas and vslam: the first pose found in the atlas against the truth (NaN if never).
+  double reloc_error_m = 0, reloc_error_deg = 0, reloc_time_s = 0;
   double plan_time_ms = 0;     // global plan (wall clock)
   double wall_time_s = 0;      // the whole drive (wall clock)
   double sim_time_s = 0;
@@ -42,7 +44,8 @@ struct RunResult {
 struct RunOptions {
   std::string record_dir;  // non-empty: record run.rawlog and groundtruth.txt there (run_recorder.h)
   // non-empty: a `lightnav map` folder; the planners see its mapped obstacles instead of the
-  // scenario's (mapped_obstacles.h)
+  // scenario's (mapped_obstacles.h) and, with localization = vslam, the car starts not knowing its
+  // pose: it relocalises in the folder's atlas (turning in place to find a known view, bounded).
   std::string map_dir;
 };
 

@@ -1,14 +1,19 @@
 #pragma once
 // `localization = vslam`: the car's pose from its camera. Each RGB-D frame goes through the RGB-D
 // tracker (lightnav::vslam, options from [vslam]); the camera pose it estimates becomes the car's
-// planar pose through the camera's mount on the car. In this build the tracker starts from the
-// known start pose (no atlas, no relocalisation yet).
+// planar pose through the camera's mount on the car. The tracker starts either from the known start
+// pose, or (with a saved atlas) by relocalising in it: until a frame is found in the atlas every
+// estimate is "not ok".
 #include <memory>
 #include <vector>
 
 #include "lightnav/common/geometry.h"
 #include "lightnav/render/rgbd_frame.h"
 #include "lightnav/world/scenario.h"
+
+namespace lightnav::vslam {
+class Atlas;
+}
 
 namespace lightnav::nav {
 
@@ -26,6 +31,10 @@ class VisualLocalizer {
   // Throws lightnav::Error for a bad [vslam] section.
   VisualLocalizer(const world::Scenario& scenario, const render::PinholeIntrinsics& intrinsics,
                   const render::Pose3& sensorOnCar, const Pose2& carStart);
+  // Relocalising in `atlas` (the start pose unknown). Throws lightnav::Error if the atlas was built
+  // with another camera or pyramid.
+  VisualLocalizer(const world::Scenario& scenario, const render::PinholeIntrinsics& intrinsics,
+                  const render::Pose3& sensorOnCar, const vslam::Atlas& atlas);
   ~VisualLocalizer();
 
   // Tracks one frame (never throws for blank, textureless or depth-less frames: they are lost).
@@ -34,11 +43,16 @@ class VisualLocalizer {
   const CameraPoseEstimate& latest() const { return estimates_.back(); }
   const std::vector<CameraPoseEstimate>& estimates() const { return estimates_; }
   std::size_t lostFrames() const;
+  // Index in estimates() of the first frame relocalised in the atlas, or -1.
+  long firstRelocalizedFrame() const { return first_relocalized_; }
+  // The tracker's map so far as an atlas.
+  vslam::Atlas atlas() const;
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::vector<CameraPoseEstimate> estimates_;
+  long first_relocalized_ = -1;
 };
 
 }  // namespace lightnav::nav
