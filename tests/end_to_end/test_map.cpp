@@ -1,6 +1,7 @@
 // lightnav map: a mapping drive on the tracker's pose writes the grid (map_server pair + MRPT
-// .gridmap), the costmap and the extracted obstacles; the tables the route passes are found where
-// they are. Bad routes are bad input (exit 2, nothing written).
+// .gridmap), the costmap, the extracted obstacles and the atlas; the tables the route passes are
+// found where they are, and `run --atlas` plans on them and relocalises in the atlas. Bad routes are
+// bad input (exit 2, nothing written).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -75,6 +76,18 @@ TEST(MapCommand, ShortDriveMapsTheTablesItPasses) {
   const CliResult run = runLightnav("run " + kRoom + " --target t1 --atlas " + dir + " --out " + dir + "-run");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(readFlatJson(dir + "-run/metrics.json")["collisions"], "0");
+  // run --atlas --localization vslam: the start pose unknown, the car relocalises in the atlas first.
+  EXPECT_TRUE(pathExists(dir + "/atlas.bin"));
+  EXPECT_GT(std::stoi(m["atlas_keyframes"]), 10);
+  const CliResult reloc = runLightnav("run " + kRoom + " --target t1 --atlas " + dir +
+                                      " --localization vslam --local-planner none --out " + dir + "-reloc");
+  ASSERT_EQ(reloc.exit_code, 0) << reloc.err;
+  auto rm = readFlatJson(dir + "-reloc/metrics.json");
+  EXPECT_EQ(rm["reason"], "goal");
+  EXPECT_EQ(rm["collisions"], "0");
+  EXPECT_LT(std::stod(rm["reloc_error_m"]), 0.05);
+  EXPECT_LT(std::stod(rm["reloc_error_deg"]), 2.0);
+  EXPECT_LT(std::stod(rm["ate_rmse_m"]), 0.03);
   const CliResult missing = runLightnav("run " + kRoom + " --target t1 --atlas " + dir + "-none --out " + dir + "-bad");
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("grid.yaml"), std::string::npos) << missing.err;
