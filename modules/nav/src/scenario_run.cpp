@@ -3,20 +3,17 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "lightnav/common/error.h"
-#include "lightnav/nav/localized_robot.h"
+#include "lightnav/common/interrupt.h"
+#include "lightnav/nav/mapped_obstacles.h"
 #include "lightnav/nav/navigator.h"
 #include "lightnav/nav/run_recorder.h"
-#include "lightnav/nav/simulated_car.h"
-#include "lightnav/nav/visual_localizer.h"
 #include "lightnav/planning/planner_registry.h"
 #include "lightnav/planning/scenario_problem.h"
 #include "lightnav/planning/srp.h"
-#include "lightnav/render/renderer.h"
-#include "lightnav/sim/simulator.h"
-#include "lightnav/vslam/render_frames.h"
-#include "lightnav/vslam/trajectory.h"
+#include "simulated_rig.h"
 
 namespace lightnav::nav {
 namespace {
@@ -39,15 +36,23 @@ const char* toString(NavStatus st) {
   return "timeout";
 }
 
-// The tracker's camera poses against the true ones of the same frames (TUM ATE conventions).
-void evaluateTracking(const VisualLocalizer& localizer, const std::vector<vslam::StampedPose>& truth, RunResult& r) {
-  std::vector<vslam::StampedPose> estimate;
-  for (const CameraPoseEstimate& e : localizer.estimates())
-    estimate.push_back({e.t, vslam::opticalPoseInWorld(e.camera)});
-  r.tracked_frames = estimate.size() - localizer.lostFrames();
-  r.lost_frames = localizer.lostFrames();
-  r.ate_rmse_m = estimate.size() >= 3 ? vslam::evaluateTrajectory(estimate, truth).ate_rmse_m
-                                      : std::numeric_limits<double>::quiet_NaN();
+// The start-up search with an atlas: the car turns in place (at half its turn-rate limit, one full
+// turn at most) until a frame is found in the atlas. Appends the cycles to r.trajectory; false if no
+// frame was.
+bool relocalizeAtStart(RobotInterface& robot, sim::Simulator& simulator, const world::Scenario& s, RunResult& r) {
+  const double period = 1.0 / s.run.control_rate_hz, rate = 0.5 * s.car.omega_max;
+  const double limit = simulator.time() + 2 * kPi / rate + 1.0;
+  for (;;) {
+    throwIfInterrupted();
+    const Pose2 truePose = simulator.carPose();
+    const RobotState st = robot.state();
+    if (st.pose_valid) return true;
+    if (st.t > limit || simulator.collisionCount() > 0) return false;
+    robot.sendVelocityCommand(0.0, rate);
+    r.trajectory.push_back({st.t, truePose, 0.0, rate, planning::minSrpBarrier(r.srp_circles, truePose.position()),
+                            simulator.clearance(), true, st.pose});
+    robot.waitForNextCycle(period);
+  }
 }
 
 }  // namespace
@@ -64,54 +69,50 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
   r.localization = s.run.localization;
   r.local_planner = s.run.local_planner;
   r.problem = planning::problemFromScenario(s, *target);
+  if (!options.map_dir.empty()) r.problem.obstacles = mappedObstacles(options.map_dir, s);
   r.srp_circles = planning::srpCircles(r.problem.obstacles, r.problem.vehicle.safe_radius);
-
   auto planner = planning::makePlanner(s.run.planner, s.config);
-  r.plan = planner->plan(r.problem);
-  r.plan_time_ms = r.plan.plan_time_ms;
-  auto controller = planner->makeController(r.problem, r.plan);
 
-  sim::Simulator simulator(s);
-  const double physicsDt = 1.0 / s.run.physics_rate_hz;
-  SimulatedCar car(simulator, physicsDt);
   const bool vslamLocalization = s.run.localization == "vslam";
-  const bool recording = !options.record_dir.empty();
-  std::unique_ptr<VisualLocalizer> localizer;
-  std::unique_ptr<LocalizedRobot> localized;
-  if (vslamLocalization || recording) {
-    auto renderer = std::make_unique<render::Renderer>(s, render::RenderOptions::fromConfig(s.config));
-    if (vslamLocalization) {
-      localizer = std::make_unique<VisualLocalizer>(s, renderer->intrinsics(), renderer->sensorOnCar(), s.car.start);
-      localized = std::make_unique<LocalizedRobot>(car, *localizer, s.car.start);
-    }
-    car.attachCamera(std::move(renderer), s.camera.rate_hz);
-    car.setQueueFrames(vslamLocalization);
-  }
+  std::optional<vslam::Atlas> atlas;
+  if (vslamLocalization && !options.map_dir.empty()) atlas = vslam::Atlas::load(options.map_dir);
+  detail::SimulatedRig rig(s, !options.record_dir.empty(), vslamLocalization, atlas ? &*atlas : nullptr);
+  sim::Simulator& simulator = rig.simulator();
   std::unique_ptr<RunRecorder> recorder;
-  if (recording) recorder = std::make_unique<RunRecorder>(s, options.record_dir);
-  std::vector<vslam::StampedPose> cameraTruth;  // per camera frame, for the tracker's ATE
-  r.min_clearance_m = simulator.clearance();
-  car.setStepObserver([&](const sim::Simulator& sm, const render::RgbdFrame* frame) {
-    r.min_clearance_m = std::min(r.min_clearance_m, sm.clearance());
-    if (recorder) recorder->onPhysicsStep(sm, physicsDt, frame);
-    if (frame && localizer) cameraTruth.push_back({frame->timestamp, vslam::opticalPoseInWorld(frame->sensor_in_world)});
-  });
-  RobotInterface& robot = localized ? static_cast<RobotInterface&>(*localized) : car;
-  Navigator nav(robot, *controller, r.problem, {1.0 / s.run.control_rate_hz, s.run.max_time});
-
+  if (!options.record_dir.empty()) {
+    recorder = std::make_unique<RunRecorder>(s, options.record_dir);
+    rig.setStepHook([&](const sim::Simulator& sm, const render::RgbdFrame* frame) {
+      recorder->onPhysicsStep(sm, rig.physicsDt(), frame);
+    });
+  }
+  RobotInterface& robot = rig.robot();
   r.min_h = std::numeric_limits<double>::infinity();
   const auto t0 = std::chrono::steady_clock::now();
-  NavStatus status = NavStatus::Running;
+
+  // Without an atlas the car knows its start pose; with one it must first find itself in it, and the
+  // global plan starts where it found itself.
+  const bool located = !atlas || relocalizeAtStart(robot, simulator, s, r);
+  if (atlas && located) r.problem.start = robot.state().pose;
+  NavStatus status = located ? NavStatus::Running : NavStatus::Lost;
   bool collided = false;
+  std::unique_ptr<planning::Controller> controller;
+  std::optional<Navigator> nav;
+  if (located) {
+    r.plan = planner->plan(r.problem);
+    r.plan_time_ms = r.plan.plan_time_ms;
+    controller = planner->makeController(r.problem, r.plan);
+    nav.emplace(robot, *controller, r.problem, NavigatorOptions{1.0 / s.run.control_rate_hz, s.run.max_time});
+  }
   while (status == NavStatus::Running) {
+    throwIfInterrupted();
     const Pose2 truePose = simulator.carPose();  // at the cycle's start, where the robot's state is read
-    status = nav.cycle();
-    const CycleRecord& c = nav.last();
+    status = nav->cycle();
+    const CycleRecord& c = nav->last();
     const double h = planning::minSrpBarrier(r.srp_circles, truePose.position());
     r.min_h = std::min(r.min_h, h);
     r.fallback_cycles += c.fallback ? 1 : 0;
     RunSample sample{c.state.t, truePose, c.v, c.omega, h, simulator.clearance(), false, {}};
-    if (localized) {
+    if (rig.localized()) {
       sample.has_estimate = true;
       sample.estimate = c.state.pose;
       r.max_pose_error_m = std::max(r.max_pose_error_m, (truePose.position() - c.state.pose.position()).norm());
@@ -119,7 +120,7 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
     r.trajectory.push_back(sample);
     if (simulator.collisionCount() > 0 && s.run.stop_on_collision && status == NavStatus::Running) {
       collided = true;
-      car.stop();
+      robot.stop();
       const Pose2 p = simulator.carPose();
       const double hh = planning::minSrpBarrier(r.srp_circles, p.position());
       r.min_h = std::min(r.min_h, hh);
@@ -127,13 +128,19 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
       break;
     }
   }
+  for (const RunSample& p : r.trajectory) r.min_h = std::min(r.min_h, p.min_h);
   if (recorder) {
     recorder->finish();
     r.recorded_frames = recorder->frames();
   }
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  r.ate_rmse_m = std::numeric_limits<double>::quiet_NaN();
-  if (localizer) evaluateTracking(*localizer, cameraTruth, r);
+  r.min_clearance_m = rig.minClearance();
+  r.ate_rmse_m = rig.trackerAteRmse();
+  rig.relocalizationError(r.reloc_error_m, r.reloc_error_deg, r.reloc_time_s);
+  if (const VisualLocalizer* loc = rig.localizer()) {
+    r.lost_frames = loc->lostFrames();
+    r.tracked_frames = loc->estimates().size() - r.lost_frames;
+  }
   r.sim_time_s = simulator.time();
   r.real_time_factor = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
   r.collisions = simulator.collisionCount();

@@ -36,16 +36,20 @@ std::string metricsJson(const nav::RunResult& r, std::uint64_t seed) {
     j.add("ate_rmse_m", r.ate_rmse_m)
         .add("max_pose_error_m", r.max_pose_error_m)
         .add("tracked_frames", (long long)r.tracked_frames)
-        .add("lost_frames", (long long)r.lost_frames);
+        .add("lost_frames", (long long)r.lost_frames)
+        .add("reloc_error_m", r.reloc_error_m)
+        .add("reloc_error_deg", r.reloc_error_deg)
+        .add("reloc_time_s", r.reloc_time_s);
   return j.str();
 }
 
-std::string trajectoryCsv(const nav::RunResult& r) {
-  const bool estimated = r.localization == "vslam";
+std::string trajectoryCsv(const nav::RunResult& r) { return trajectoryCsv(r.trajectory, r.localization == "vslam"); }
+
+std::string trajectoryCsv(const std::vector<nav::RunSample>& samples, bool estimated) {
   std::vector<std::string> columns = {"t", "x", "y", "theta", "v", "omega", "min_h", "clearance"};
   if (estimated) columns.insert(columns.end(), {"est_x", "est_y", "est_theta"});
   CsvTable t(columns);
-  for (const auto& s : r.trajectory) {
+  for (const auto& s : samples) {
     t.row().cell(s.t).cell(s.pose.x).cell(s.pose.y).cell(s.pose.theta).cell(s.v).cell(s.omega).cell(s.min_h).cell(s.clearance);
     if (estimated) t.cell(s.estimate.x).cell(s.estimate.y).cell(s.estimate.theta);
   }
