@@ -16,6 +16,7 @@ class JsonObject {
   JsonObject& add(const std::string& key, const std::string& value);
   JsonObject& add(const std::string& key, const char* value) { return add(key, std::string(value)); }
   std::string str() const;  // pretty-printed, one key per line, trailing newline
+  const std::vector<std::pair<std::string, std::string>>& fields() const { return fields_; }  // key -> JSON literal
 
  private:
   std::vector<std::pair<std::string, std::string>> fields_;  // key -> JSON literal
