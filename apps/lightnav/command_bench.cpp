@@ -12,6 +12,7 @@
 #include "lightnav/nav/bench_runner.h"
 #include "lightnav/planning/planner_registry.h"
 #include "lightnav/report/bench_report.h"
+#include "lightnav/report/html_report.h"
 #include "lightnav/world/scenario_writer.h"
 #include "output_dir.h"
 #include "progress_bar.h"
@@ -66,7 +67,7 @@ int benchCommand(const std::vector<std::string>& argv) {
       {"targets", true, false, "'all' (default) or comma-separated target names"},
       {"repeat", true, false, "N runs of each job, for timing statistics (default 1)"},
       {"shard", true, false, "i/N: run only jobs with job % N == i (merge with bench-merge)"},
-      {"out", true, false, "DIR for bench.csv, bench.md, compare.png (default runs/bench)"},
+      {"out", true, false, "DIR for bench.csv, bench.md, compare.png, report.html (default runs/bench)"},
       {"set", true, true, "SECTION.KEY=VALUE applied to every scenario (repeatable)"},
       {"help", false, false, "show this help"},
   };
@@ -76,8 +77,9 @@ int benchCommand(const std::vector<std::string>& argv) {
     std::cout << "usage: lightnav bench [SCENARIO.ini...] [options]\n"
                  "Runs every scenario x target x planner x repeat and writes bench.csv (one row per run),\n"
                  "bench.md (summary: success, collisions, path length, oscillation, smoothness, clearance,\n"
-                 "median and p90 plan time) and compare.png (one panel per planner and target of the first\n"
-                 "scenario). --random N adds N generated rooms (their INI files go to DIR/scenarios/).\n\n"
+                 "median and p90 plan time), compare.png (one panel per planner and target of the first\n"
+                 "scenario) and report.html (bench.md's tables and compare.png on one self-contained page).\n"
+                 "--random N adds N generated rooms (their INI files go to DIR/scenarios/).\n\n"
               << optionsHelp(specs);
     return 0;
   }
@@ -119,14 +121,20 @@ int benchCommand(const std::vector<std::string>& argv) {
     makeDirectories(joinPath(out, "scenarios"));
     for (const auto& s : generated) writeFileAtomically(joinPath(out, "scenarios/" + s.name + ".ini"), world::scenarioToIni(s));
   }
+  std::vector<report::HtmlFigure> figures;
   if (shard.count == 1 && !panels.empty()) {
     std::vector<std::string> firstTargets;
     for (const auto& p : panels)
       if (std::find(firstTargets.begin(), firstTargets.end(), p.target) == firstTargets.end()) firstTargets.push_back(p.target);
-    if (firstTargets.size() <= 8)
-      writeFileAtomically(joinPath(out, "compare.png"), report::compareFigure(scenarios[0], planners, firstTargets, panels));
+    if (firstTargets.size() <= 8) {
+      figures.push_back({"compare.png", "one panel per planner (rows) and target (columns) of " + scenarios[0].name + " (the paper's Fig. 10)",
+                         report::compareFigure(scenarios[0], planners, firstTargets, panels)});
+      writeFileAtomically(joinPath(out, "compare.png"), figures.back().png);
+    }
   }
-  writeFileAtomically(joinPath(out, "bench.md"), report::benchMarkdown(rows));
+  const std::string md = report::benchMarkdown(rows);
+  writeFileAtomically(joinPath(out, "bench.md"), md);
+  writeFileAtomically(joinPath(out, "report.html"), report::benchReportHtml(md, figures));
   writeFileAtomically(joinPath(out, "bench.csv"), report::benchCsv(rows));
   int ok = 0;
   for (const auto& r : rows) ok += r.goal_reached ? 1 : 0;
@@ -137,14 +145,14 @@ int benchCommand(const std::vector<std::string>& argv) {
 
 int benchMergeCommand(const std::vector<std::string>& argv) {
   const std::vector<OptionSpec> specs = {
-      {"out", true, false, "DIR for the merged bench.csv and bench.md (required)"},
+      {"out", true, false, "DIR for the merged bench.csv, bench.md and report.html (required)"},
       {"help", false, false, "show this help"},
   };
   const Args args(argv, "bench-merge", specs);
   if (args.has("help")) {
     std::cout << "usage: lightnav bench-merge SHARD_DIR... --out DIR\n"
                  "Joins the bench.csv of each shard (lightnav bench --shard i/N) into one, in job order,\n"
-                 "and writes its bench.md. Every job must appear exactly once.\n\n"
+                 "and writes its bench.md and report.html. Every job must appear exactly once.\n\n"
               << optionsHelp(specs);
     return 0;
   }
@@ -162,7 +170,9 @@ int benchMergeCommand(const std::vector<std::string>& argv) {
   for (std::size_t i = 1; i < rows.size(); ++i)
     if (rows[i].job == rows[i - 1].job) throw Error("bench-merge: job " + std::to_string(rows[i].job) + " appears in more than one shard");
   makeDirectories(*out);
-  writeFileAtomically(joinPath(*out, "bench.md"), report::benchMarkdown(rows));
+  const std::string md = report::benchMarkdown(rows);
+  writeFileAtomically(joinPath(*out, "bench.md"), md);
+  writeFileAtomically(joinPath(*out, "report.html"), report::benchReportHtml(md, {}));
   writeFileAtomically(joinPath(*out, "bench.csv"), report::benchCsv(rows));
   std::cerr << "lightnav: bench-merge: " << rows.size() << " rows from " << args.positional().size() << " shard(s) -> " << *out << "\n";
   return 0;

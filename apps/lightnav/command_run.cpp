@@ -37,7 +37,8 @@ int runCommand(const std::vector<std::string>& argv) {
   if (args.has("help")) {
     std::cout << "usage: lightnav run SCENARIO.ini [options]\n"
                  "Drives the simulated car from the scenario's start to a target and writes metrics.json,\n"
-                 "trajectory.csv, plan.csv and trajectory.png. Exit 0: goal reached; 3: not reached\n"
+                 "trajectory.csv, plan.csv, trajectory.png, timeseries.png (min h, omega, x, y, theta over time)\n"
+                 "and report.html (all of it on one self-contained page). Exit 0: goal reached; 3: not reached\n"
                  "(collision, timeout, deadlock: see metrics.json reason); 2: bad input.\n\n"
               << optionsHelp(specs);
     return 0;

@@ -3,11 +3,15 @@
 #include "lightnav/common/atomic_file.h"
 #include "lightnav/common/csv_writer.h"
 #include "lightnav/common/json_writer.h"
+#include "lightnav/report/html_report.h"
+#include "lightnav/report/time_series_figure.h"
 #include "lightnav/report/top_view.h"
 
 namespace lightnav::report {
 
-std::string metricsJson(const nav::RunResult& r, std::uint64_t seed) {
+std::string metricsJson(const nav::RunResult& r, std::uint64_t seed) { return metricsObject(r, seed).str(); }
+
+JsonObject metricsObject(const nav::RunResult& r, std::uint64_t seed) {
   JsonObject j;
   j.add("scenario", r.scenario)
       .add("target", r.target)
@@ -40,7 +44,7 @@ std::string metricsJson(const nav::RunResult& r, std::uint64_t seed) {
         .add("reloc_error_m", r.reloc_error_m)
         .add("reloc_error_deg", r.reloc_error_deg)
         .add("reloc_time_s", r.reloc_time_s);
-  return j.str();
+  return j;
 }
 
 std::string trajectoryCsv(const nav::RunResult& r) { return trajectoryCsv(r.trajectory, r.localization == "vslam"); }
@@ -88,11 +92,20 @@ std::string trajectoryPng(const world::Scenario& s, const planning::PlanningProb
 void writeRunOutputs(const std::string& dir, const world::Scenario& s, const nav::RunResult& r) {
   makeDirectories(dir);
   const std::string title = s.name + "  target " + r.target + "  planner " + r.planner + "  reason " + r.reason;
-  // The figure and tables first, metrics.json last: its presence marks a complete output folder.
-  writeFileAtomically(joinPath(dir, "trajectory.png"), trajectoryPng(s, r.problem, r.plan, r.srp_circles, &r, title));
+  const std::string topView = trajectoryPng(s, r.problem, r.plan, r.srp_circles, &r, title);
+  const std::string timeSeries = timeSeriesPng(r.trajectory, title);
+  const JsonObject metrics = metricsObject(r, s.seed);
+  // The figures and tables first, then the report that embeds them, metrics.json last: its presence
+  // marks a complete output folder.
+  writeFileAtomically(joinPath(dir, "trajectory.png"), topView);
+  writeFileAtomically(joinPath(dir, "timeseries.png"), timeSeries);
   writeFileAtomically(joinPath(dir, "trajectory.csv"), trajectoryCsv(r));
   writeFileAtomically(joinPath(dir, "plan.csv"), planCsv(r.plan));
-  writeFileAtomically(joinPath(dir, "metrics.json"), metricsJson(r, s.seed));
+  const std::vector<HtmlFigure> figures = {
+      {"trajectory.png", "top view: obstacles, SRP safety circles, global plan (dashed), driven path", topView},
+      {"timeseries.png", "min h, omega and the pose over time (the paper's Fig. 9)", timeSeries}};
+  writeFileAtomically(joinPath(dir, "report.html"), runReportHtml(s, r, metrics, figures));
+  writeFileAtomically(joinPath(dir, "metrics.json"), metrics.str());
 }
 
 }  // namespace lightnav::report

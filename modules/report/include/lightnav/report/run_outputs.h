@@ -1,8 +1,10 @@
 #pragma once
-// The files of one run (DESIGN.md "Command line"): metrics.json, trajectory.csv, plan.csv and
-// trajectory.png, each written atomically (temporary name, then rename).
+// The files of one run (DESIGN.md "Command line"): metrics.json, trajectory.csv, plan.csv,
+// trajectory.png, timeseries.png and report.html, each written atomically (temporary name, then
+// rename), metrics.json last.
 #include <string>
 
+#include "lightnav/common/json_writer.h"
 #include "lightnav/nav/scenario_run.h"
 #include "lightnav/planning/problem.h"
 #include "lightnav/world/scenario.h"
@@ -12,6 +14,8 @@ namespace lightnav::report {
 // metrics.json. Timing fields (plan_time_ms, wall_time_s, real_time_factor) are the only ones that
 // differ between two runs of the same scenario and seed.
 std::string metricsJson(const nav::RunResult& r, std::uint64_t seed);
+// The same fields as an object (the HTML report's metrics table lists exactly these).
+JsonObject metricsObject(const nav::RunResult& r, std::uint64_t seed);
 std::string trajectoryCsv(const nav::RunResult& r);
 // trajectory.csv rows; `estimated` adds est_x, est_y, est_theta (the pose the car drove on).
 std::string trajectoryCsv(const std::vector<nav::RunSample>& samples, bool estimated);
