@@ -13,7 +13,7 @@ lightnav_add_module(render
     src/camera_model.cpp src/render_options.cpp src/scene_geometry.cpp
     src/texture.cpp src/gaussian_table.cpp src/decoration.cpp src/scene.cpp
     src/ray_caster.cpp src/surface_shading.cpp src/sensor_model.cpp src/renderer.cpp
-    src/frame_images.cpp src/mrpt_observation.cpp
+    src/frame_images.cpp src/mrpt_observation.cpp src/frame_faults.cpp
     src/gz_stream.cpp src/rawlog_writer.cpp src/rawlog_reader.cpp
   # mrpt::obs is public: the API hands out MRPT observations (forward-declared in the headers).
   PUBLIC_DEPS lightnav::world mrpt::obs

@@ -5,6 +5,7 @@
 
 #include "lightnav/common/error.h"
 #include "lightnav/common/text.h"
+#include "lightnav/world/faults.h"
 
 namespace lightnav::world {
 namespace {
@@ -162,7 +163,7 @@ ConfigOverride parseOverride(const std::string& text) {
 const std::vector<std::string>& knownScenarioSections() {
   static const std::vector<std::string> names = {"scenario", "room", "car", "camera", "run",
                                                  "planner.cbf", "planner.apf", "planner.voronoi",
-                                                 "render", "vslam", "teb", "mapping"};
+                                                 "render", "vslam", "teb", "mapping", "faults"};
   return names;
 }
 
@@ -181,6 +182,9 @@ Scenario scenarioFromConfig(const Config& cfg) {
     if (name.rfind(kTargetPrefix, 0) == 0) s.targets.push_back(readTarget(cfg.section(name)));
   }
   validateScenario(s);
+  // The faults are the simulated rig's to apply; read here too so that a bad [faults] is bad input.
+  const FaultSpec faults = FaultSpec::load(cfg);
+  if (faults.kidnap_time) checkPoseIsFree(s, "faults", "kidnap_pose", faults.kidnap_pose.position());
   return s;
 }
 
