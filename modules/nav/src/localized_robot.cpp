@@ -20,7 +20,7 @@ RobotState LocalizedRobot::state() {
   const double mid = e.car.theta + 0.5 * s.omega * dt;
   s.pose = {e.car.x + s.v * dt * std::cos(mid), e.car.y + s.v * dt * std::sin(mid),
             wrapToPi(e.car.theta + s.omega * dt)};
-  s.pose_valid = e.ok;
+  s.pose_valid = e.ok && dt <= max_estimate_age_;
   return s;
 }
 

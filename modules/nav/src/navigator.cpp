@@ -1,15 +1,33 @@
 #include "lightnav/nav/navigator.h"
 
+#include <algorithm>
+
 namespace lightnav::nav {
+
+TurnSearch turnSearch(double omega_max) {
+  const double rate = 0.5 * omega_max;
+  return {rate, 2 * kPi / rate + 1.0};
+}
+
+bool turnInPlaceIsClear(const planning::PlanningProblem& p, const Pose2& pose) {
+  const double r = p.vehicle.safe_radius;
+  const Vec2 c = pose.position();
+  if (std::min({c.x - p.room.min_x, p.room.max_x - c.x, c.y - p.room.min_y, p.room.max_y - c.y}) < r) return false;
+  for (const planning::MapObstacle& o : p.obstacles) {
+    const double d = o.round ? (c - o.rect.center).norm() - 0.5 * o.rect.length : pointRectDistance(c, o.rect);
+    if (d < r) return false;
+  }
+  return true;
+}
 
 Navigator::Navigator(RobotInterface& robot, planning::Controller& controller,
                      const planning::PlanningProblem& problem, const NavigatorOptions& options)
     : robot_(robot), controller_(controller), problem_(problem), options_(options),
-      progress_(problem.deadlock_time, 0.02) {}
+      progress_(problem.deadlock_time, 0.02), last_valid_pose_(problem.start) {}
 
 NavStatus Navigator::cycle() {
   const RobotState s = robot_.state();
-  last_ = CycleRecord{s, 0.0, 0.0, false};
+  last_ = CycleRecord{s, 0.0, 0.0, false, false};
   if (s.pose_valid && planning::goalReached(problem_, s.pose)) {
     robot_.stop();
     return NavStatus::GoalReached;
@@ -18,15 +36,13 @@ NavStatus Navigator::cycle() {
     robot_.stop();
     return NavStatus::Timeout;
   }
-  if (!s.pose_valid) {
-    if (lost_since_ < 0) lost_since_ = s.t;
-    robot_.stop();
-    if (s.t - lost_since_ > options_.max_lost_time) return NavStatus::Lost;
-    last_cmd_v_ = last_cmd_omega_ = 0;
-    robot_.waitForNextCycle(options_.control_period);
-    return NavStatus::Running;
+  if (!s.pose_valid) return whileLost(s);
+  if (lost_since_ >= 0) {
+    // Standing still (or searching) while lost is no stall: progress counts from the recovery on.
+    progress_ = planning::ProgressMonitor(problem_.deadlock_time, 0.02);
+    lost_since_ = -1;
   }
-  lost_since_ = -1;
+  last_valid_pose_ = s.pose;
   if (!planning::goalPositionReached(problem_, s.pose) &&
       progress_.update(s.t, planning::distanceToGo(controller_, problem_, s.pose))) {
     robot_.stop();
@@ -39,6 +55,28 @@ NavStatus Navigator::cycle() {
   last_cmd_v_ = u.v;
   last_cmd_omega_ = u.omega;
   robot_.sendVelocityCommand(u.v, u.omega);
+  robot_.waitForNextCycle(options_.control_period);
+  return NavStatus::Running;
+}
+
+NavStatus Navigator::whileLost(const RobotState& s) {
+  if (lost_since_ < 0) lost_since_ = s.t;
+  const double lostFor = s.t - lost_since_;
+  const bool search = options_.search_turn_rate > 0;
+  const double limit = search ? options_.search_after + options_.search_time : options_.max_lost_time;
+  last_cmd_v_ = last_cmd_omega_ = 0;
+  if (lostFor > limit) {
+    robot_.stop();
+    return NavStatus::Lost;
+  }
+  if (search && lostFor >= options_.search_after && turnInPlaceIsClear(problem_, last_valid_pose_)) {
+    last_.omega = options_.search_turn_rate;
+    last_.searching = true;
+    last_cmd_omega_ = options_.search_turn_rate;
+    robot_.sendVelocityCommand(0.0, options_.search_turn_rate);
+  } else {
+    robot_.stop();
+  }
   robot_.waitForNextCycle(options_.control_period);
   return NavStatus::Running;
 }

@@ -40,8 +40,9 @@ const char* toString(NavStatus st) {
 // turn at most) until a frame is found in the atlas. Appends the cycles to r.trajectory; false if no
 // frame was.
 bool relocalizeAtStart(RobotInterface& robot, sim::Simulator& simulator, const world::Scenario& s, RunResult& r) {
-  const double period = 1.0 / s.run.control_rate_hz, rate = 0.5 * s.car.omega_max;
-  const double limit = simulator.time() + 2 * kPi / rate + 1.0;
+  const TurnSearch search = turnSearch(s.car.omega_max);
+  const double period = 1.0 / s.run.control_rate_hz, rate = search.turn_rate;
+  const double limit = simulator.time() + search.max_time;
   for (;;) {
     throwIfInterrupted();
     const Pose2 truePose = simulator.carPose();
@@ -101,7 +102,14 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
     r.plan = planner->plan(r.problem);
     r.plan_time_ms = r.plan.plan_time_ms;
     controller = planner->makeController(r.problem, r.plan);
-    nav.emplace(robot, *controller, r.problem, NavigatorOptions{1.0 / s.run.control_rate_hz, s.run.max_time});
+    NavigatorOptions navOptions{1.0 / s.run.control_rate_hz, s.run.max_time};
+    // With an atlas a car lost mid-run can find itself again: it searches as at the start.
+    if (atlas) {
+      const TurnSearch search = turnSearch(s.car.omega_max);
+      navOptions.search_turn_rate = search.turn_rate;
+      navOptions.search_time = search.max_time;
+    }
+    nav.emplace(robot, *controller, r.problem, navOptions);
   }
   while (status == NavStatus::Running) {
     throwIfInterrupted();
@@ -111,6 +119,7 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
     const double h = planning::minSrpBarrier(r.srp_circles, truePose.position());
     r.min_h = std::min(r.min_h, h);
     r.fallback_cycles += c.fallback ? 1 : 0;
+    r.search_cycles += c.searching ? 1 : 0;
     RunSample sample{c.state.t, truePose, c.v, c.omega, h, simulator.clearance(), false, {}};
     if (rig.localized()) {
       sample.has_estimate = true;
@@ -140,7 +149,12 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
   if (const VisualLocalizer* loc = rig.localizer()) {
     r.lost_frames = loc->lostFrames();
     r.tracked_frames = loc->estimates().size() - r.lost_frames;
+    r.relocalizations = loc->relocalizations();
+    r.lost_episodes = loc->lostEpisodes();
+    r.longest_loss_s = loc->longestLoss();
   }
+  r.dropped_frames = rig.droppedFrames();
+  r.kidnapped = rig.kidnapped();
   r.sim_time_s = simulator.time();
   r.real_time_factor = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
   r.collisions = simulator.collisionCount();

@@ -32,6 +32,12 @@ const render::RgbdFrame* SimulatedCar::captureIfDue() {
   }
   render::RgbdFrame& f = queue_.back();
   renderer_->render(sim_.carPose(), sim_.time(), frames_++, f);
+  if (filter_ && !filter_(f)) {
+    ++dropped_;
+    spare_.push_back(std::move(queue_.back()));
+    queue_.pop_back();
+    return nullptr;
+  }
   return &f;
 }
 

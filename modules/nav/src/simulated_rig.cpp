@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "lightnav/render/frame_faults.h"
 #include "lightnav/render/renderer.h"
 #include "lightnav/vslam/render_frames.h"
 
@@ -9,7 +10,7 @@ namespace lightnav::nav::detail {
 
 SimulatedRig::SimulatedRig(const world::Scenario& s, bool camera, bool localize, const vslam::Atlas* atlas)
     : simulator_(s), physics_dt_(1.0 / s.run.physics_rate_hz), car_(simulator_, physics_dt_),
-      min_clearance_(simulator_.clearance()) {
+      faults_(world::FaultSpec::load(s.config)), min_clearance_(simulator_.clearance()) {
   if (camera || localize) {
     auto renderer = std::make_unique<render::Renderer>(s, render::RenderOptions::fromConfig(s.config));
     if (localize) {
@@ -19,11 +20,18 @@ SimulatedRig::SimulatedRig(const world::Scenario& s, bool camera, bool localize,
     }
     car_.attachCamera(std::move(renderer), s.camera.rate_hz);
     car_.setQueueFrames(localize);
+    if (faults_.dropsFrames() || faults_.changesFrames())
+      car_.setFrameFilter([this, seed = s.seed](render::RgbdFrame& f) { return render::applyFrameFaults(faults_, seed, f); });
   }
   car_.setStepObserver([this](const sim::Simulator& sm, const render::RgbdFrame* frame) {
     min_clearance_ = std::min(min_clearance_, sm.clearance());
     if (frame && localizer_) camera_truth_.push_back({frame->timestamp, vslam::opticalPoseInWorld(frame->sensor_in_world)});
     if (hook_) hook_(sm, frame);
+    // The tracker is not told: it sees the move only in the next frames.
+    if (faults_.kidnap_time && !kidnapped_ && sm.time() + 1e-9 >= *faults_.kidnap_time) {
+      simulator_.setCarPose(faults_.kidnap_pose);
+      kidnapped_ = true;
+    }
   });
 }
 

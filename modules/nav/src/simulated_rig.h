@@ -1,7 +1,8 @@
 #pragma once
 // (internal) The simulated car a drive needs: the Box2D world, the car with its camera when one is
 // wanted, and with `localize` the camera localisation the navigator drives on. It watches every
-// physics step for the ground truth of the metrics (clearance, the camera's true poses).
+// physics step for the ground truth of the metrics (clearance, the camera's true poses), and applies
+// the scenario's [faults]: camera faults to every rendered frame, the kidnap to the simulator.
 #include <functional>
 #include <memory>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "lightnav/sim/simulator.h"
 #include "lightnav/vslam/atlas.h"
 #include "lightnav/vslam/trajectory.h"
+#include "lightnav/world/faults.h"
 #include "lightnav/world/scenario.h"
 
 namespace lightnav::nav::detail {
@@ -30,6 +32,8 @@ class SimulatedRig {
   const VisualLocalizer* localizer() const { return localizer_.get(); }
   double physicsDt() const { return physics_dt_; }
   double minClearance() const { return min_clearance_; }
+  std::uint64_t droppedFrames() const { return car_.droppedFrames(); }
+  bool kidnapped() const { return kidnapped_; }  // the [faults] kidnap has happened
 
   // Also called after every physics step (e.g. the recorder).
   void setStepHook(SimulatedCar::StepObserver hook) { hook_ = std::move(hook); }
@@ -45,6 +49,8 @@ class SimulatedRig {
   sim::Simulator simulator_;
   double physics_dt_;
   SimulatedCar car_;
+  world::FaultSpec faults_;
+  bool kidnapped_ = false;
   std::unique_ptr<VisualLocalizer> localizer_;
   std::unique_ptr<LocalizedRobot> localized_;
   std::vector<vslam::StampedPose> camera_truth_;

@@ -56,10 +56,24 @@ const CameraPoseEstimate& VisualLocalizer::addFrame(const render::RgbdFrame& fra
   e.sigma_xy = std::sqrt(std::max(0.0, eig.eigenvalues().maxCoeff()));
   im.lost += e.ok ? 0 : 1;
   if (r.relocalized && first_relocalized_ < 0) first_relocalized_ = long(estimates_.size());
+  relocalizations_ += r.relocalized ? 1 : 0;
+  const bool wasTracking = !estimates_.empty() && estimates_.back().ok;
+  if (!e.ok && wasTracking) {
+    ++lost_episodes_;
+    lost_since_ = e.t;
+  }
+  if (e.ok && lost_since_ >= 0) {
+    longest_loss_ = std::max(longest_loss_, e.t - lost_since_);
+    lost_since_ = -1;
+  }
   estimates_.push_back(e);
   return estimates_.back();
 }
 
 std::size_t VisualLocalizer::lostFrames() const { return impl_->lost; }
+
+double VisualLocalizer::longestLoss() const {
+  return lost_since_ < 0 ? longest_loss_ : std::max(longest_loss_, estimates_.back().t - lost_since_);
+}
 
 }  // namespace lightnav::nav

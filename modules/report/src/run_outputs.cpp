@@ -44,6 +44,12 @@ JsonObject metricsObject(const nav::RunResult& r, std::uint64_t seed) {
         .add("reloc_error_m", r.reloc_error_m)
         .add("reloc_error_deg", r.reloc_error_deg)
         .add("reloc_time_s", r.reloc_time_s);
+  if (r.localization == "vslam")
+    j.add("relocalizations", (long long)r.relocalizations)
+        .add("lost_episodes", (long long)r.lost_episodes)
+        .add("longest_loss_s", r.longest_loss_s)
+        .add("search_cycles", r.search_cycles);
+  j.add("dropped_frames", (long long)r.dropped_frames).add("kidnapped", r.kidnapped);
   return j;
 }
 

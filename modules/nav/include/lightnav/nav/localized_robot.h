@@ -2,8 +2,9 @@
 // A RobotInterface whose pose comes from the car's camera: it wraps another RobotInterface (the car:
 // speeds, commands, camera frames), feeds every new frame to a VisualLocalizer, and reports the
 // latest estimate carried forward to the present by the wheel speeds (a frame is up to one camera
-// period old). While the tracker is lost the pose is marked invalid. The navigator above it cannot
-// tell it from any other car.
+// period old). While the tracker is lost, or its latest frame is older than `max_estimate_age`
+// (camera frames lost on the way), the pose is marked invalid. The navigator above it cannot tell it
+// from any other car.
 #include <functional>
 
 #include "lightnav/nav/robot_interface.h"
@@ -14,8 +15,9 @@ namespace lightnav::nav {
 class LocalizedRobot : public RobotInterface {
  public:
   // `start`: the pose reported until the first frame is tracked (the tracker starts there too).
-  LocalizedRobot(RobotInterface& car, VisualLocalizer& localizer, const Pose2& start)
-      : car_(car), localizer_(localizer), start_(start) {}
+  // `max_estimate_age` (s): dead reckoning from the last frame is trusted this long.
+  LocalizedRobot(RobotInterface& car, VisualLocalizer& localizer, const Pose2& start, double max_estimate_age = 0.25)
+      : car_(car), localizer_(localizer), start_(start), max_estimate_age_(max_estimate_age) {}
 
   RobotState state() override;
   void sendVelocityCommand(double v, double omega) override { car_.sendVelocityCommand(v, omega); }
@@ -31,6 +33,7 @@ class LocalizedRobot : public RobotInterface {
   RobotInterface& car_;
   VisualLocalizer& localizer_;
   Pose2 start_;
+  double max_estimate_age_;
   render::RgbdFrame frame_;  // reused buffers
   TrackedFrameObserver observer_;
 };

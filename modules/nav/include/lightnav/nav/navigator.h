@@ -1,7 +1,8 @@
 #pragma once
 // The navigation loop: each control cycle reads the robot's state, checks for the goal and for a
-// stall, asks the controller for a command and sends it; without a valid pose it stops the car and
-// waits. Knows nothing of simulators or truth.
+// stall, asks the controller for a command and sends it. Without a valid pose it stops the car and
+// waits; with a search set (a map to relocalise in) it then turns in place to find a known view, and
+// once the pose is valid again the controller goes on from it. Knows nothing of simulators or truth.
 #include "lightnav/nav/robot_interface.h"
 #include "lightnav/planning/planner.h"
 #include "lightnav/planning/progress_monitor.h"
@@ -16,13 +17,32 @@ struct NavigatorOptions {
   // While the robot's pose is invalid (localisation lost) the car stands still; lost longer than
   // this ends the run (Lost).
   double max_lost_time = 3.0;    // (s)
+  // With search_turn_rate > 0 (a map to relocalise in), a car lost search_after seconds instead
+  // turns in place at that rate, while the turn sweeps no known obstacle (the disc of the safe
+  // radius at its last valid pose is free), for at most search_time; still lost then: Lost.
+  double search_after = 1.0;     // (s)
+  double search_turn_rate = 0;   // (rad/s), 0: no search
+  double search_time = 0;        // (s)
 };
+
+// The bounded in-place search for a known view, at start-up and after a loss: half the turn-rate
+// limit, one full turn and one second more at most.
+struct TurnSearch {
+  double turn_rate = 0;  // (rad/s)
+  double max_time = 0;   // (s)
+};
+TurnSearch turnSearch(double omega_max);
+
+// True when a car at `pose` can turn in place without its footprint (within the safe radius)
+// touching any of the problem's obstacles or walls.
+bool turnInPlaceIsClear(const planning::PlanningProblem& problem, const Pose2& pose);
 
 // What one cycle saw and did.
 struct CycleRecord {
   RobotState state;
   double v = 0, omega = 0;  // command sent
   bool fallback = false;    // the controller used its safe fallback
+  bool searching = false;   // lost, turning in place to find a known view
 };
 
 class Navigator {
@@ -40,7 +60,10 @@ class Navigator {
   NavigatorOptions options_;
   planning::ProgressMonitor progress_;
   CycleRecord last_;
+  NavStatus whileLost(const RobotState& s);
+
   double lost_since_ = -1;  // time the pose became invalid, < 0 while valid
+  Pose2 last_valid_pose_;   // where the turn-in-place search checks its sweep
   double last_cmd_v_ = 0, last_cmd_omega_ = 0;  // u_l of the controllers
 };
 

@@ -30,6 +30,14 @@ struct RunResult {
   std::size_t tracked_frames = 0, lost_frames = 0;
   // With --atlas and vslam: the first pose found in the atlas against the truth (NaN if never).
   double reloc_error_m = 0, reloc_error_deg = 0, reloc_time_s = 0;
+  // With vslam: frames relocalised in the atlas (the first one included), times tracking was lost
+  // after a tracked frame, and the longest such loss (s).
+  std::size_t relocalizations = 0, lost_episodes = 0;
+  double longest_loss_s = 0;
+  int search_cycles = 0;       // control cycles spent turning in place to find a known view after a loss
+  // [faults]: camera frames lost before reaching anyone; whether the kidnap happened.
+  std::size_t dropped_frames = 0;
+  bool kidnapped = false;
   double plan_time_ms = 0;     // global plan (wall clock)
   double wall_time_s = 0;      // the whole drive (wall clock)
   double sim_time_s = 0;

@@ -36,6 +36,11 @@ class SimulatedCar : public RobotInterface {
   // Frames are queued for nextCameraFrame only when someone takes them (a tracker); a recording
   // run sees them through the observer. Default: queued.
   void setQueueFrames(bool queue) { queue_frames_ = queue; }
+  // Called with every rendered frame before anyone sees it (camera faults); a frame it returns
+  // false for is lost: neither queued nor shown to the step observer.
+  using FrameFilter = std::function<bool(render::RgbdFrame&)>;
+  void setFrameFilter(FrameFilter filter) { filter_ = std::move(filter); }
+  std::uint64_t droppedFrames() const { return dropped_; }
 
  private:
   const render::RgbdFrame* captureIfDue();
@@ -43,9 +48,10 @@ class SimulatedCar : public RobotInterface {
   sim::Simulator& sim_;
   double physics_dt_;
   StepObserver observer_;
+  FrameFilter filter_;
   std::unique_ptr<render::Renderer> renderer_;
   double camera_period_ = 0, next_frame_t_ = 0;
-  std::uint64_t frames_ = 0;
+  std::uint64_t frames_ = 0, dropped_ = 0;
   bool queue_frames_ = true;
   std::deque<render::RgbdFrame> queue_;    // captured, not taken yet
   std::deque<render::RgbdFrame> spare_;    // taken frames' buffers, reused

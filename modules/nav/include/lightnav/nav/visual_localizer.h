@@ -43,6 +43,13 @@ class VisualLocalizer {
   const CameraPoseEstimate& latest() const { return estimates_.back(); }
   const std::vector<CameraPoseEstimate>& estimates() const { return estimates_; }
   std::size_t lostFrames() const;
+  // Frames relocalised in the atlas (the first one included).
+  std::size_t relocalizations() const { return relocalizations_; }
+  // Times tracking was lost after a tracked frame (the search for the first pose is not one).
+  std::size_t lostEpisodes() const { return lost_episodes_; }
+  // The longest such loss: from its first lost frame to the next tracked one, or to the last frame
+  // if it never ended (s).
+  double longestLoss() const;
   // Index in estimates() of the first frame relocalised in the atlas, or -1.
   long firstRelocalizedFrame() const { return first_relocalized_; }
   // The tracker's map so far as an atlas.
@@ -53,6 +60,9 @@ class VisualLocalizer {
   std::unique_ptr<Impl> impl_;
   std::vector<CameraPoseEstimate> estimates_;
   long first_relocalized_ = -1;
+  std::size_t relocalizations_ = 0, lost_episodes_ = 0;
+  double lost_since_ = -1;    // capture time of the current loss's first frame, < 0 when tracking
+  double longest_loss_ = 0;   // of the ended losses (s)
 };
 
 }  // namespace lightnav::nav
