@@ -1,0 +1,87 @@
+#pragma once
+// The TEB as a sparse nonlinear program, independent of the solver (the Ipopt adapter lives in
+// src/teb_planner.cpp). Public so tests can check its derivatives against finite differences.
+//
+// Variables, for a band of n poses: x_i, y_i, theta_i of every pose (index 3i..3i+2), then dt_k
+// (index 3n + k). s_0 and the end's position are fixed through equal bounds; the end's heading is free.
+// Objective:
+//   weight_optimaltime sum dt_k
+//   + weight_viapoint sum_{0<i<n-1} (nu_i . (p_i - q_i))^2   (cross-track distance to the reference's
+//     tangent at q_i, the reference point nearest to pose i of the initial band)
+//   + weight_acc_lim_x sum a_k^2 + weight_acc_lim_theta sum alpha_k^2
+// Constraints (hard), per segment k: kinematics (cos th_k + cos th_k+1) dy - (sin th_k + sin th_k+1) dx = 0,
+// forward driving cos th_k dx + sin th_k dy >= 0, |dp| <= max_pose_separation, v_k = |dp|/dt_k <= v_max, |dth/dt_k| <= omega_max;
+// per pair of segments |a_k| <= acc_lim_x, |alpha_k| <= acc_lim_theta with
+// a_k = 2 (v_k+1 - v_k) / (dt_k + dt_k+1), the first against the start speeds, the last against rest
+// when the band ends at the goal; per (pose, obstacle) pair |p_i - c_j - u_j t_i| >= r_j + clearance
+// with t_i = sum_{k<i} dt_k.
+#include <utility>
+#include <vector>
+
+#include "lightnav/local/local_problem.h"
+#include "lightnav/local/teb_band.h"
+#include "lightnav/local/teb_options.h"
+
+namespace lightnav::local {
+
+// Everything the program needs besides the initial band.
+struct TebNlpSetup {
+  TebOptions options;
+  double v_max = 0.5, omega_max = 1.0;       // (m/s, rad/s)
+  double v_start = 0, omega_start = 0;       // the car's speeds now, within the limits (m/s, rad/s)
+  bool end_at_rest = false;                  // the band ends at the goal: decelerate to rest
+  double clearance = 0.25;                   // (m) beyond each obstacle's radius
+  std::vector<LocalObstacle> obstacles;
+  std::vector<std::pair<int, int>> pairs;    // (pose index >= 1, obstacle index) kept apart
+  std::vector<Vec2> reference;               // the polyline the poses follow (at least one point)
+};
+
+class TebNlp {
+ public:
+  TebNlp(TebNlpSetup setup, const TebBand& initial);
+
+  int variables() const { return 4 * poses_ - 1; }
+  int constraints() const { return int(rows_.size()); }
+  int jacobianNonZeros() const { return nonZeros_; }
+  int poses() const { return poses_; }
+
+  std::vector<double> initialPoint() const { return x0_; }
+  // Variable bounds (fixed poses: equal) and constraint bounds; +-2e19 is Ipopt's infinity.
+  void bounds(double* xl, double* xu, double* gl, double* gu) const;
+  double objective(const double* x) const;
+  void objectiveGradient(const double* x, double* grad) const;
+  void constraintValues(const double* x, double* g) const;
+  // Row and column of every Jacobian non-zero, in the order jacobianValues writes them.
+  void jacobianStructure(int* rows, int* cols) const;
+  void jacobianValues(const double* x, double* values) const;
+  TebBand band(const double* x) const;
+
+  // A constraint's kind, for reports of which one a band violates.
+  enum class Kind { Kinematics, Forward, Separation, Velocity, AngularVelocity, AccelerationStart, Acceleration,
+                    AccelerationEnd, AngularAccelerationStart, AngularAcceleration,
+                    AngularAccelerationEnd, Obstacle };
+  Kind kind(int row) const { return rows_[std::size_t(row)].kind; }
+  // How far the constraint values g lie outside their bounds, the worst row (-1 if none violated).
+  double maxViolation(const double* g, int* worstRow = nullptr) const;
+
+ private:
+  struct Row {
+    Kind kind;
+    int k;         // segment (or pose, for obstacles)
+    int obstacle;  // obstacle index, -1 otherwise
+    int offset;    // first Jacobian slot
+    int count;     // Jacobian slots
+  };
+  struct Term;  // a value with its sparse gradient
+  void evalRow(const Row& r, const double* x, Term& t) const;
+  int dtIndex(int k) const { return 3 * poses_ + k; }
+
+  TebNlpSetup s_;
+  int poses_ = 0;
+  std::vector<double> x0_;
+  std::vector<Row> rows_;
+  int nonZeros_ = 0;
+  std::vector<Vec2> crossPoint_, crossNormal_;  // q_i, nu_i per pose
+};
+
+}  // namespace lightnav::local

@@ -1,0 +1,180 @@
+#include "lightnav/local/teb_band.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lightnav::local {
+namespace {
+
+// `angle` plus the whole number of turns that brings it closest to `near`.
+double unwrapNear(double angle, double near) { return near + wrapToPi(angle - near); }
+
+// How many leading poses of a warm band pruning looks at for the car's new position.
+constexpr std::size_t kPruneLookahead = 10;
+// Fresh and resized bands space poses at most this share of max_pose_separation apart, so the
+// optimiser has room before the separation constraint binds.
+constexpr double kSpacingShare = 0.9;
+
+double segmentLength(const TebBand& b, std::size_t k) {
+  return (b.poses[k + 1].position() - b.poses[k].position()).norm();
+}
+
+}  // namespace
+
+double TebBand::duration() const {
+  double t = 0;
+  for (double d : dt) t += d;
+  return t;
+}
+
+PolylinePoint closestOnPolyline(const std::vector<Vec2>& polyline, const Vec2& p) {
+  PolylinePoint best;
+  if (polyline.empty()) return best;
+  best.point = polyline.front();
+  double bestDist = (p - polyline.front()).norm();
+  for (std::size_t s = 0; s + 1 < polyline.size(); ++s) {
+    const double len = (polyline[s + 1] - polyline[s]).norm();
+    if (len > 0) {
+      best.tangent = (polyline[s + 1] - polyline[s]) * (1.0 / len);
+      break;
+    }
+  }
+  double along = 0;
+  for (std::size_t s = 0; s + 1 < polyline.size(); ++s) {
+    const Vec2 a = polyline[s], d = polyline[s + 1] - a;
+    const double len = d.norm();
+    if (len <= 0) continue;
+    const Vec2 u = d * (1.0 / len);
+    const double t = std::clamp((p - a).dot(u), 0.0, len);
+    const Vec2 q = a + u * t;
+    const double dist = (p - q).norm();
+    if (dist < bestDist) {
+      bestDist = dist;
+      best = {q, u, s, along + t};
+    }
+    along += len;
+  }
+  return best;
+}
+
+std::vector<Vec2> referenceWindow(const std::vector<Pose2>& reference, const Vec2& from, double length) {
+  std::vector<Vec2> pts;
+  pts.reserve(reference.size());
+  for (const auto& r : reference) pts.push_back(r.position());
+  const PolylinePoint c = closestOnPolyline(pts, from);
+  std::vector<Vec2> window{c.point};
+  double left = length;
+  Vec2 at = c.point;
+  for (std::size_t i = c.segment + 1; i < pts.size() && left > 0; ++i) {
+    const double d = (pts[i] - at).norm();
+    if (d <= 0) continue;
+    if (d >= left) {
+      window.push_back(at + (pts[i] - at) * (left / d));
+      break;
+    }
+    window.push_back(pts[i]);
+    left -= d;
+    at = pts[i];
+  }
+  return window;
+}
+
+Vec2 pointAlong(const std::vector<Vec2>& polyline, double distance) {
+  if (polyline.empty()) return {};
+  double left = std::max(0.0, distance);
+  for (std::size_t i = 0; i + 1 < polyline.size(); ++i) {
+    const Vec2 d = polyline[i + 1] - polyline[i];
+    const double len = d.norm();
+    if (len >= left && len > 0) return polyline[i] + d * (left / len);
+    left -= len;
+  }
+  return polyline.back();
+}
+
+TebBand initialBand(const Pose2& start, const std::vector<Vec2>& path, double v_start, double v_max,
+                    bool end_at_rest, const TebOptions& o) {
+  std::vector<Vec2> route{start.position()};
+  for (const auto& p : path)
+    if ((p - route.back()).norm() > 1e-9) route.push_back(p);
+  const double length = polylineLength(route);
+  const double spacing = std::min(v_max * o.dt_ref, kSpacingShare * o.max_pose_separation);
+  const int segments = std::clamp(int(std::ceil(length / spacing)), o.min_samples - 1, o.max_samples - 1);
+  const double ds = length / segments;
+
+  TebBand band;
+  band.poses.push_back(start);
+  for (int i = 1; i <= segments; ++i) {
+    const double s = ds * i;
+    const Vec2 p = pointAlong(route, s);
+    // Heading along the route just before this point (the last pose: the route's final direction).
+    const Vec2 behind = pointAlong(route, std::max(0.0, s - std::max(ds, 1e-3)));
+    const Vec2 d = i == segments ? route.back() - route[route.size() >= 2 ? route.size() - 2 : 0] : p - behind;
+    const double heading = d.norm() > 1e-9 ? std::atan2(d.y, d.x) : band.poses.back().theta;
+    band.poses.push_back({p.x, p.y, unwrapNear(heading, band.poses.back().theta)});
+  }
+  for (int k = 0; k < segments; ++k) {
+    const double mid = ds * (k + 0.5);
+    double v = std::min(v_max, std::sqrt(v_start * v_start + 2 * o.acc_lim_x * mid));
+    if (end_at_rest) v = std::min(v, std::sqrt(2 * o.acc_lim_x * std::max(0.0, length - mid)));
+    v = std::max(v, 0.1 * v_max);
+    band.dt.push_back(std::clamp(ds / v, o.dt_min, o.dt_max));
+  }
+  return band;
+}
+
+bool pruneBand(TebBand& band, const Pose2& start, double max_distance) {
+  if (band.poses.size() < 2) return false;
+  const std::size_t look = std::min(band.poses.size() - 1, kPruneLookahead);
+  std::size_t nearest = 0;
+  double best = (band.poses[0].position() - start.position()).norm();
+  for (std::size_t i = 1; i < look; ++i) {
+    const double d = (band.poses[i].position() - start.position()).norm();
+    if (d < best) {
+      best = d;
+      nearest = i;
+    }
+  }
+  if (best > max_distance || band.poses.size() - nearest < 2) return false;
+  band.poses.erase(band.poses.begin(), band.poses.begin() + long(nearest));
+  band.dt.erase(band.dt.begin(), band.dt.begin() + long(nearest));
+  // Keep the headings continuous through the new start, then shift the band by whole turns so s_0's
+  // heading is the car's own (bounded values over many cycles).
+  const double startTheta = unwrapNear(start.theta, band.poses[0].theta);
+  const double shift = start.theta - startTheta;
+  band.poses[0] = {start.x, start.y, startTheta};
+  for (auto& p : band.poses) p.theta += shift;
+  return true;
+}
+
+void resizeBand(TebBand& band, const TebOptions& o) {
+  const double hi = o.dt_ref + o.dt_hysteresis, lo = o.dt_ref - o.dt_hysteresis;
+  // A few passes: merging two short intervals can make one long enough to split again.
+  for (int pass = 0; pass < 3; ++pass) {
+    bool changed = false;
+    for (std::size_t k = 0; k < band.dt.size(); ++k) {
+      const int n = int(band.poses.size());
+      const double longest = kSpacingShare * o.max_pose_separation;
+      if ((band.dt[k] > hi || segmentLength(band, k) > longest) && n < o.max_samples) {
+        const Pose2& a = band.poses[k];
+        const Pose2& b = band.poses[k + 1];
+        const Pose2 mid{0.5 * (a.x + b.x), 0.5 * (a.y + b.y), 0.5 * (a.theta + b.theta)};
+        const double half = 0.5 * band.dt[k];
+        band.poses.insert(band.poses.begin() + long(k) + 1, mid);
+        band.dt[k] = half;
+        band.dt.insert(band.dt.begin() + long(k) + 1, half);
+        changed = true;
+      } else if (band.dt[k] < lo && n > o.min_samples && band.dt.size() >= 2) {
+        // Remove the pose after the interval, or before it for the last one (the end stays).
+        const std::size_t first = k + 1 < band.dt.size() ? k : k - 1;
+        if ((band.poses[first + 2].position() - band.poses[first].position()).norm() > longest) continue;
+        band.poses.erase(band.poses.begin() + long(first) + 1);
+        band.dt[first] += band.dt[first + 1];
+        band.dt.erase(band.dt.begin() + long(first) + 1);
+        changed = true;
+      }
+    }
+    if (!changed) break;
+  }
+}
+
+}  // namespace lightnav::local

@@ -1,0 +1,377 @@
+#include "lightnav/local/teb_nlp.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lightnav::local {
+namespace {
+
+constexpr double kInf = 2e19;  // Ipopt's default nlp_upper_bound_inf is 1e19
+// Segment lengths are sqrt(dx^2 + dy^2 + eps^2): smooth where the car stands still; the velocity
+// this adds is at most eps / dt_min (5e-5 m/s with the default dt_min).
+constexpr double kLengthEps = 1e-6;
+
+// A function of a few variables with its gradient (duplicates merged), for the element functions.
+struct Small {
+  double value = 0;
+  int n = 0;
+  int var[10];
+  double d[10];
+  void add(int v, double c) {
+    for (int i = 0; i < n; ++i)
+      if (var[i] == v) {
+        d[i] += c;
+        return;
+      }
+    var[n] = v;
+    d[n++] = c;
+  }
+};
+
+// ca * a + cb * b, value and gradient.
+Small combine(const Small& a, double ca, const Small& b, double cb) {
+  Small r;
+  r.value = ca * a.value + cb * b.value;
+  for (int i = 0; i < a.n; ++i) r.add(a.var[i], ca * a.d[i]);
+  for (int i = 0; i < b.n; ++i) r.add(b.var[i], cb * b.d[i]);
+  return r;
+}
+
+}  // namespace
+
+// A row's value and gradient; the gradient may be long (a moving obstacle couples all earlier dts).
+struct TebNlp::Term {
+  double value = 0;
+  std::vector<int> var;
+  std::vector<double> d;
+  void clear() {
+    value = 0;
+    var.clear();
+    d.clear();
+  }
+  void push(int v, double c) {
+    var.push_back(v);
+    d.push_back(c);
+  }
+  void assign(const Small& s) {
+    value = s.value;
+    for (int i = 0; i < s.n; ++i) push(s.var[i], s.d[i]);
+  }
+};
+
+namespace {
+
+// Element functions of segment k of the band in x (n poses; dt_k at 3n + k).
+struct Elements {
+  const double* x;
+  int n;
+  int px(int i) const { return 3 * i; }
+  int py(int i) const { return 3 * i + 1; }
+  int pth(int i) const { return 3 * i + 2; }
+  int pdt(int k) const { return 3 * n + k; }
+  double dt(int k) const { return x[pdt(k)]; }
+
+  // |p_k+1 - p_k|
+  Small length(int k) const {
+    const double dx = x[px(k + 1)] - x[px(k)], dy = x[py(k + 1)] - x[py(k)];
+    const double len = std::sqrt(dx * dx + dy * dy + kLengthEps * kLengthEps);
+    Small s;
+    s.value = len;
+    s.add(px(k), -dx / len);
+    s.add(py(k), -dy / len);
+    s.add(px(k + 1), dx / len);
+    s.add(py(k + 1), dy / len);
+    return s;
+  }
+  // v_k = |p_k+1 - p_k| / dt_k
+  Small velocity(int k) const {
+    const double t = dt(k);
+    Small s = combine(length(k), 1 / t, Small{}, 0);
+    s.add(pdt(k), -s.value / t);
+    return s;
+  }
+  // omega_k = (th_k+1 - th_k) / dt_k
+  Small angularVelocity(int k) const {
+    const double dth = x[pth(k + 1)] - x[pth(k)], t = dt(k);
+    Small s;
+    s.value = dth / t;
+    s.add(pth(k), -1 / t);
+    s.add(pth(k + 1), 1 / t);
+    s.add(pdt(k), -dth / (t * t));
+    return s;
+  }
+  // 2 (w_k+1 - w_k) / (dt_k + dt_k+1) for w = velocity or angular velocity
+  template <class Rate>
+  Small acceleration(int k, Rate rate) const {
+    const Small w0 = rate(k), w1 = rate(k + 1);
+    const double T = dt(k) + dt(k + 1);
+    Small s = combine(w1, 2 / T, w0, -2 / T);
+    const double dT = -s.value / T;
+    s.add(pdt(k), dT);
+    s.add(pdt(k + 1), dT);
+    return s;
+  }
+  // (w_0 - w_start) / dt_0
+  template <class Rate>
+  Small accelerationFrom(double start, Rate rate) const {
+    Small w0 = rate(0);
+    const double t = dt(0);
+    Small s = combine(w0, 1 / t, Small{}, 0);
+    s.value = (w0.value - start) / t;
+    s.add(pdt(0), -s.value / t);
+    return s;
+  }
+  // (0 - w_last) / dt_last
+  template <class Rate>
+  Small accelerationToRest(Rate rate) const {
+    const int k = n - 2;
+    Small wl = rate(k);
+    const double t = dt(k);
+    Small s = combine(wl, -1 / t, Small{}, 0);
+    s.add(pdt(k), -s.value / t);
+    return s;
+  }
+};
+
+}  // namespace
+
+TebNlp::TebNlp(TebNlpSetup setup, const TebBand& initial) : s_(std::move(setup)) {
+  poses_ = int(initial.poses.size());
+  x0_.assign(std::size_t(variables()), 0.0);
+  for (int i = 0; i < poses_; ++i) {
+    x0_[std::size_t(3 * i)] = initial.poses[std::size_t(i)].x;
+    x0_[std::size_t(3 * i + 1)] = initial.poses[std::size_t(i)].y;
+    x0_[std::size_t(3 * i + 2)] = initial.poses[std::size_t(i)].theta;
+  }
+  for (int k = 0; k + 1 < poses_; ++k) x0_[std::size_t(dtIndex(k))] = initial.dt[std::size_t(k)];
+
+  crossPoint_.resize(std::size_t(poses_));
+  crossNormal_.resize(std::size_t(poses_));
+  for (int i = 0; i < poses_; ++i) {
+    const PolylinePoint c = closestOnPolyline(s_.reference, initial.poses[std::size_t(i)].position());
+    crossPoint_[std::size_t(i)] = c.point;
+    crossNormal_[std::size_t(i)] = {-c.tangent.y, c.tangent.x};
+  }
+
+  for (int k = 0; k + 1 < poses_; ++k) {
+    rows_.push_back({Kind::Kinematics, k, -1, 0, 0});
+    rows_.push_back({Kind::Forward, k, -1, 0, 0});
+    rows_.push_back({Kind::Separation, k, -1, 0, 0});
+    rows_.push_back({Kind::Velocity, k, -1, 0, 0});
+    rows_.push_back({Kind::AngularVelocity, k, -1, 0, 0});
+  }
+  rows_.push_back({Kind::AccelerationStart, 0, -1, 0, 0});
+  rows_.push_back({Kind::AngularAccelerationStart, 0, -1, 0, 0});
+  for (int k = 0; k + 2 < poses_; ++k) {
+    rows_.push_back({Kind::Acceleration, k, -1, 0, 0});
+    rows_.push_back({Kind::AngularAcceleration, k, -1, 0, 0});
+  }
+  if (s_.end_at_rest) {
+    rows_.push_back({Kind::AccelerationEnd, poses_ - 2, -1, 0, 0});
+    rows_.push_back({Kind::AngularAccelerationEnd, poses_ - 2, -1, 0, 0});
+  }
+  for (const auto& [pose, obstacle] : s_.pairs) rows_.push_back({Kind::Obstacle, pose, obstacle, 0, 0});
+
+  // The sparsity pattern depends on indices only: one evaluation at x0 sizes every row.
+  Term t;
+  nonZeros_ = 0;
+  for (auto& r : rows_) {
+    evalRow(r, x0_.data(), t);
+    r.offset = nonZeros_;
+    r.count = int(t.var.size());
+    nonZeros_ += r.count;
+  }
+}
+
+void TebNlp::evalRow(const Row& r, const double* x, Term& t) const {
+  t.clear();
+  const Elements e{x, poses_};
+  const int k = r.k;
+  auto velocity = [&](int j) { return e.velocity(j); };
+  auto angular = [&](int j) { return e.angularVelocity(j); };
+  switch (r.kind) {
+    case Kind::Kinematics: {
+      const double c0 = std::cos(x[e.pth(k)]), s0 = std::sin(x[e.pth(k)]);
+      const double c1 = std::cos(x[e.pth(k + 1)]), s1 = std::sin(x[e.pth(k + 1)]);
+      const double dx = x[e.px(k + 1)] - x[e.px(k)], dy = x[e.py(k + 1)] - x[e.py(k)];
+      t.value = (c0 + c1) * dy - (s0 + s1) * dx;
+      t.push(e.px(k), s0 + s1);
+      t.push(e.py(k), -(c0 + c1));
+      t.push(e.pth(k), -s0 * dy - c0 * dx);
+      t.push(e.px(k + 1), -(s0 + s1));
+      t.push(e.py(k + 1), c0 + c1);
+      t.push(e.pth(k + 1), -s1 * dy - c1 * dx);
+      return;
+    }
+    case Kind::Forward: {
+      const double c0 = std::cos(x[e.pth(k)]), s0 = std::sin(x[e.pth(k)]);
+      const double dx = x[e.px(k + 1)] - x[e.px(k)], dy = x[e.py(k + 1)] - x[e.py(k)];
+      t.value = c0 * dx + s0 * dy;
+      t.push(e.px(k), -c0);
+      t.push(e.py(k), -s0);
+      t.push(e.pth(k), -s0 * dx + c0 * dy);
+      t.push(e.px(k + 1), c0);
+      t.push(e.py(k + 1), s0);
+      return;
+    }
+    case Kind::Separation: t.assign(e.length(k)); return;
+    case Kind::Velocity: t.assign(e.velocity(k)); return;
+    case Kind::AngularVelocity: t.assign(e.angularVelocity(k)); return;
+    case Kind::AccelerationStart: t.assign(e.accelerationFrom(s_.v_start, velocity)); return;
+    case Kind::Acceleration: t.assign(e.acceleration(k, velocity)); return;
+    case Kind::AccelerationEnd: t.assign(e.accelerationToRest(velocity)); return;
+    case Kind::AngularAccelerationStart: t.assign(e.accelerationFrom(s_.omega_start, angular)); return;
+    case Kind::AngularAcceleration: t.assign(e.acceleration(k, angular)); return;
+    case Kind::AngularAccelerationEnd: t.assign(e.accelerationToRest(angular)); return;
+    case Kind::Obstacle: {
+      const LocalObstacle& o = s_.obstacles[std::size_t(r.obstacle)];
+      const bool moving = o.velocity.x != 0 || o.velocity.y != 0;
+      double time = 0;
+      if (moving)
+        for (int j = 0; j < k; ++j) time += e.dt(j);
+      const double ex = x[e.px(k)] - (o.center.x + o.velocity.x * time);
+      const double ey = x[e.py(k)] - (o.center.y + o.velocity.y * time);
+      const double dist = std::sqrt(ex * ex + ey * ey + kLengthEps * kLengthEps);
+      t.value = dist;
+      t.push(e.px(k), ex / dist);
+      t.push(e.py(k), ey / dist);
+      if (moving) {
+        const double dTime = -(ex * o.velocity.x + ey * o.velocity.y) / dist;
+        for (int j = 0; j < k; ++j) t.push(e.pdt(j), dTime);
+      }
+      return;
+    }
+  }
+}
+
+void TebNlp::bounds(double* xl, double* xu, double* gl, double* gu) const {
+  for (int i = 0; i < poses_; ++i)
+    for (int c = 0; c < 3; ++c) {
+      const int v = 3 * i + c;
+      // s_0 entirely and the end's position are fixed; the end's heading is free.
+      const bool fixed = i == 0 || (i == poses_ - 1 && c < 2);
+      xl[v] = fixed ? x0_[std::size_t(v)] : -kInf;
+      xu[v] = fixed ? x0_[std::size_t(v)] : kInf;
+    }
+  for (int k = 0; k + 1 < poses_; ++k) {
+    xl[dtIndex(k)] = s_.options.dt_min;
+    xu[dtIndex(k)] = s_.options.dt_max;
+  }
+  const TebOptions& o = s_.options;
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
+    double lo = -kInf, hi = kInf;
+    switch (rows_[r].kind) {
+      case Kind::Kinematics: lo = hi = 0; break;
+      case Kind::Forward: lo = 0; break;
+      case Kind::Separation: hi = o.max_pose_separation; break;
+      case Kind::Velocity: hi = s_.v_max; break;
+      case Kind::AngularVelocity: lo = -s_.omega_max; hi = s_.omega_max; break;
+      case Kind::AccelerationStart:
+      case Kind::Acceleration:
+      case Kind::AccelerationEnd: lo = -o.acc_lim_x; hi = o.acc_lim_x; break;
+      case Kind::AngularAccelerationStart:
+      case Kind::AngularAcceleration:
+      case Kind::AngularAccelerationEnd: lo = -o.acc_lim_theta; hi = o.acc_lim_theta; break;
+      case Kind::Obstacle: lo = s_.obstacles[std::size_t(rows_[r].obstacle)].radius + s_.clearance; break;
+    }
+    gl[r] = lo;
+    gu[r] = hi;
+  }
+}
+
+double TebNlp::objective(const double* x) const {
+  const TebOptions& o = s_.options;
+  const Elements e{x, poses_};
+  double f = 0;
+  for (int k = 0; k + 1 < poses_; ++k) f += o.weight_optimaltime * e.dt(k);
+  for (int i = 1; i + 1 < poses_; ++i) {
+    const Vec2 p{x[e.px(i)], x[e.py(i)]};
+    const double c = crossNormal_[std::size_t(i)].dot(p - crossPoint_[std::size_t(i)]);
+    f += o.weight_viapoint * c * c;
+  }
+  Term t;
+  for (const auto& r : rows_) {
+    const bool linear = r.kind == Kind::AccelerationStart || r.kind == Kind::Acceleration || r.kind == Kind::AccelerationEnd;
+    const bool angular = r.kind == Kind::AngularAccelerationStart || r.kind == Kind::AngularAcceleration ||
+                         r.kind == Kind::AngularAccelerationEnd;
+    if (!linear && !angular) continue;
+    evalRow(r, x, t);
+    f += (linear ? o.weight_acc_lim_x : o.weight_acc_lim_theta) * t.value * t.value;
+  }
+  return f;
+}
+
+void TebNlp::objectiveGradient(const double* x, double* grad) const {
+  const TebOptions& o = s_.options;
+  const Elements e{x, poses_};
+  std::fill(grad, grad + variables(), 0.0);
+  for (int k = 0; k + 1 < poses_; ++k) grad[e.pdt(k)] += o.weight_optimaltime;
+  for (int i = 1; i + 1 < poses_; ++i) {
+    const Vec2 p{x[e.px(i)], x[e.py(i)]};
+    const Vec2 nu = crossNormal_[std::size_t(i)];
+    const double c = nu.dot(p - crossPoint_[std::size_t(i)]);
+    grad[e.px(i)] += 2 * o.weight_viapoint * c * nu.x;
+    grad[e.py(i)] += 2 * o.weight_viapoint * c * nu.y;
+  }
+  Term t;
+  for (const auto& r : rows_) {
+    const bool linear = r.kind == Kind::AccelerationStart || r.kind == Kind::Acceleration || r.kind == Kind::AccelerationEnd;
+    const bool angular = r.kind == Kind::AngularAccelerationStart || r.kind == Kind::AngularAcceleration ||
+                         r.kind == Kind::AngularAccelerationEnd;
+    if (!linear && !angular) continue;
+    evalRow(r, x, t);
+    const double w = 2 * (linear ? o.weight_acc_lim_x : o.weight_acc_lim_theta) * t.value;
+    for (std::size_t j = 0; j < t.var.size(); ++j) grad[t.var[j]] += w * t.d[j];
+  }
+}
+
+void TebNlp::constraintValues(const double* x, double* g) const {
+  Term t;
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
+    evalRow(rows_[r], x, t);
+    g[r] = t.value;
+  }
+}
+
+void TebNlp::jacobianStructure(int* rows, int* cols) const {
+  Term t;
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
+    evalRow(rows_[r], x0_.data(), t);
+    for (std::size_t j = 0; j < t.var.size(); ++j) {
+      rows[rows_[r].offset + int(j)] = int(r);
+      cols[rows_[r].offset + int(j)] = t.var[j];
+    }
+  }
+}
+
+void TebNlp::jacobianValues(const double* x, double* values) const {
+  Term t;
+  for (const auto& r : rows_) {
+    evalRow(r, x, t);
+    std::copy(t.d.begin(), t.d.end(), values + r.offset);
+  }
+}
+
+TebBand TebNlp::band(const double* x) const {
+  TebBand b;
+  for (int i = 0; i < poses_; ++i) b.poses.push_back({x[3 * i], x[3 * i + 1], x[3 * i + 2]});
+  for (int k = 0; k + 1 < poses_; ++k) b.dt.push_back(x[dtIndex(k)]);
+  return b;
+}
+
+double TebNlp::maxViolation(const double* g, int* worstRow) const {
+  std::vector<double> xl(static_cast<std::size_t>(variables())), xu(xl.size()), gl(rows_.size()), gu(rows_.size());
+  bounds(xl.data(), xu.data(), gl.data(), gu.data());
+  double worst = 0;
+  if (worstRow) *worstRow = -1;
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
+    const double v = std::max(gl[r] - g[r], g[r] - gu[r]);
+    if (v > worst) {
+      worst = v;
+      if (worstRow) *worstRow = int(r);
+    }
+  }
+  return worst;
+}
+
+}  // namespace lightnav::local
