@@ -42,7 +42,8 @@ const CameraPoseEstimate& VisualLocalizer::addFrame(const render::RgbdFrame& fra
   const vslam::FrameResult r = im.tracker.track(vslam::inputFromFrame(frame));
   CameraPoseEstimate e;
   e.t = frame.timestamp;
-  e.ok = r.state == vslam::TrackingState::Ok;
+  map_restarted_ = map_restarted_ || (r.initialized_map && !estimates_.empty());
+  e.ok = r.state == vslam::TrackingState::Ok && !map_restarted_;
   e.camera = vslam::sensorPoseOfOptical(r.T_wc);
   // The car turns only about z, so the camera's heading is the car's (plus the mount's yaw) and the
   // mount's planar offset is undone in that heading.

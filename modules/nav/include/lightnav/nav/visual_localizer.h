@@ -3,7 +3,8 @@
 // tracker (lightnav::vslam, options from [vslam]); the camera pose it estimates becomes the car's
 // planar pose through the camera's mount on the car. The tracker starts either from the known start
 // pose, or (with a saved atlas) by relocalising in it: until a frame is found in the atlas every
-// estimate is "not ok".
+// estimate is "not ok". Without an atlas, a tracker lost long enough starts a new map at its last
+// pose: a guess (the car may have been moved), so from then on every estimate is "not ok" too.
 #include <memory>
 #include <vector>
 
@@ -60,6 +61,7 @@ class VisualLocalizer {
   std::unique_ptr<Impl> impl_;
   std::vector<CameraPoseEstimate> estimates_;
   long first_relocalized_ = -1;
+  bool map_restarted_ = false;  // the tracker started a new map after the first: poses in an unknown frame
   std::size_t relocalizations_ = 0, lost_episodes_ = 0;
   double lost_since_ = -1;    // capture time of the current loss's first frame, < 0 when tracking
   double longest_loss_ = 0;   // of the ended losses (s)
