@@ -14,6 +14,7 @@ PACKAGES=(
   clang libclang-rt-14-dev llvm libjpeg-dev    # scripts/fuzz.sh: clang 14, libFuzzer + sanitizer runtimes
                                                # (only Recommended by clang-14), llvm-symbolizer;
                                                # jpeglib.h for tests/fuzz/jpeg_error_handler.cpp
+  chromium chromium-driver                     # tests/report: report.html rendered headless (--dump-dom)
 )
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends "${PACKAGES[@]}" >/dev/null
