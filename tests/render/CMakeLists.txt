@@ -9,3 +9,4 @@ lightnav_add_test(test_render_mrpt_observation SOURCES test_mrpt_observation.cpp
   DEPS lightnav::render mrpt::obs)
 lightnav_add_test(test_render_rawlog SOURCES test_rawlog.cpp
   DEPS lightnav::render mrpt::obs mrpt::io mrpt::serialization)
+lightnav_add_test(test_render_frame_faults SOURCES test_frame_faults.cpp DEPS lightnav::render)
