@@ -34,7 +34,7 @@ class FakeCar : public nav::RobotInterface {
   void waitForNextCycle(double period) override {
     pose_.x += v_ * std::cos(pose_.theta) * period;
     pose_.y += v_ * std::sin(pose_.theta) * period;
-    pose_.theta += w_ * period;
+    pose_.theta = wrapToPi(pose_.theta + w_ * period);  // as a real pose estimate
     t_ += period;
   }
   Pose2 pose_;
@@ -86,4 +86,82 @@ TEST(Navigator, DrivesOnWhenTheLocalisationComesBack) {
   EXPECT_LT(std::hypot(car.pose_.x - before.x, car.pose_.y - before.y), s.problem.vehicle.v_max * 0.05 + 1e-9);
   EXPECT_EQ(runToEnd(nav), nav::NavStatus::GoalReached);
   EXPECT_TRUE(car.commands_while_lost.empty());
+}
+
+namespace {
+nav::NavigatorOptions withSearch(double search_time) {
+  nav::NavigatorOptions o{0.05, 60.0, 1.5};
+  o.search_after = 1.0;
+  o.search_turn_rate = 0.5;
+  o.search_time = search_time;
+  return o;
+}
+}  // namespace
+
+TEST(Navigator, WithAMapItTurnsInPlaceWhileLostAndDrivesOnWhenFound) {
+  PaperRoomT1 s;
+  FakeCar car;
+  car.pose_ = s.problem.start;
+  // Lost for 7 s, longer than max_lost_time and the paper room's deadlock_time (5 s).
+  car.lost_from = 2.0, car.lost_to = 9.0;
+  nav::Navigator nav(car, *s.controller, s.problem, withSearch(10.0));
+  while (car.state().t < 2.0 + 1e-9) nav.cycle();
+  const Pose2 lostAt = car.pose_;
+  while (car.state().t < 9.0 - 1e-9) nav.cycle();
+  // The search turned in place: the car's position stayed (within the last valid cycle's travel)
+  // and every command while lost was (0, the search rate), none before the first second of it.
+  EXPECT_LT(std::hypot(car.pose_.x - lostAt.x, car.pose_.y - lostAt.y), s.problem.vehicle.v_max * 0.05 + 1e-9);
+  ASSERT_FALSE(car.commands_while_lost.empty());
+  for (const auto& [v, w] : car.commands_while_lost) {
+    EXPECT_EQ(v, 0.0);
+    EXPECT_EQ(w, 0.5);
+  }
+  EXPECT_NEAR(double(car.commands_while_lost.size()), (7.0 - 1.0) / 0.05, 2);
+  // Found again: the controller goes on from there; standing still while lost was no deadlock.
+  EXPECT_EQ(runToEnd(nav), nav::NavStatus::GoalReached);
+}
+
+TEST(Navigator, TheSearchIsBounded) {
+  PaperRoomT1 s;
+  FakeCar car;
+  car.pose_ = s.problem.start;
+  car.lost_from = 2.0;  // for good
+  nav::Navigator nav(car, *s.controller, s.problem, withSearch(4.0));
+  EXPECT_EQ(runToEnd(nav), nav::NavStatus::Lost);
+  EXPECT_NEAR(car.state().t, 2.0 + 1.0 + 4.0, 0.11);
+}
+
+TEST(Navigator, DoesNotTurnWhereTheTurnCouldTouchAnObstacle) {
+  PaperRoomT1 s;
+  FakeCar car;
+  car.pose_ = s.problem.start;
+  car.lost_from = 0.5;
+  // A known obstacle 0.1 m from where the car will be lost: closer than its safe radius.
+  planning::PlanningProblem p = s.problem;
+  const Vec2 c = s.problem.start.position();
+  p.obstacles.push_back({OrientedRect{{c.x, c.y - 0.25 - 0.1}, 0.3, 0.3, 0.0}, false});
+  nav::Navigator nav(car, *s.controller, p, withSearch(4.0));
+  EXPECT_EQ(runToEnd(nav), nav::NavStatus::Lost);
+  for (const auto& [v, w] : car.commands_while_lost) {
+    EXPECT_EQ(v, 0.0);
+    EXPECT_EQ(w, 0.0);
+  }
+}
+
+TEST(TurnInPlace, ClearOnlyWithTheSafeRadiusFreeOfWallsAndObstacles) {
+  planning::PlanningProblem p;
+  p.vehicle.safe_radius = 0.25;
+  p.room = {-5, 5, -5, 5};
+  EXPECT_TRUE(nav::turnInPlaceIsClear(p, {0, 0, 0}));
+  EXPECT_TRUE(nav::turnInPlaceIsClear(p, {4.74, 0, 0}));
+  EXPECT_FALSE(nav::turnInPlaceIsClear(p, {4.76, 0, 0}));
+  EXPECT_FALSE(nav::turnInPlaceIsClear(p, {0, -4.8, 1}));
+  p.obstacles.push_back({OrientedRect{{1, 0}, 1.0, 1.0, 0.0}, false});  // x in [0.5, 1.5]
+  p.obstacles.push_back({OrientedRect{{-2, 0}, 0.6, 0.6, 0.0}, true});  // a disc of radius 0.3
+  EXPECT_TRUE(nav::turnInPlaceIsClear(p, {0.24, 0, 0}));
+  EXPECT_FALSE(nav::turnInPlaceIsClear(p, {0.26, 0, 0}));
+  EXPECT_TRUE(nav::turnInPlaceIsClear(p, {-2, 0.56, 0}));
+  EXPECT_FALSE(nav::turnInPlaceIsClear(p, {-2, 0.54, 0}));
+  // The room corner side of a rectangle: distance to its corner, not its edge lines.
+  EXPECT_TRUE(nav::turnInPlaceIsClear(p, {1.5 + 0.2, 0.5 + 0.2, 0}));
 }

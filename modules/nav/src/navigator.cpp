@@ -38,12 +38,14 @@ NavStatus Navigator::cycle() {
   }
   if (!s.pose_valid) return whileLost(s);
   if (lost_since_ >= 0) {
-    // Standing still (or searching) while lost is no stall: progress counts from the recovery on.
+    // Standing still (or searching) while lost is no stall: progress counts from the recovery on,
+    // after the time to turn around (found again, the car may face away from its route).
     progress_ = planning::ProgressMonitor(problem_.deadlock_time, 0.02);
+    progress_from_ = s.t + kPi / problem_.vehicle.omega_max;
     lost_since_ = -1;
   }
   last_valid_pose_ = s.pose;
-  if (!planning::goalPositionReached(problem_, s.pose) &&
+  if (!planning::goalPositionReached(problem_, s.pose) && s.t >= progress_from_ &&
       progress_.update(s.t, planning::distanceToGo(controller_, problem_, s.pose))) {
     robot_.stop();
     return NavStatus::Deadlock;

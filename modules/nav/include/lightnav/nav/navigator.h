@@ -64,6 +64,7 @@ class Navigator {
 
   double lost_since_ = -1;  // time the pose became invalid, < 0 while valid
   Pose2 last_valid_pose_;   // where the turn-in-place search checks its sweep
+  double progress_from_ = 0;  // the stall check starts at this time (s)
   double last_cmd_v_ = 0, last_cmd_omega_ = 0;  // u_l of the controllers
 };
 
