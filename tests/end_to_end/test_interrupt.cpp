@@ -80,7 +80,7 @@ TEST(Interrupt, SigintDuringRunKeepsFinishedTargetsAndLeavesNothingPartial) {
     ASSERT_FALSE(temporaries(dir + "/paper_room-t1-cbf").empty()) << "t1's recording never started";
     kill(pid, signal);
     EXPECT_EQ(exitCodeOf(pid), 130);
-    for (const char* f : {"metrics.json", "trajectory.csv", "plan.csv", "trajectory.png", "run.rawlog", "groundtruth.txt"})
+    for (const char* f : {"metrics.json", "trajectory.csv", "plan.csv", "trajectory.png", "timeseries.png", "report.html", "run.rawlog", "groundtruth.txt"})
       EXPECT_TRUE(fs::exists(first + "/" + f)) << f;
     EXPECT_FALSE(fs::exists(dir + "/paper_room-t1-cbf/metrics.json"));
     EXPECT_FALSE(fs::exists(dir + "/paper_room-t1-cbf/run.rawlog"));
