@@ -83,3 +83,20 @@ TEST(Simulator, MovingObstacleFollowsItsPath) {
   EXPECT_NEAR(fp[0].center.x, -1.0, 1e-9);
   EXPECT_NEAR(sc.obstacles[0].centerAt(14.0).x, 2.0, 1e-9);  // 7 m: back from the end after 6 m
 }
+
+// The [faults] kidnap: the car is put elsewhere (no contact on the way: it does not travel) and
+// goes on from there with the command it had.
+TEST(Simulator, TeleportedCarGoesOnFromItsNewPose) {
+  sim::Simulator s(scenarioFrom("[obstacle.b]\nshape = box\ncenter = 2 0\nsize = 1 1 0.5\n", "0 0 0"));
+  drive(s, 0.5, 0.0, 1.0);
+  // Across the box to its far side, facing +y.
+  s.setCarPose({3.5, 0.0, kPi / 2});
+  EXPECT_NEAR(s.carPose().x, 3.5, 1e-6);
+  EXPECT_NEAR(s.carPose().theta, kPi / 2, 1e-6);
+  drive(s, 0.5, 0.0, 1.0);
+  const Pose2 p = s.carPose();
+  EXPECT_NEAR(p.x, 3.5, 2e-3);
+  EXPECT_NEAR(p.y, 0.5, 2e-3);
+  EXPECT_EQ(s.collisionCount(), 0);
+  EXPECT_NEAR(s.clearance(), sim::carClearance(scenarioFrom("[obstacle.b]\nshape = box\ncenter = 2 0\nsize = 1 1 0.5\n"), p, s.time()), 1e-9);
+}
