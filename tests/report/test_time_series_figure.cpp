@@ -40,10 +40,10 @@ cv::Mat decode(const std::string& png) {
   return cv::imdecode(std::vector<unsigned char>(png.begin(), png.end()), cv::IMREAD_COLOR);
 }
 
-bool is(const cv::Vec3b& px, SeriesColour c) { return px[0] == c.b && px[1] == c.g && px[2] == c.r; }
+bool is(const cv::Vec3b& px, Rgb c) { return px[0] == c.b && px[1] == c.g && px[2] == c.r; }
 
 // Pixels of exactly `c` inside a panel's plot area.
-int pixelsOf(const cv::Mat& img, const PixelRect& r, SeriesColour c) {
+int pixelsOf(const cv::Mat& img, const PixelRect& r, Rgb c) {
   int n = 0;
   for (int y = r.y + 1; y < r.y + r.height; ++y)
     for (int x = r.x + 1; x < r.x + r.width; ++x) n += is(img.at<cv::Vec3b>(y, x), c) ? 1 : 0;
@@ -51,7 +51,7 @@ int pixelsOf(const cv::Mat& img, const PixelRect& r, SeriesColour c) {
 }
 
 // The mean row of the pixels of `c` in columns [x0, x1) of a plot area (-1 when there are none).
-double meanRow(const cv::Mat& img, const PixelRect& r, SeriesColour c, int x0, int x1) {
+double meanRow(const cv::Mat& img, const PixelRect& r, Rgb c, int x0, int x1) {
   double sum = 0;
   int n = 0;
   for (int y = r.y + 1; y < r.y + r.height; ++y)
@@ -61,7 +61,7 @@ double meanRow(const cv::Mat& img, const PixelRect& r, SeriesColour c, int x0, i
 }
 
 // The largest vertical extent of `c` in any one column: a wrapped angle's jump draws a vertical line.
-int tallestColumn(const cv::Mat& img, const PixelRect& r, SeriesColour c) {
+int tallestColumn(const cv::Mat& img, const PixelRect& r, Rgb c) {
   int best = 0;
   for (int x = r.x + 1; x < r.x + r.width; ++x) {
     int top = -1, bottom = -1;

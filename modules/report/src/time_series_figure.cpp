@@ -21,7 +21,7 @@ const std::vector<std::string> kPanelLabels = {"min h (sq. m)", "omega (rad/s)",
 constexpr auto kFont = cv::FONT_HERSHEY_SIMPLEX;
 const cv::Scalar kInk(30, 30, 30), kAxisInk(90, 90, 90), kGridInk(230, 230, 230), kZeroInk(120, 120, 120);
 
-cv::Scalar bgr(SeriesColour c) { return cv::Scalar(c.b, c.g, c.r); }
+cv::Scalar bgr(Rgb c) { return cv::Scalar(c.b, c.g, c.r); }
 
 struct Series {
   std::string label;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "lightnav/nav/run_metrics.h"
+#include "lightnav/report/top_view.h"  // Rgb
 
 namespace lightnav::report {
 
@@ -22,13 +23,10 @@ struct TimeSeriesLayout {
 };
 TimeSeriesLayout timeSeriesLayout();
 
-// Series colours (RGB), for the legend and for tests that look for a series in a panel.
-struct SeriesColour {
-  unsigned char r, g, b;
-};
-inline constexpr SeriesColour kTrueSeriesColour{30, 90, 200};
-inline constexpr SeriesColour kEstimateSeriesColour{235, 120, 20};
-inline constexpr SeriesColour kMinHSeriesColour{200, 30, 30};
+// Series colours, for tests that look for a series in a panel.
+inline constexpr Rgb kTrueSeriesColour{30, 90, 200};
+inline constexpr Rgb kEstimateSeriesColour{235, 120, 20};
+inline constexpr Rgb kMinHSeriesColour{200, 30, 30};
 
 // The PNG bytes. `title` goes above the panels. Samples with has_estimate add the estimate series;
 // non-finite values (min_h with no circles) leave gaps. theta is unwrapped (continuous) for reading.
