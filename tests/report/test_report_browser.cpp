@@ -23,10 +23,11 @@ bool chromiumInstalled() { return std::system("command -v chromium >/dev/null 2>
                   "(apt-get install chromium chromium-driver, as scripts/setup.sh does)"
 
 // The DOM of `page` after its scripts ran. `work` holds the browser profile (one per test, so tests
-// may run in parallel). A hung browser is killed after 60 s.
+// may run in parallel). A hung browser is killed after 60 s; --disable-dev-shm-usage because
+// containers often have a tiny /dev/shm.
 std::string renderedDom(const std::string& page, const std::string& work) {
   const std::string dom = work + "/dom.html";
-  const std::string cmd = "timeout -k 5 60 chromium --headless --no-sandbox --disable-gpu --no-first-run "
+  const std::string cmd = "timeout -k 5 60 chromium --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run "
                           "--user-data-dir='" + work + "/profile' --dump-dom 'file://" + page + "' >'" + dom +
                           "' 2>'" + work + "/chromium.err' </dev/null";
   const int status = std::system(cmd.c_str());
