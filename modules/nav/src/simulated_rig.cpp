@@ -16,7 +16,9 @@ SimulatedRig::SimulatedRig(const world::Scenario& s, bool camera, bool localize,
     if (localize) {
       localizer_ = atlas ? std::make_unique<VisualLocalizer>(s, renderer->intrinsics(), renderer->sensorOnCar(), *atlas)
                          : std::make_unique<VisualLocalizer>(s, renderer->intrinsics(), renderer->sensorOnCar(), s.car.start);
-      localized_ = std::make_unique<LocalizedRobot>(car_, *localizer_, s.car.start);
+      // Three camera periods without a frame (frames lost): the car stops, so that it has barely
+      // moved from the view the tracker saw last when frames come back.
+      localized_ = std::make_unique<LocalizedRobot>(car_, *localizer_, s.car.start, 3.0 / s.camera.rate_hz);
     }
     car_.attachCamera(std::move(renderer), s.camera.rate_hz);
     car_.setQueueFrames(localize);

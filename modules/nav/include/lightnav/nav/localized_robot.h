@@ -16,7 +16,7 @@ class LocalizedRobot : public RobotInterface {
  public:
   // `start`: the pose reported until the first frame is tracked (the tracker starts there too).
   // `max_estimate_age` (s): dead reckoning from the last frame is trusted this long.
-  LocalizedRobot(RobotInterface& car, VisualLocalizer& localizer, const Pose2& start, double max_estimate_age = 0.25)
+  LocalizedRobot(RobotInterface& car, VisualLocalizer& localizer, const Pose2& start, double max_estimate_age)
       : car_(car), localizer_(localizer), start_(start), max_estimate_age_(max_estimate_age) {}
 
   RobotState state() override;
