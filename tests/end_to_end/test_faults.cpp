@@ -101,7 +101,9 @@ TEST(Faults, DepthHolesMotionBlurAndALightingChange) {
     const FaultRun r = runWithFaults(name, kNear + " " + faults);
     expectGoalOrCleanLost(r);
     EXPECT_EQ(r.metrics.at("dropped_frames"), "0");
-    if (r.metrics.at("reason") == "goal") EXPECT_LT(finalDistanceTo(r, -2.8, -4.2), 0.15);
+    if (r.metrics.at("reason") == "goal") {
+      EXPECT_LT(finalDistanceTo(r, -2.8, -4.2), 0.15);
+    }
   }
 }
 
@@ -134,8 +136,11 @@ TEST(Faults, KidnapWithAnAtlasIsNoticedAndRelocalised) {
   // Where it truly ended: at the target (its goal tolerance 0.1 m, plus the tracker's error).
   EXPECT_LT(finalDistanceTo(r, -1.5, -2.8), 0.15);
   // While lost the car never moved forward.
-  for (const auto& row : r.trajectory)
-    if (row[0] > 2.3 && row[0] < 2.0 + std::stod(r.metrics.at("longest_loss_s"))) EXPECT_EQ(row[4], 0.0) << row[0];
+  for (const auto& row : r.trajectory) {
+    if (row[0] > 2.3 && row[0] < 2.0 + std::stod(r.metrics.at("longest_loss_s"))) {
+      EXPECT_EQ(row[4], 0.0) << row[0];
+    }
+  }
 }
 
 TEST(Faults, BadFaultValuesAreBadInput) {
