@@ -37,6 +37,8 @@ std::vector<OptionSpec> trackOptionSpecs() {
       {"no-epipolar-culling", false, false, "switch the LK epipolar outlier culling off (same as --set vslam.epipolar_culling=false)"},
       {"max-frames", true, false, "N: track only the first N frames"},
       {"seed", true, false, "N: seed of the tracker's random draws (RANSAC); default 1"},
+      {"known-start", false, false, "with --rawlog: start where the recorded run started its tracker (the log's start "
+                                    "comment), not at the origin: the run's tracker trajectory is reproduced exactly"},
       {"out", true, false, "DIR for trajectory.txt, metrics.json, frames.csv, trajectory.png (default runs/track-<folder>)"},
       {"help", false, false, "show this help"},
   };
@@ -88,6 +90,8 @@ int trackCommand(const std::vector<std::string>& argv) {
   const bool tum = args.has("tum");
   const std::string input = tum ? *args.value("tum") : *args.value("rawlog");
   if (!tum && args.has("camera")) throw Error("track: --camera is for --tum (a rawlog carries its camera's intrinsics)");
+  const bool knownStart = args.has("known-start");
+  if (tum && knownStart) throw Error("track: --known-start is for --rawlog (a TUM sequence starts at its own first frame)");
 
   // Tracker options: --config's [vslam], then --set vslam.KEY=VALUE, then --no-epipolar-culling.
   Config cfg = args.has("config") ? Config::fromFile(*args.value("config")) : Config();
@@ -155,7 +159,15 @@ int trackCommand(const std::vector<std::string>& argv) {
       if (!camera) camera = c;
     }
     loadMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-    if (!tracker) tracker.emplace(*camera, options, seed);
+    if (!tracker) {
+      Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
+      if (knownStart) {
+        const auto known = rawlog->knownStart();
+        if (!known) throw Error(input + ": --known-start: the log has no start comment (not a lightnav run --record log)");
+        start = *known;
+      }
+      tracker.emplace(*camera, options, seed, start);
+    }
     results.push_back(tracker->track(frame));
     trackMs.push_back(results.back().ms);
     if (tum) bar.update(i + 1, "frame " + std::to_string(i + 1) + "/" + std::to_string(total));

@@ -1,10 +1,10 @@
 // lightnav run --localization vslam: the controller drives on the camera tracker's pose. The paper
 // room's t1 run reaches the goal without a collision, its metrics carry the tracker's ATE and the
-// trajectory the estimated pose beside the true one; with --record, `track --rawlog` tracks the same
-// frames as well (from an unknown start: its own first-camera frame, so its poses are not
-// bit-identical to the run's).
+// trajectory the estimated pose beside the true one; with --record, `track --rawlog --known-start`
+// reproduces the run's tracker trajectory exactly (tracker.txt).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <vector>
@@ -64,13 +64,24 @@ TEST(VslamRun, PaperRoomT1ReachesTheGoalOnTheTrackersPose) {
   EXPECT_GT(differs, rows.size() / 2);  // the controller did not see the truth
   EXPECT_NEAR(std::stod(m["max_pose_error_m"]), worst, 1e-6);
 
-  // The recorded frames through `lightnav track`: every frame tracked, the same accuracy class.
-  const CliResult t = runLightnav("track --rawlog " + dir + "/run/run.rawlog --out " + dir + "/track");
+  // The recording replayed through `lightnav track --known-start` (the tracker starts where the
+  // run's did): the run's tracker trajectory, to the last printed digit of every pose.
+  const CliResult t = runLightnav("track --rawlog " + dir + "/run/run.rawlog --known-start --out " + dir + "/track");
   ASSERT_EQ(t.exit_code, 0) << t.err;
   auto tm = readFlatJson(dir + "/track/metrics.json");
   EXPECT_EQ(tm["lost_frames"], "0");
   EXPECT_EQ(tm["frames"], m["tracked_frames"]);
-  EXPECT_LT(std::stod(tm["ate_rmse_m"]), 0.02);
+  // (the ground truth differs in the last bits: MRPT's CPose3D does not round-trip yaw exactly)
+  EXPECT_NEAR(std::stod(tm["ate_rmse_m"]), std::stod(m["ate_rmse_m"]), 1e-6);
+  const auto body = [](const std::string& text) { return text.substr(text.find('\n') + 1); };  // past the header
+  const std::string runPoses = body(readFile(dir + "/run/tracker.txt"));
+  EXPECT_GT(std::count(runPoses.begin(), runPoses.end(), '\n'), 200);
+  EXPECT_EQ(body(readFile(dir + "/track/trajectory.txt")), runPoses);
+  // Without --known-start the replay starts at the origin: the same motion, other numbers.
+  const CliResult o = runLightnav("track --rawlog " + dir + "/run/run.rawlog --out " + dir + "/track_origin");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_NE(body(readFile(dir + "/track_origin/trajectory.txt")), runPoses);
+  EXPECT_LT(std::stod(readFlatJson(dir + "/track_origin/metrics.json")["ate_rmse_m"]), 0.02);
 }
 
 TEST(VslamRun, UnknownLocalizationIsABadInput) {

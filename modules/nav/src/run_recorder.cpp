@@ -8,6 +8,7 @@
 #include "lightnav/render/camera_model.h"
 #include "lightnav/render/mrpt_observation.h"
 #include "lightnav/render/rawlog_writer.h"
+#include "lightnav/render/recording_start.h"
 
 namespace lightnav::nav {
 namespace {
@@ -28,13 +29,14 @@ std::string tumPoseLine(double t, const render::Pose3& sensorInWorld) {
 
 struct RunRecorder::Impl {
   Impl(const world::Scenario& s, const std::string& d, const RecordingOptions& o)
-      : dir(d), options(o), rng(Random(s.seed).split(kOdometryStream)), odometry(s.car.start) {
+      : dir(d), options(o), rng(Random(s.seed).split(kOdometryStream)), start(s.car.start), odometry(s.car.start) {
     makeDirectories(dir);
     writer = std::make_unique<render::RawlogWriter>(joinPath(dir, "run.rawlog"));
   }
   std::string dir;
   RecordingOptions options;
   Random rng;
+  Pose2 start;     // the known start the tracker of a run without an atlas starts from
   Pose2 odometry;  // integrated from the noisy commanded velocities, starting at the true start
   std::unique_ptr<render::RawlogWriter> writer;
   std::string groundTruth = "# ground truth of the camera (optical frame) in the world: timestamp tx ty tz qx qy qz qw\n";
@@ -56,6 +58,8 @@ void RunRecorder::onPhysicsStep(const sim::Simulator& sim, double dt, const rend
   im.odometry.theta = wrapToPi(im.odometry.theta + w * dt);
   if (!frame) return;
   const double t = frame->timestamp;
+  if (im.frames == 0)
+    im.writer->writeComment(t, render::formatRecordingStart({im.start, frame->sensor_on_car}), render::kRecordingStartLabel);
   im.writer->writeFrame(*frame);
   im.writer->writeOdometry(t, im.odometry, v, w);
   im.writer->writeGroundTruth(t, frame->car_pose);

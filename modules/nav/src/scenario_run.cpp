@@ -148,6 +148,7 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
   rig.relocalizationError(r.reloc_error_m, r.reloc_error_deg, r.reloc_time_s);
   if (const VisualLocalizer* loc = rig.localizer()) {
     r.lost_frames = loc->lostFrames();
+    r.tracker_tum = loc->trackedTrajectoryTum();
     r.tracked_frames = loc->estimates().size() - r.lost_frames;
     r.relocalizations = loc->relocalizations();
     r.lost_episodes = loc->lostEpisodes();

@@ -6,8 +6,10 @@
 #include <Eigen/Eigenvalues>
 
 #include "lightnav/render/camera_model.h"
+#include "lightnav/render/mrpt_observation.h"
 #include "lightnav/vslam/render_frames.h"
 #include "lightnav/vslam/tracker.h"
+#include "lightnav/vslam/trajectory.h"
 
 namespace lightnav::nav {
 
@@ -23,6 +25,7 @@ struct VisualLocalizer::Impl {
   vslam::Tracker tracker;
   vslam::RgbdInput input;
   std::size_t lost = 0;
+  std::vector<vslam::StampedPose> tracked;  // T_wc of the ok frames, recording time stamps
 };
 
 VisualLocalizer::VisualLocalizer(const world::Scenario& scenario, const render::PinholeIntrinsics& intrinsics,
@@ -56,6 +59,7 @@ const CameraPoseEstimate& VisualLocalizer::addFrame(const render::RgbdFrame& fra
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(Pw.topLeftCorner<2, 2>());
   e.sigma_xy = std::sqrt(std::max(0.0, eig.eigenvalues().maxCoeff()));
   im.lost += e.ok ? 0 : 1;
+  if (e.ok) im.tracked.push_back({render::kSimulationEpoch + frame.timestamp, r.T_wc});
   if (r.relocalized && first_relocalized_ < 0) first_relocalized_ = long(estimates_.size());
   relocalizations_ += r.relocalized ? 1 : 0;
   const bool wasTracking = !estimates_.empty() && estimates_.back().ok;
@@ -76,5 +80,7 @@ std::size_t VisualLocalizer::lostFrames() const { return impl_->lost; }
 double VisualLocalizer::longestLoss() const {
   return lost_since_ < 0 ? longest_loss_ : std::max(longest_loss_, estimates_.back().t - lost_since_);
 }
+
+std::string VisualLocalizer::trackedTrajectoryTum() const { return vslam::formatTumTrajectory(impl_->tracked); }
 
 }  // namespace lightnav::nav

@@ -2,6 +2,7 @@
 
 #include <mrpt/core/Clock.h>
 #include <mrpt/obs/CObservation3DRangeScan.h>
+#include <mrpt/obs/CObservationComment.h>
 #include <mrpt/obs/CObservationOdometry.h>
 #include <mrpt/obs/CObservationRobotPose.h>
 #include <mrpt/poses/CPose2D.h>
@@ -92,6 +93,14 @@ void RawlogWriter::writeGroundTruth(double timestamp, const Pose2& truePose, con
   obs.timestamp = mrpt::Clock::fromDouble(impl_->epoch + timestamp);
   obs.pose.mean = mrpt::poses::CPose3D(truePose.x, truePose.y, 0, truePose.theta, 0, 0);
   obs.pose.cov.setZero();
+  write(obs);
+}
+
+void RawlogWriter::writeComment(double timestamp, const std::string& text, const std::string& sensorLabel) {
+  mrpt::obs::CObservationComment obs;
+  obs.sensorLabel = sensorLabel;
+  obs.timestamp = mrpt::Clock::fromDouble(impl_->epoch + timestamp);
+  obs.text = text;
   write(obs);
 }
 

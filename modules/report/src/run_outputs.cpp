@@ -111,6 +111,8 @@ void writeRunOutputs(const std::string& dir, const world::Scenario& s, const nav
       {"trajectory.png", "top view: obstacles, SRP safety circles, global plan (dashed), driven path", topView},
       {"timeseries.png", "min h, omega and the pose over time (the paper's Fig. 9)", timeSeries}};
   writeFileAtomically(joinPath(dir, "report.html"), runReportHtml(s, r, metrics, figures));
+  if (!r.tracker_tum.empty())
+    writeFileAtomically(joinPath(dir, "tracker.txt"), "# lightnav run " + s.name + ": tracker camera poses, timestamp tx ty tz qx qy qz qw\n" + r.tracker_tum);
   writeFileAtomically(joinPath(dir, "metrics.json"), metrics.str());
 }
 

@@ -1,4 +1,5 @@
 #include <mrpt/obs/CObservation3DRangeScan.h>
+#include <mrpt/obs/CObservationComment.h>
 #include <mrpt/obs/CObservationRobotPose.h>
 #include <mrpt/system/datetime.h>
 
@@ -8,6 +9,7 @@
 #include "lightnav/render/camera_model.h"
 #include "lightnav/render/mrpt_observation.h"
 #include "lightnav/render/rawlog_reader.h"
+#include "lightnav/render/recording_start.h"
 #include "lightnav/vslam/render_frames.h"
 
 namespace lightnav::vslam {
@@ -21,6 +23,7 @@ struct RawlogFrames::Impl {
   render::PinholeIntrinsics intrinsics;
   render::Pose3 lastSensorOnCar;
   double lastFrameTime = -1;
+  std::optional<Eigen::Isometry3d> knownStart;
   explicit Impl(const std::string& p) : path(p), reader(p) {}
 };
 
@@ -31,6 +34,7 @@ RawlogFrames& RawlogFrames::operator=(RawlogFrames&&) noexcept = default;
 
 const std::vector<StampedPose>& RawlogFrames::groundTruth() const { return impl_->truth; }
 std::size_t RawlogFrames::frames() const { return impl_->frames; }
+std::optional<Eigen::Isometry3d> RawlogFrames::knownStart() const { return impl_->knownStart; }
 
 bool RawlogFrames::next(RgbdInput& frame, RgbdCamera& camera) {
   Impl& im = *impl_;
@@ -53,6 +57,11 @@ bool RawlogFrames::next(RgbdInput& frame, RgbdCamera& camera) {
       im.lastFrameTime = f.timestamp;
       ++im.frames;
       return true;
+    }
+    if (const auto comment = std::dynamic_pointer_cast<mrpt::obs::CObservationComment>(obs)) {
+      const auto start = render::parseRecordingStart(comment->text, im.path + ": observation " + std::to_string(im.objects));
+      if (start) im.knownStart = opticalPoseInWorld(render::composeOnCar(start->car_start, start->sensor_on_car));
+      continue;
     }
     if (const auto gt = std::dynamic_pointer_cast<mrpt::obs::CObservationRobotPose>(obs)) {
       const double t = mrpt::Clock::toDouble(gt->timestamp);

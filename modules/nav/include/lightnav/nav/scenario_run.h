@@ -28,6 +28,9 @@ struct RunResult {
   double ate_rmse_m = 0;       // camera positions, TUM ATE (after the rigid alignment)
   double max_pose_error_m = 0; // largest planar error of the car pose the controller saw (no alignment)
   std::size_t tracked_frames = 0, lost_frames = 0;
+  // The tracker's camera poses of its tracked frames, TUM text (tracker.txt; `lightnav track --rawlog
+  // --known-start` of the recording reproduces it).
+  std::string tracker_tum;
   // With --atlas and vslam: the first pose found in the atlas against the truth (NaN if never).
   double reloc_error_m = 0, reloc_error_deg = 0, reloc_time_s = 0;
   // With vslam: frames relocalised in the atlas (the first one included), times tracking was lost

@@ -6,6 +6,7 @@
 // estimate is "not ok". Without an atlas, a tracker lost long enough starts a new map at its last
 // pose: a guess (the car may have been moved), so from then on every estimate is "not ok" too.
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "lightnav/common/geometry.h"
@@ -55,6 +56,9 @@ class VisualLocalizer {
   long firstRelocalizedFrame() const { return first_relocalized_; }
   // The tracker's map so far as an atlas.
   vslam::Atlas atlas() const;
+  // The tracker's camera poses (T_wc) of the tracked frames as TUM text, stamped like a recording
+  // (kSimulationEpoch + t): what `lightnav track --rawlog --known-start` writes for its recording.
+  std::string trackedTrajectoryTum() const;
 
  private:
   struct Impl;

@@ -42,6 +42,8 @@ class RawlogWriter {
   // Appends a CObservationRobotPose with the true pose of the car (zero covariance).
   void writeGroundTruth(double timestamp, const Pose2& truePose,
                         const std::string& sensorLabel = kDefaultGroundTruthSensorLabel);
+  // Appends a CObservationComment holding `text` (e.g. recording_start.h's line).
+  void writeComment(double timestamp, const std::string& text, const std::string& sensorLabel);
 
   // Flushes, closes and renames the temporary file onto path(). Throws lightnav::Error on failure.
   void close();

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,7 +32,8 @@ render::Pose3 sensorPoseOfOptical(const Eigen::Isometry3d& T_wc);
 // render::RawlogReader, so both rawlog formats, gzip or not) as tracker input, with timestamps in
 // UNIX time as stored. Ground truth, when the log has it (lightnav recordings): each
 // CObservationRobotPose stamped like the frame before it gives the car's pose, composed with that
-// frame's sensor pose into the camera's optical frame in the world.
+// frame's sensor pose into the camera's optical frame in the world. The start comment of a
+// lightnav recording gives the pose its tracker started from.
 // Throws lightnav::Error "FILE: ..." for a missing, damaged or truncated log, an observation without
 // a range image, or frames whose camera intrinsics change within the log.
 class RawlogFrames {
@@ -43,6 +45,9 @@ class RawlogFrames {
 
   // The next frame and its camera (cameraFor its intrinsics); false at the end of the log.
   bool next(RgbdInput& frame, RgbdCamera& camera);
+  // The camera's known start pose (T_wc) from the log's start comment (render/recording_start.h),
+  // once it has been read (it precedes the first frame of lightnav recordings); nullopt without one.
+  std::optional<Eigen::Isometry3d> knownStart() const;
   const std::vector<StampedPose>& groundTruth() const;  // read so far
   std::size_t frames() const;                           // returned so far
 
