@@ -1,0 +1,65 @@
+#pragma once
+// The local planner's view of what the map does not hold: obstacles seen in the camera's depth
+// frames that are neither walls nor mapped obstacles (a new box, a moving one). Depth frames are
+// fused at the pose the car believes it has into an occupancy grid (mapping::GridBuilder: hits in a
+// height band, free space along each bearing, so a box that moves on is cleared again); its occupied
+// cells away from the walls and the mapped obstacles are grouped into rectangles (the mapping's
+// obstacle extraction), each handed out as its covering circles. A group found again near where it
+// was a moment earlier gets a velocity from the displacement, so the local planner can predict where
+// a moving obstacle will be.
+#include <memory>
+#include <vector>
+
+#include "lightnav/local/local_problem.h"
+#include "lightnav/mapping/occupancy_grid.h"
+#include "lightnav/planning/problem.h"
+#include "lightnav/render/rgbd_frame.h"
+
+namespace lightnav::nav {
+
+struct LocalObstacleLayerOptions {
+  double resolution = 0.05;    // cell side of the layer's grid (m)
+  double range = 3.0;          // depth points farther than this (horizontal) are not used (m)
+  double z_min = 0.05;         // lowest obstacle point (m): above the floor's noise
+  // Highest obstacle point (m): what a car this low can hit. Free space is proven only where the
+  // view spans the whole band, which with a low camera starts nearer for a lower band (0.5 m: about
+  // 0.5 m ahead of the D435i mount), so a box that moved on is cleared up close too.
+  double z_max = 0.5;
+  int pixel_stride = 8;        // every n-th depth pixel in both image directions
+  // Occupied cells within this of a mapped obstacle's rectangle belong to it (m): mapping and
+  // localisation errors, the sensor's noise.
+  double known_margin = 0.15;
+  double wall_margin = 0.15;   // cells this close to the room's walls are walls (m)
+  double min_area = 0.01;      // smaller groups of cells are noise (m^2)
+  // Velocities: a group's centre is compared with the nearest centre of the groups found about
+  // `velocity_window` earlier (within `association_distance`, else it is new and static). A static
+  // box's centre creeps while more of it comes into view, so speeds under `min_speed` count as zero.
+  bool estimate_velocity = true;
+  double velocity_window = 0.5;      // (s)
+  double association_distance = 0.4; // (m)
+  double min_speed = 0.15;           // (m/s)
+  double max_speed = 1.0;            // estimated speeds above this are clamped (m/s)
+};
+
+class LocalObstacleLayer {
+ public:
+  // A layer over the room (walls at `room`), ignoring what `known` (the planner's map) holds.
+  LocalObstacleLayer(const mapping::MapExtent& room, std::vector<planning::MapObstacle> known,
+                     const LocalObstacleLayerOptions& options);
+  ~LocalObstacleLayer();
+  LocalObstacleLayer(LocalObstacleLayer&&) noexcept;
+  LocalObstacleLayer& operator=(LocalObstacleLayer&&) noexcept;
+
+  // Fuses one depth frame, its camera at `cameraInWorld` (the pose the car believes, MRPT convention).
+  void addFrame(const render::RgbdFrame& frame, const render::Pose3& cameraInWorld);
+  // The unmapped obstacles as discs at the time of the latest frame, with velocities. Recomputed
+  // only when frames were added since the last call.
+  const std::vector<local::LocalObstacle>& obstacles();
+  std::size_t framesAdded() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lightnav::nav

@@ -1,0 +1,136 @@
+#include "lightnav/nav/local_obstacle_layer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <limits>
+
+#include "lightnav/mapping/circle_cover.h"
+#include "lightnav/mapping/grid_builder.h"
+#include "lightnav/mapping/obstacle_extraction.h"
+
+namespace lightnav::nav {
+namespace {
+
+mapping::GridBuilderOptions gridOptions(const LocalObstacleLayerOptions& o) {
+  mapping::GridBuilderOptions g;
+  g.resolution = o.resolution;
+  g.z_min = o.z_min;
+  g.z_max = o.z_max;
+  g.range_max = o.range;
+  g.pixel_stride = o.pixel_stride;
+  g.fill_holes_max_area = 0;  // a box seen from one side is a line of cells; nothing to fill
+  return g;
+}
+
+// Cells that belong to a mapped obstacle (its rectangle grown by `margin`): never "new".
+std::vector<bool> knownCells(const mapping::OccupancyGrid& grid, const std::vector<planning::MapObstacle>& known,
+                             double margin) {
+  std::vector<bool> mask(grid.cellCount(), false);
+  for (int cy = 0; cy < grid.height; ++cy)
+    for (int cx = 0; cx < grid.width; ++cx) {
+      const Vec2 c = grid.cellCenter(cx, cy);
+      for (const planning::MapObstacle& o : known)
+        if (pointRectDistance(c, o.rect) <= margin) {
+          mask[grid.index(cx, cy)] = true;
+          break;
+        }
+    }
+  return mask;
+}
+
+struct Group {
+  Vec2 center;
+  std::vector<Circle> circles;
+};
+
+}  // namespace
+
+struct LocalObstacleLayer::Impl {
+  LocalObstacleLayerOptions options;
+  mapping::MapExtent room;
+  mapping::GridBuilder builder;
+  std::vector<bool> known;
+  mapping::ObstacleExtractionOptions extraction;
+  std::size_t frames = 0, frames_at_query = 0;
+  double latest_t = 0;
+  std::deque<std::pair<double, std::vector<Vec2>>> history;  // group centres of earlier queries
+  std::vector<local::LocalObstacle> obstacles;
+
+  Impl(const mapping::MapExtent& r, const std::vector<planning::MapObstacle>& k, const LocalObstacleLayerOptions& o)
+      : options(o), room(r), builder(r, gridOptions(o)) {
+    known = knownCells(builder.grid(), k, o.known_margin);
+    extraction.merge_distance = 2 * o.resolution;
+    extraction.min_obstacle_area = o.min_area;
+    extraction.wall_margin = o.wall_margin;
+  }
+
+  std::vector<Group> groups() const {
+    mapping::OccupancyGrid grid = builder.grid();
+    for (std::size_t i = 0; i < grid.cellCount(); ++i)
+      if (known[i]) grid.occupancy[i] = 0.0f;
+    const mapping::CircleCoverOptions cover{mapping::CircleCover::Multiple, 8};
+    std::vector<Group> out;
+    for (const mapping::ExtractedObstacle& e : mapping::extractObstacles(grid, extraction, room))
+      out.push_back({e.rect.center, mapping::coverCircles(e.rect, cover)});
+    return out;
+  }
+
+  // Velocity of a group at `c` now, against the centres seen about one window earlier.
+  Vec2 velocityOf(const Vec2& c, double t) const {
+    if (!options.estimate_velocity) return {};
+    const std::pair<double, std::vector<Vec2>>* past = nullptr;
+    for (const auto& h : history)
+      if (t - h.first >= options.velocity_window) past = &h;  // the newest one at least a window old
+    if (!past || t - past->first <= 0) return {};
+    double best = options.association_distance;
+    const Vec2* match = nullptr;
+    for (const Vec2& p : past->second)
+      if ((p - c).norm() < best) best = (p - c).norm(), match = &p;
+    if (!match) return {};
+    Vec2 v = (c - *match) * (1.0 / (t - past->first));
+    const double speed = v.norm();
+    if (speed < options.min_speed) return {};
+    if (speed > options.max_speed) v = v * (options.max_speed / speed);
+    return v;
+  }
+
+  void update() {
+    const double t = latest_t;
+    const std::vector<Group> found = groups();
+    obstacles.clear();
+    std::vector<Vec2> centres;
+    for (const Group& g : found) {
+      const Vec2 v = velocityOf(g.center, t);
+      for (const Circle& c : g.circles) obstacles.push_back({c.center, c.radius, v});
+      centres.push_back(g.center);
+    }
+    history.emplace_back(t, std::move(centres));
+    while (history.size() > 2 && t - history[1].first >= options.velocity_window) history.pop_front();
+  }
+};
+
+LocalObstacleLayer::LocalObstacleLayer(const mapping::MapExtent& room, std::vector<planning::MapObstacle> known,
+                                       const LocalObstacleLayerOptions& options)
+    : impl_(std::make_unique<Impl>(room, known, options)) {}
+LocalObstacleLayer::~LocalObstacleLayer() = default;
+LocalObstacleLayer::LocalObstacleLayer(LocalObstacleLayer&&) noexcept = default;
+LocalObstacleLayer& LocalObstacleLayer::operator=(LocalObstacleLayer&&) noexcept = default;
+
+void LocalObstacleLayer::addFrame(const render::RgbdFrame& frame, const render::Pose3& cameraInWorld) {
+  impl_->builder.insert(frame, cameraInWorld);
+  impl_->latest_t = frame.timestamp;
+  ++impl_->frames;
+}
+
+const std::vector<local::LocalObstacle>& LocalObstacleLayer::obstacles() {
+  if (impl_->frames != impl_->frames_at_query) {
+    impl_->update();
+    impl_->frames_at_query = impl_->frames;
+  }
+  return impl_->obstacles;
+}
+
+std::size_t LocalObstacleLayer::framesAdded() const { return impl_->frames; }
+
+}  // namespace lightnav::nav
