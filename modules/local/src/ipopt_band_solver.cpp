@@ -12,13 +12,14 @@ using Ipopt::Number;
 
 class BandTnlp : public Ipopt::TNLP {
  public:
-  BandTnlp(const TebNlp& nlp, const std::vector<double>& start) : nlp_(nlp), start_(start) {}
+  BandTnlp(const TebNlp& nlp, const std::vector<double>& start, const Multipliers* multipliers, bool exactHessian)
+      : nlp_(nlp), start_(start), multipliers_(multipliers), exact_(exactHessian) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
     n = nlp_.variables();
     m = nlp_.constraints();
     nnz_jac = nlp_.jacobianNonZeros();
-    nnz_h = 0;  // limited-memory quasi-Newton
+    nnz_h = exact_ ? nlp_.hessianNonZeros() : 0;
     style = TNLP::C_STYLE;
     return true;
   }
@@ -26,8 +27,15 @@ class BandTnlp : public Ipopt::TNLP {
     nlp_.bounds(xl, xu, gl, gu);
     return true;
   }
-  bool get_starting_point(Index n, bool, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
+  bool get_starting_point(Index n, bool, Number* x, bool initZ, Number* zL, Number* zU, Index m, bool initLambda,
+                          Number* lambda) override {
     std::copy(start_.begin(), start_.begin() + n, x);
+    if ((initZ || initLambda) && !multipliers_) return false;
+    if (initZ) {
+      std::copy(multipliers_->zL.begin(), multipliers_->zL.begin() + n, zL);
+      std::copy(multipliers_->zU.begin(), multipliers_->zU.begin() + n, zU);
+    }
+    if (initLambda) std::copy(multipliers_->lambda.begin(), multipliers_->lambda.begin() + m, lambda);
     return true;
   }
   bool eval_f(Index, const Number* x, bool, Number& f) override {
@@ -47,20 +55,29 @@ class BandTnlp : public Ipopt::TNLP {
     else nlp_.jacobianStructure(iRow, jCol);
     return true;
   }
-  bool eval_h(Index, const Number*, bool, Number, Index, const Number*, bool, Index, Index*, Index*,
-              Number*) override {
-    return false;  // not called with hessian_approximation = limited-memory
+  bool eval_h(Index, const Number* x, bool, Number sigma, Index, const Number* lambda, bool, Index, Index* iRow,
+              Index* jCol, Number* values) override {
+    if (!exact_) return false;  // not called with hessian_approximation = limited-memory
+    if (values) nlp_.hessianValues(x, sigma, lambda, values);
+    else nlp_.hessianStructure(iRow, jCol);
+    return true;
   }
-  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index,
-                         const Number*, const Number*, Number, const Ipopt::IpoptData*,
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* zL, const Number* zU, Index m,
+                         const Number*, const Number* lambda, Number, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
     solution.assign(x, x + n);
+    final.zL.assign(zL, zL + n);
+    final.zU.assign(zU, zU + n);
+    final.lambda.assign(lambda, lambda + m);
   }
   std::vector<double> solution;
+  Multipliers final;
 
  private:
   const TebNlp& nlp_;
   const std::vector<double>& start_;
+  const Multipliers* multipliers_;
+  bool exact_;
 };
 
 std::string statusName(Ipopt::ApplicationReturnStatus st) {
@@ -82,10 +99,12 @@ std::string statusName(Ipopt::ApplicationReturnStatus st) {
 
 struct IpoptBandSolver::Impl {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  bool exactHessian = true;
 };
 
 IpoptBandSolver::IpoptBandSolver(const TebOptions& options) : impl_(std::make_unique<Impl>()) {
   impl_->app = IpoptApplicationFactory();
+  impl_->exactHessian = options.exact_hessian;
   auto& o = *impl_->app->Options();
   o.SetIntegerValue("print_level", 0);
   o.SetStringValue("sb", "yes");  // no banner
@@ -94,18 +113,26 @@ IpoptBandSolver::IpoptBandSolver(const TebOptions& options) : impl_(std::make_un
   o.SetNumericValue("acceptable_tol", 10 * options.solver_tolerance);
   o.SetNumericValue("acceptable_constr_viol_tol", options.solver_tolerance);
   o.SetIntegerValue("max_iter", options.max_iterations);
-  o.SetStringValue("hessian_approximation", "limited-memory");
-  o.SetStringValue("mu_strategy", "adaptive");
-  o.SetIntegerValue("mumps_mem_percent", 5);
+  o.SetStringValue("hessian_approximation", options.exact_hessian ? "exact" : "limited-memory");
+  o.SetStringValue("mu_strategy", "monotone");
+  // Warm starts: keep the carried-over point and multipliers nearly where they are.
+  o.SetNumericValue("warm_start_bound_push", 1e-6);
+  o.SetNumericValue("warm_start_bound_frac", 1e-6);
+  o.SetNumericValue("warm_start_slack_bound_push", 1e-6);
+  o.SetNumericValue("warm_start_slack_bound_frac", 1e-6);
+  o.SetNumericValue("warm_start_mult_bound_push", 1e-6);
   impl_->app->Initialize();
 }
 
 IpoptBandSolver::~IpoptBandSolver() = default;
 
-BandSolve IpoptBandSolver::solve(const TebNlp& nlp, const std::vector<double>& start, bool warm) {
+BandSolve IpoptBandSolver::solve(const TebNlp& nlp, const std::vector<double>& start, bool warm,
+                                 const Multipliers* multipliers) {
   BandSolve out;
-  impl_->app->Options()->SetNumericValue("mu_init", warm ? 1e-3 : 0.1);
-  Ipopt::SmartPtr<BandTnlp> tnlp = new BandTnlp(nlp, start);
+  auto& o = *impl_->app->Options();
+  o.SetNumericValue("mu_init", multipliers ? 1e-5 : warm ? 1e-3 : 0.1);
+  o.SetStringValue("warm_start_init_point", multipliers ? "yes" : "no");
+  Ipopt::SmartPtr<BandTnlp> tnlp = new BandTnlp(nlp, start, multipliers, impl_->exactHessian);
   Ipopt::ApplicationReturnStatus st = Ipopt::Internal_Error;
   try {
     st = impl_->app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
@@ -114,6 +141,7 @@ BandSolve IpoptBandSolver::solve(const TebNlp& nlp, const std::vector<double>& s
     return out;
   }
   out.x = tnlp->solution;
+  out.multipliers = tnlp->final;
   const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = impl_->app->Statistics();
   if (IsValid(stats)) out.iterations = stats->IterationCount();
   out.status = statusName(st);

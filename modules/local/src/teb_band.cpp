@@ -14,9 +14,22 @@ constexpr std::size_t kPruneLookahead = 10;
 // Fresh and resized bands space poses at most this share of max_pose_separation apart, so the
 // optimiser has room before the separation constraint binds.
 constexpr double kSpacingShare = 0.9;
+// Pruning shortens the first interval with the first segment, to at most this share of it.
+constexpr double kMinShare = 0.05;
 
 double segmentLength(const TebBand& b, std::size_t k) {
   return (b.poses[k + 1].position() - b.poses[k].position()).norm();
+}
+
+// Inserts the midpoint pose into interval k, halving its dt (and marks it new in `origin`).
+void splitInterval(TebBand& band, std::size_t k, std::vector<int>& origin) {
+  origin.insert(origin.begin() + long(k) + 1, -1);
+  const Pose2& a = band.poses[k];
+  const Pose2& b = band.poses[k + 1];
+  const Pose2 mid{0.5 * (a.x + b.x), 0.5 * (a.y + b.y), 0.5 * (a.theta + b.theta)};
+  band.poses.insert(band.poses.begin() + long(k) + 1, mid);
+  band.dt[k] *= 0.5;
+  band.dt.insert(band.dt.begin() + long(k) + 1, band.dt[k]);
 }
 
 }  // namespace
@@ -92,7 +105,7 @@ Vec2 pointAlong(const std::vector<Vec2>& polyline, double distance) {
 }
 
 TebBand initialBand(const Pose2& start, const std::vector<Vec2>& path, double v_start, double v_max,
-                    bool end_at_rest, const TebOptions& o) {
+                    bool end_at_rest, const TebOptions& o, double pace) {
   std::vector<Vec2> route{start.position()};
   for (const auto& p : path)
     if ((p - route.back()).norm() > 1e-9) route.push_back(p);
@@ -117,13 +130,13 @@ TebBand initialBand(const Pose2& start, const std::vector<Vec2>& path, double v_
     double v = std::min(v_max, std::sqrt(v_start * v_start + 2 * o.acc_lim_x * mid));
     if (end_at_rest) v = std::min(v, std::sqrt(2 * o.acc_lim_x * std::max(0.0, length - mid)));
     v = std::max(v, 0.1 * v_max);
-    band.dt.push_back(std::clamp(ds / v, o.dt_min, o.dt_max));
+    band.dt.push_back(std::clamp(pace * ds / v, o.dt_min, o.dt_max));
   }
   return band;
 }
 
-bool pruneBand(TebBand& band, const Pose2& start, double max_distance) {
-  if (band.poses.size() < 2) return false;
+int pruneBand(TebBand& band, const Pose2& start, double max_distance) {
+  if (band.poses.size() < 2) return -1;
   const std::size_t look = std::min(band.poses.size() - 1, kPruneLookahead);
   std::size_t nearest = 0;
   double best = (band.poses[0].position() - start.position()).norm();
@@ -134,19 +147,24 @@ bool pruneBand(TebBand& band, const Pose2& start, double max_distance) {
       nearest = i;
     }
   }
-  if (best > max_distance || band.poses.size() - nearest < 2) return false;
+  if (best > max_distance || band.poses.size() - nearest < 2) return -1;
   band.poses.erase(band.poses.begin(), band.poses.begin() + long(nearest));
   band.dt.erase(band.dt.begin(), band.dt.begin() + long(nearest));
   // Keep the headings continuous through the new start, then shift the band by whole turns so s_0's
   // heading is the car's own (bounded values over many cycles).
   const double startTheta = unwrapNear(start.theta, band.poses[0].theta);
   const double shift = start.theta - startTheta;
+  // The car is part-way along the first segment: its interval shrinks with it (same speed).
+  const double before = segmentLength(band, 0);
   band.poses[0] = {start.x, start.y, startTheta};
+  if (before > 1e-9) band.dt[0] *= std::clamp(segmentLength(band, 0) / before, kMinShare, 1.0);
   for (auto& p : band.poses) p.theta += shift;
-  return true;
+  return int(nearest);
 }
 
-void resizeBand(TebBand& band, const TebOptions& o) {
+bool resizeBand(TebBand& band, const TebOptions& o, std::vector<int>* originOut) {
+  std::vector<int> origin(band.poses.size());
+  for (std::size_t i = 0; i < origin.size(); ++i) origin[i] = int(i);
   const double hi = o.dt_ref + o.dt_hysteresis, lo = o.dt_ref - o.dt_hysteresis;
   // A few passes: merging two short intervals can make one long enough to split again.
   for (int pass = 0; pass < 3; ++pass) {
@@ -154,20 +172,17 @@ void resizeBand(TebBand& band, const TebOptions& o) {
     for (std::size_t k = 0; k < band.dt.size(); ++k) {
       const int n = int(band.poses.size());
       const double longest = kSpacingShare * o.max_pose_separation;
-      if ((band.dt[k] > hi || segmentLength(band, k) > longest) && n < o.max_samples) {
-        const Pose2& a = band.poses[k];
-        const Pose2& b = band.poses[k + 1];
-        const Pose2 mid{0.5 * (a.x + b.x), 0.5 * (a.y + b.y), 0.5 * (a.theta + b.theta)};
-        const double half = 0.5 * band.dt[k];
-        band.poses.insert(band.poses.begin() + long(k) + 1, mid);
-        band.dt[k] = half;
-        band.dt.insert(band.dt.begin() + long(k) + 1, half);
+      // By length only past the hard bound itself (the end's segment after the end moved): a solved
+      // band may use all of it.
+      if ((band.dt[k] > hi || segmentLength(band, k) > o.max_pose_separation) && n < o.max_samples) {
+        splitInterval(band, k, origin);
         changed = true;
       } else if (band.dt[k] < lo && n > o.min_samples && band.dt.size() >= 2) {
         // Remove the pose after the interval, or before it for the last one (the end stays).
         const std::size_t first = k + 1 < band.dt.size() ? k : k - 1;
         if ((band.poses[first + 2].position() - band.poses[first].position()).norm() > longest) continue;
         band.poses.erase(band.poses.begin() + long(first) + 1);
+        origin.erase(origin.begin() + long(first) + 1);
         band.dt[first] += band.dt[first + 1];
         band.dt.erase(band.dt.begin() + long(first) + 1);
         changed = true;
@@ -175,6 +190,14 @@ void resizeBand(TebBand& band, const TebOptions& o) {
     }
     if (!changed) break;
   }
+  // A pruned band can be left with fewer than min_samples poses: split its longest intervals.
+  while (int(band.poses.size()) < o.min_samples && !band.dt.empty()) {
+    splitInterval(band, std::size_t(std::max_element(band.dt.begin(), band.dt.end()) - band.dt.begin()), origin);
+  }
+  bool changed = false;
+  for (std::size_t i = 0; i < origin.size(); ++i) changed = changed || origin[i] != int(i);
+  if (originOut) *originOut = std::move(origin);
+  return changed;
 }
 
 }  // namespace lightnav::local

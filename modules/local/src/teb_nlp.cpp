@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "second_order.h"
+
 namespace lightnav::local {
 namespace {
 
@@ -143,7 +145,12 @@ TebNlp::TebNlp(TebNlpSetup setup, const TebBand& initial) : s_(std::move(setup))
     x0_[std::size_t(3 * i + 1)] = initial.poses[std::size_t(i)].y;
     x0_[std::size_t(3 * i + 2)] = initial.poses[std::size_t(i)].theta;
   }
-  for (int k = 0; k + 1 < poses_; ++k) x0_[std::size_t(dtIndex(k))] = initial.dt[std::size_t(k)];
+  double time = 0;
+  for (int k = 0; k + 1 < poses_; ++k) {
+    x0_[std::size_t(dtIndex(k))] = initial.dt[std::size_t(k)];
+    time += initial.dt[std::size_t(k)];
+    x0_[std::size_t(timeIndex(k + 1))] = time;
+  }
 
   crossPoint_.resize(std::size_t(poses_));
   crossNormal_.resize(std::size_t(poses_));
@@ -154,23 +161,24 @@ TebNlp::TebNlp(TebNlpSetup setup, const TebBand& initial) : s_(std::move(setup))
   }
 
   for (int k = 0; k + 1 < poses_; ++k) {
-    rows_.push_back({Kind::Kinematics, k, -1, 0, 0});
-    rows_.push_back({Kind::Forward, k, -1, 0, 0});
-    rows_.push_back({Kind::Separation, k, -1, 0, 0});
-    rows_.push_back({Kind::Velocity, k, -1, 0, 0});
-    rows_.push_back({Kind::AngularVelocity, k, -1, 0, 0});
+    rows_.push_back({Kind::Kinematics, k, -1, 0, 0, 0});
+    rows_.push_back({Kind::Forward, k, -1, 0, 0, 0});
+    rows_.push_back({Kind::Separation, k, -1, 0, 0, 0});
+    rows_.push_back({Kind::Velocity, k, -1, 0, 0, 0});
+    rows_.push_back({Kind::AngularVelocity, k, -1, 0, 0, 0});
+    rows_.push_back({Kind::Time, k, -1, 0, 0, 0});
   }
-  rows_.push_back({Kind::AccelerationStart, 0, -1, 0, 0});
-  rows_.push_back({Kind::AngularAccelerationStart, 0, -1, 0, 0});
+  rows_.push_back({Kind::AccelerationStart, 0, -1, 0, 0, 0});
+  rows_.push_back({Kind::AngularAccelerationStart, 0, -1, 0, 0, 0});
   for (int k = 0; k + 2 < poses_; ++k) {
-    rows_.push_back({Kind::Acceleration, k, -1, 0, 0});
-    rows_.push_back({Kind::AngularAcceleration, k, -1, 0, 0});
+    rows_.push_back({Kind::Acceleration, k, -1, 0, 0, 0});
+    rows_.push_back({Kind::AngularAcceleration, k, -1, 0, 0, 0});
   }
   if (s_.end_at_rest) {
-    rows_.push_back({Kind::AccelerationEnd, poses_ - 2, -1, 0, 0});
-    rows_.push_back({Kind::AngularAccelerationEnd, poses_ - 2, -1, 0, 0});
+    rows_.push_back({Kind::AccelerationEnd, poses_ - 2, -1, 0, 0, 0});
+    rows_.push_back({Kind::AngularAccelerationEnd, poses_ - 2, -1, 0, 0, 0});
   }
-  for (const auto& [pose, obstacle] : s_.pairs) rows_.push_back({Kind::Obstacle, pose, obstacle, 0, 0});
+  for (const auto& [pose, obstacle] : s_.pairs) rows_.push_back({Kind::Obstacle, pose, obstacle, 0, 0, 0});
 
   // The sparsity pattern depends on indices only: one evaluation at x0 sizes every row.
   Term t;
@@ -181,6 +189,7 @@ TebNlp::TebNlp(TebNlpSetup setup, const TebBand& initial) : s_(std::move(setup))
     r.count = int(t.var.size());
     nonZeros_ += r.count;
   }
+  buildHessianStructure();
 }
 
 void TebNlp::evalRow(const Row& r, const double* x, Term& t) const {
@@ -223,24 +232,186 @@ void TebNlp::evalRow(const Row& r, const double* x, Term& t) const {
     case Kind::AngularAccelerationStart: t.assign(e.accelerationFrom(s_.omega_start, angular)); return;
     case Kind::AngularAcceleration: t.assign(e.acceleration(k, angular)); return;
     case Kind::AngularAccelerationEnd: t.assign(e.accelerationToRest(angular)); return;
+    case Kind::Time:
+      t.value = x[timeIndex(k + 1)] - x[timeIndex(k)] - x[dtIndex(k)];
+      t.push(timeIndex(k), -1);
+      t.push(timeIndex(k + 1), 1);
+      t.push(dtIndex(k), -1);
+      return;
     case Kind::Obstacle: {
       const LocalObstacle& o = s_.obstacles[std::size_t(r.obstacle)];
       const bool moving = o.velocity.x != 0 || o.velocity.y != 0;
-      double time = 0;
-      if (moving)
-        for (int j = 0; j < k; ++j) time += e.dt(j);
+      const double time = x[timeIndex(k)];
       const double ex = x[e.px(k)] - (o.center.x + o.velocity.x * time);
       const double ey = x[e.py(k)] - (o.center.y + o.velocity.y * time);
       const double dist = std::sqrt(ex * ex + ey * ey + kLengthEps * kLengthEps);
       t.value = dist;
       t.push(e.px(k), ex / dist);
       t.push(e.py(k), ey / dist);
-      if (moving) {
-        const double dTime = -(ex * o.velocity.x + ey * o.velocity.y) / dist;
-        for (int j = 0; j < k; ++j) t.push(e.pdt(j), dTime);
-      }
+      if (moving) t.push(timeIndex(k), -(ex * o.velocity.x + ey * o.velocity.y) / dist);
       return;
     }
+  }
+}
+
+int TebNlp::localVariables(const Row& r, int* v) const {
+  const int k = r.k;
+  auto pose = [&](int at, int i, bool heading) {
+    v[at] = 3 * i;
+    v[at + 1] = 3 * i + 1;
+    if (heading) v[at + 2] = 3 * i + 2;
+  };
+  switch (r.kind) {
+    case Kind::Kinematics: pose(0, k, true); pose(3, k + 1, true); return 6;
+    case Kind::Forward: pose(0, k, true); pose(3, k + 1, false); return 5;
+    case Kind::Separation: pose(0, k, false); pose(2, k + 1, false); return 4;
+    case Kind::Velocity:
+    case Kind::AccelerationStart:
+    case Kind::AccelerationEnd: pose(0, k, false); pose(2, k + 1, false); v[4] = dtIndex(k); return 5;
+    case Kind::Acceleration:
+      pose(0, k, false); pose(2, k + 1, false); pose(4, k + 2, false);
+      v[6] = dtIndex(k);
+      v[7] = dtIndex(k + 1);
+      return 8;
+    case Kind::AngularVelocity:
+    case Kind::AngularAccelerationStart:
+    case Kind::AngularAccelerationEnd: v[0] = 3 * k + 2; v[1] = 3 * k + 5; v[2] = dtIndex(k); return 3;
+    case Kind::AngularAcceleration:
+      v[0] = 3 * k + 2; v[1] = 3 * k + 5; v[2] = 3 * k + 8; v[3] = dtIndex(k); v[4] = dtIndex(k + 1);
+      return 5;
+    case Kind::Time: return 0;  // linear
+    case Kind::Obstacle: {
+      const LocalObstacle& o = s_.obstacles[std::size_t(r.obstacle)];
+      pose(0, k, false);
+      if (o.velocity.x == 0 && o.velocity.y == 0) return 2;
+      v[2] = timeIndex(k);
+      return 3;
+    }
+  }
+  return 0;
+}
+
+namespace {
+
+// Row functions on SecondOrder arguments in localVariables' order: value, gradient and Hessian.
+SecondOrder rowFunction(TebNlp::Kind kind, int n, const SecondOrder* a, double vStart, double omegaStart,
+                        const LocalObstacle* obstacle) {
+  using K = TebNlp::Kind;
+  auto length = [&](int i0) {  // |p1 - p0| of positions at a[i0..i0+3]
+    const SecondOrder dx = a[i0 + 2] - a[i0], dy = a[i0 + 3] - a[i0 + 1];
+    return sqrt(dx * dx + dy * dy + SecondOrder::constant(n, kLengthEps * kLengthEps));
+  };
+  switch (kind) {
+    case K::Kinematics: {
+      const SecondOrder dx = a[3] - a[0], dy = a[4] - a[1];
+      return (cos(a[2]) + cos(a[5])) * dy - (sin(a[2]) + sin(a[5])) * dx;
+    }
+    case K::Forward: return cos(a[2]) * (a[3] - a[0]) + sin(a[2]) * (a[4] - a[1]);
+    case K::Separation: return length(0);
+    case K::Velocity: return length(0) / a[4];
+    case K::AccelerationStart: return (length(0) / a[4] - vStart) / a[4];
+    case K::AccelerationEnd: return (-1.0) * (length(0) / (a[4] * a[4]));
+    case K::Acceleration: {
+      // positions p_k, p_k+1, p_k+2 at a[0..5]; the second segment's length from a[2..5]
+      const SecondOrder v0 = length(0) / a[6], v1 = length(2) / a[7];
+      return 2.0 * ((v1 - v0) / (a[6] + a[7]));
+    }
+    case K::AngularVelocity: return (a[1] - a[0]) / a[2];
+    case K::AngularAccelerationStart: return ((a[1] - a[0]) / a[2] - omegaStart) / a[2];
+    case K::AngularAccelerationEnd: return (-1.0) * ((a[1] - a[0]) / (a[2] * a[2]));
+    case K::AngularAcceleration: {
+      const SecondOrder w0 = (a[1] - a[0]) / a[3], w1 = (a[2] - a[1]) / a[4];
+      return 2.0 * ((w1 - w0) / (a[3] + a[4]));
+    }
+    case K::Obstacle: {
+      const LocalObstacle& o = *obstacle;
+      SecondOrder ex = a[0] - o.center.x, ey = a[1] - o.center.y;
+      if (n == 3) {
+        ex = ex - o.velocity.x * a[2];
+        ey = ey - o.velocity.y * a[2];
+      }
+      return sqrt(ex * ex + ey * ey + SecondOrder::constant(n, kLengthEps * kLengthEps));
+    }
+    case K::Time: break;
+  }
+  return SecondOrder::constant(n, 0);
+}
+
+bool isAcceleration(TebNlp::Kind k) {
+  return k == TebNlp::Kind::AccelerationStart || k == TebNlp::Kind::Acceleration || k == TebNlp::Kind::AccelerationEnd;
+}
+bool isAngularAcceleration(TebNlp::Kind k) {
+  return k == TebNlp::Kind::AngularAccelerationStart || k == TebNlp::Kind::AngularAcceleration ||
+         k == TebNlp::Kind::AngularAccelerationEnd;
+}
+
+}  // namespace
+
+void TebNlp::buildHessianStructure() {
+  const int nv = variables();
+  std::vector<int> table(std::size_t(nv) * std::size_t(nv), -1);  // (row, col) -> slot
+  auto slot = [&](int i, int j) {
+    if (i < j) std::swap(i, j);
+    int& s = table[std::size_t(i) * std::size_t(nv) + std::size_t(j)];
+    if (s < 0) {
+      s = int(hessianRows_.size());
+      hessianRows_.push_back(i);
+      hessianCols_.push_back(j);
+    }
+    return s;
+  };
+  poseSlots_.assign(std::size_t(poses_), {0, 0, 0});
+  for (int i = 1; i + 1 < poses_; ++i)
+    poseSlots_[std::size_t(i)] = {slot(3 * i, 3 * i), slot(3 * i + 1, 3 * i), slot(3 * i + 1, 3 * i + 1)};
+  for (int k = 0; k + 1 < poses_; ++k) dtSlots_.push_back(slot(dtIndex(k), dtIndex(k)));
+  int vars[kMaxLocal];
+  for (auto& r : rows_) {
+    r.hessian = int(rowHessianSlots_.size());
+    const int n = localVariables(r, vars);
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b <= a; ++b) rowHessianSlots_.push_back(slot(vars[a], vars[b]));
+  }
+}
+
+void TebNlp::hessianStructure(int* rows, int* cols) const {
+  std::copy(hessianRows_.begin(), hessianRows_.end(), rows);
+  std::copy(hessianCols_.begin(), hessianCols_.end(), cols);
+}
+
+SecondOrder TebNlp::rowSecondOrder(const Row& r, const SecondOrder* local) const {
+  const LocalObstacle* o = r.kind == Kind::Obstacle ? &s_.obstacles[std::size_t(r.obstacle)] : nullptr;
+  return rowFunction(r.kind, local[0].n, local, s_.v_start, s_.omega_start, o);
+}
+
+void TebNlp::hessianValues(const double* x, double sigma, const double* lambda, double* values) const {
+  const TebOptions& o = s_.options;
+  std::fill(values, values + hessianNonZeros(), 0.0);
+  for (int i = 1; i + 1 < poses_; ++i) {  // the cross-track term: 2 w nu nu'
+    const Vec2 nu = crossNormal_[std::size_t(i)];
+    const double w = 2 * sigma * o.weight_viapoint;
+    const auto& ps = poseSlots_[std::size_t(i)];
+    values[ps[0]] += w * nu.x * nu.x;
+    values[ps[1]] += w * nu.y * nu.x;
+    values[ps[2]] += w * nu.y * nu.y;
+  }
+  for (int k = 0; k + 1 < poses_; ++k) values[dtSlots_[std::size_t(k)]] += 2 * sigma * o.weight_dt_ref;
+  int vars[kMaxLocal];
+  SecondOrder a[kMaxLocal];
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
+    const Row& row = rows_[r];
+    const int n = localVariables(row, vars);
+    if (n == 0) continue;
+    for (int i = 0; i < n; ++i) a[i] = SecondOrder::variable(n, i, x[vars[i]]);
+    const SecondOrder f = rowSecondOrder(row, a);
+    // Accelerations also enter the objective as w f^2: Hessian w (2 f f'' + 2 f' f'').
+    double w = 0;
+    if (isAcceleration(row.kind)) w = sigma * o.weight_acc_lim_x;
+    if (isAngularAcceleration(row.kind)) w = sigma * o.weight_acc_lim_theta;
+    const double curvature = lambda[r] + 2 * w * f.v;
+    const int* slots = &rowHessianSlots_[std::size_t(row.hessian)];
+    int q = 0;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j <= i; ++j, ++q) values[slots[q]] += curvature * f.h[i][j] + 2 * w * f.g[i] * f.g[j];
   }
 }
 
@@ -257,11 +428,16 @@ void TebNlp::bounds(double* xl, double* xu, double* gl, double* gu) const {
     xl[dtIndex(k)] = s_.options.dt_min;
     xu[dtIndex(k)] = s_.options.dt_max;
   }
+  for (int i = 0; i < poses_; ++i) {
+    xl[timeIndex(i)] = i == 0 ? 0.0 : -kInf;
+    xu[timeIndex(i)] = i == 0 ? 0.0 : kInf;
+  }
   const TebOptions& o = s_.options;
   for (std::size_t r = 0; r < rows_.size(); ++r) {
     double lo = -kInf, hi = kInf;
     switch (rows_[r].kind) {
-      case Kind::Kinematics: lo = hi = 0; break;
+      case Kind::Kinematics:
+      case Kind::Time: lo = hi = 0; break;
       case Kind::Forward: lo = 0; break;
       case Kind::Separation: hi = o.max_pose_separation; break;
       case Kind::Velocity: hi = s_.v_max; break;
@@ -283,7 +459,10 @@ double TebNlp::objective(const double* x) const {
   const TebOptions& o = s_.options;
   const Elements e{x, poses_};
   double f = 0;
-  for (int k = 0; k + 1 < poses_; ++k) f += o.weight_optimaltime * e.dt(k);
+  for (int k = 0; k + 1 < poses_; ++k) {
+    const double off = e.dt(k) - o.dt_ref;
+    f += o.weight_optimaltime * e.dt(k) + o.weight_dt_ref * off * off;
+  }
   for (int i = 1; i + 1 < poses_; ++i) {
     const Vec2 p{x[e.px(i)], x[e.py(i)]};
     const double c = crossNormal_[std::size_t(i)].dot(p - crossPoint_[std::size_t(i)]);
@@ -291,9 +470,7 @@ double TebNlp::objective(const double* x) const {
   }
   Term t;
   for (const auto& r : rows_) {
-    const bool linear = r.kind == Kind::AccelerationStart || r.kind == Kind::Acceleration || r.kind == Kind::AccelerationEnd;
-    const bool angular = r.kind == Kind::AngularAccelerationStart || r.kind == Kind::AngularAcceleration ||
-                         r.kind == Kind::AngularAccelerationEnd;
+    const bool linear = isAcceleration(r.kind), angular = isAngularAcceleration(r.kind);
     if (!linear && !angular) continue;
     evalRow(r, x, t);
     f += (linear ? o.weight_acc_lim_x : o.weight_acc_lim_theta) * t.value * t.value;
@@ -305,7 +482,7 @@ void TebNlp::objectiveGradient(const double* x, double* grad) const {
   const TebOptions& o = s_.options;
   const Elements e{x, poses_};
   std::fill(grad, grad + variables(), 0.0);
-  for (int k = 0; k + 1 < poses_; ++k) grad[e.pdt(k)] += o.weight_optimaltime;
+  for (int k = 0; k + 1 < poses_; ++k) grad[e.pdt(k)] += o.weight_optimaltime + 2 * o.weight_dt_ref * (e.dt(k) - o.dt_ref);
   for (int i = 1; i + 1 < poses_; ++i) {
     const Vec2 p{x[e.px(i)], x[e.py(i)]};
     const Vec2 nu = crossNormal_[std::size_t(i)];
@@ -315,9 +492,7 @@ void TebNlp::objectiveGradient(const double* x, double* grad) const {
   }
   Term t;
   for (const auto& r : rows_) {
-    const bool linear = r.kind == Kind::AccelerationStart || r.kind == Kind::Acceleration || r.kind == Kind::AccelerationEnd;
-    const bool angular = r.kind == Kind::AngularAccelerationStart || r.kind == Kind::AngularAcceleration ||
-                         r.kind == Kind::AngularAccelerationEnd;
+    const bool linear = isAcceleration(r.kind), angular = isAngularAcceleration(r.kind);
     if (!linear && !angular) continue;
     evalRow(r, x, t);
     const double w = 2 * (linear ? o.weight_acc_lim_x : o.weight_acc_lim_theta) * t.value;
@@ -350,6 +525,19 @@ void TebNlp::jacobianValues(const double* x, double* values) const {
     evalRow(r, x, t);
     std::copy(t.d.begin(), t.d.end(), values + r.offset);
   }
+}
+
+int TebNlp::previousVariable(int v, const std::vector<int>& origin, int poses) const {
+  if (v < 3 * poses_) {
+    const int i = origin[std::size_t(v / 3)];
+    return i >= 0 ? 3 * i + v % 3 : -1;
+  }
+  if (v < 4 * poses_ - 1) {
+    const int k = origin[std::size_t(v - 3 * poses_)];
+    return k >= 0 && k + 1 < poses ? 3 * poses + k : -1;
+  }
+  const int i = origin[std::size_t(v - (4 * poses_ - 1))];
+  return i >= 0 ? 4 * poses - 1 + i : -1;
 }
 
 TebBand TebNlp::band(const double* x) const {

@@ -33,12 +33,14 @@ TebOptions TebOptions::load(const Config& config) {
   o.min_obstacle_dist = s.number("min_obstacle_dist", o.min_obstacle_dist, NumberRule::between(0.0, 10.0));
   o.obstacle_range = s.number("obstacle_range", o.obstacle_range, pos);
   o.weight_optimaltime = s.number("weight_optimaltime", o.weight_optimaltime, NumberRule::atLeast(0));
+  o.weight_dt_ref = s.number("weight_dt_ref", o.weight_dt_ref, NumberRule::atLeast(0));
   o.weight_viapoint = s.number("weight_viapoint", o.weight_viapoint, NumberRule::atLeast(0));
   o.weight_acc_lim_x = s.number("weight_acc_lim_x", o.weight_acc_lim_x, NumberRule::atLeast(0));
   o.weight_acc_lim_theta = s.number("weight_acc_lim_theta", o.weight_acc_lim_theta, NumberRule::atLeast(0));
   o.max_iterations = int(s.integer("max_iterations", o.max_iterations, 1, 100000));
   o.solver_tolerance = s.number("solver_tolerance", o.solver_tolerance, NumberRule::between(1e-12, 1e-1));
   o.warm_start = s.flag("warm_start", o.warm_start);
+  o.exact_hessian = s.flag("exact_hessian", o.exact_hessian);
   s.rejectUnreadKeys();
   return o;
 }

@@ -37,19 +37,23 @@ Vec2 pointAlong(const std::vector<Vec2>& polyline, double distance);
 // A fresh band from `start` along `path` (path's last point is the band's end): poses equally spaced
 // in arc length, about one per v_max * dt_ref, headings along the path (the start's own heading
 // first), time intervals from a speed profile that accelerates from v_start at acc_lim_x (and
-// brakes to rest at the end when `end_at_rest`).
+// brakes to rest at the end when `end_at_rest`). `pace` > 1 stretches every interval by that factor
+// (a later arrival everywhere: a starting point that lets crossing obstacles pass first).
 TebBand initialBand(const Pose2& start, const std::vector<Vec2>& path, double v_start, double v_max,
-                    bool end_at_rest, const TebOptions& options);
+                    bool end_at_rest, const TebOptions& options, double pace = 1.0);
 
 // Drops the poses of a warm band behind the car (teb's updateAndPruneTEB): the pose closest to
 // `start` among the first few becomes s_0 and is replaced by `start` (its heading shifted by whole
-// turns to stay continuous with the band). Returns false, leaving the band alone, when the car is
-// farther than `max_distance` from every pose considered or too little band is left.
-bool pruneBand(TebBand& band, const Pose2& start, double max_distance);
+// turns to stay continuous with the band). Returns how many poses were dropped, or -1, leaving the
+// band alone, when the car is farther than `max_distance` from every pose considered or too little
+// band is left.
+int pruneBand(TebBand& band, const Pose2& start, double max_distance);
 
 // teb's autoResize: splits intervals above dt_ref + dt_hysteresis (inserting the midpoint pose) and
 // merges those below dt_ref - dt_hysteresis (removing a pose, never s_0 or the end), within
-// [min_samples, max_samples] poses.
-void resizeBand(TebBand& band, const TebOptions& options);
+// [min_samples, max_samples] poses (a band below min_samples gets its longest intervals split).
+// Returns true if it inserted or removed a pose. `origin` (optional) receives, per pose of the
+// resized band, its index in the band before (-1 for an inserted pose).
+bool resizeBand(TebBand& band, const TebOptions& options, std::vector<int>* origin = nullptr);
 
 }  // namespace lightnav::local

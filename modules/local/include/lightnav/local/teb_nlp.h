@@ -2,19 +2,23 @@
 // The TEB as a sparse nonlinear program, independent of the solver (the Ipopt adapter lives in
 // src/teb_planner.cpp). Public so tests can check its derivatives against finite differences.
 //
-// Variables, for a band of n poses: x_i, y_i, theta_i of every pose (index 3i..3i+2), then dt_k
-// (index 3n + k). s_0 and the end's position are fixed through equal bounds; the end's heading is free.
+// Variables, for a band of n poses: x_i, y_i, theta_i of every pose (index 3i..3i+2), dt_k (index
+// 3n + k) and the arrival times T_i (index 4n - 1 + i; T_0 = 0). s_0 and the end's position are fixed
+// through equal bounds; the end's heading is free. The times T_i are variables, tied by
+// T_k+1 = T_k + dt_k, so a moving obstacle's constraint at pose i reads x_i, y_i, T_i only and the
+// Jacobian and Hessian stay banded (with t_i = sum_{k<i} dt_k substituted they would be dense in dt).
 // Objective:
-//   weight_optimaltime sum dt_k
+//   weight_optimaltime sum dt_k + weight_dt_ref sum (dt_k - dt_ref)^2
 //   + weight_viapoint sum_{0<i<n-1} (nu_i . (p_i - q_i))^2   (cross-track distance to the reference's
 //     tangent at q_i, the reference point nearest to pose i of the initial band)
 //   + weight_acc_lim_x sum a_k^2 + weight_acc_lim_theta sum alpha_k^2
 // Constraints (hard), per segment k: kinematics (cos th_k + cos th_k+1) dy - (sin th_k + sin th_k+1) dx = 0,
-// forward driving cos th_k dx + sin th_k dy >= 0, |dp| <= max_pose_separation, v_k = |dp|/dt_k <= v_max, |dth/dt_k| <= omega_max;
-// per pair of segments |a_k| <= acc_lim_x, |alpha_k| <= acc_lim_theta with
-// a_k = 2 (v_k+1 - v_k) / (dt_k + dt_k+1), the first against the start speeds, the last against rest
-// when the band ends at the goal; per (pose, obstacle) pair |p_i - c_j - u_j t_i| >= r_j + clearance
-// with t_i = sum_{k<i} dt_k.
+// forward driving cos th_k dx + sin th_k dy >= 0, |dp| <= max_pose_separation, v_k = |dp|/dt_k <= v_max,
+// |dth/dt_k| <= omega_max, T_k+1 - T_k - dt_k = 0; per pair of segments |a_k| <= acc_lim_x,
+// |alpha_k| <= acc_lim_theta with a_k = 2 (v_k+1 - v_k) / (dt_k + dt_k+1), the first against the start
+// speeds, the last against rest when the band ends at the goal; per (pose, obstacle) pair
+// |p_i - c_j - u_j T_i| >= r_j + clearance.
+#include <array>
 #include <utility>
 #include <vector>
 
@@ -23,6 +27,8 @@
 #include "lightnav/local/teb_options.h"
 
 namespace lightnav::local {
+
+struct SecondOrder;  // src/second_order.h
 
 // Everything the program needs besides the initial band.
 struct TebNlpSetup {
@@ -40,7 +46,7 @@ class TebNlp {
  public:
   TebNlp(TebNlpSetup setup, const TebBand& initial);
 
-  int variables() const { return 4 * poses_ - 1; }
+  int variables() const { return 5 * poses_ - 1; }
   int constraints() const { return int(rows_.size()); }
   int jacobianNonZeros() const { return nonZeros_; }
   int poses() const { return poses_; }
@@ -56,11 +62,35 @@ class TebNlp {
   void jacobianValues(const double* x, double* values) const;
   TebBand band(const double* x) const;
 
+  // The exact Hessian of the Lagrangian sigma f + sum lambda_r g_r, lower triangle (row >= column),
+  // no duplicates, in the order hessianValues writes it.
+  int hessianNonZeros() const { return int(hessianRows_.size()); }
+  void hessianStructure(int* rows, int* cols) const;
+  void hessianValues(const double* x, double sigma, const double* lambda, double* values) const;
+
   // A constraint's kind, for reports of which one a band violates.
-  enum class Kind { Kinematics, Forward, Separation, Velocity, AngularVelocity, AccelerationStart, Acceleration,
+  enum class Kind { Kinematics, Forward, Separation, Velocity, AngularVelocity, Time, AccelerationStart, Acceleration,
                     AccelerationEnd, AngularAccelerationStart, AngularAcceleration,
                     AngularAccelerationEnd, Obstacle };
   Kind kind(int row) const { return rows_[std::size_t(row)].kind; }
+  // A row's identity, to carry its multiplier into the next cycle's program: kind, segment (pose for
+  // obstacle rows), obstacle index (-1 otherwise).
+  struct RowKey {
+    Kind kind;
+    int k;
+    int obstacle;
+    bool operator<(const RowKey& o) const {
+      return kind != o.kind ? kind < o.kind : k != o.k ? k < o.k : obstacle < o.obstacle;
+    }
+  };
+  RowKey rowKey(int row) const {
+    const Row& r = rows_[std::size_t(row)];
+    return {r.kind, r.k, r.obstacle};
+  }
+  // The variable of a previous program (of `poses` poses) that variable v of this one corresponds to,
+  // pose i of this band having been pose origin[i] of that one (-1: none), for carrying bound
+  // multipliers across cycles. An interval k maps to the interval after origin[k].
+  int previousVariable(int v, const std::vector<int>& origin, int poses) const;
   // How far the constraint values g lie outside their bounds, the worst row (-1 if none violated).
   double maxViolation(const double* g, int* worstRow = nullptr) const;
 
@@ -71,10 +101,15 @@ class TebNlp {
     int obstacle;  // obstacle index, -1 otherwise
     int offset;    // first Jacobian slot
     int count;     // Jacobian slots
+    int hessian;   // first of its entries in rowHessianSlots_
   };
   struct Term;  // a value with its sparse gradient
   void evalRow(const Row& r, const double* x, Term& t) const;
+  int localVariables(const Row& r, int* vars) const;  // the variables a nonlinear row reads (0: linear)
+  SecondOrder rowSecondOrder(const Row& r, const SecondOrder* local) const;
+  void buildHessianStructure();
   int dtIndex(int k) const { return 3 * poses_ + k; }
+  int timeIndex(int i) const { return 4 * poses_ - 1 + i; }
 
   TebNlpSetup s_;
   int poses_ = 0;
@@ -82,6 +117,11 @@ class TebNlp {
   std::vector<Row> rows_;
   int nonZeros_ = 0;
   std::vector<Vec2> crossPoint_, crossNormal_;  // q_i, nu_i per pose
+  // Hessian pattern, and where each element's local Hessian entries go.
+  std::vector<int> hessianRows_, hessianCols_;
+  std::vector<int> rowHessianSlots_;            // per row: its local pairs (a >= b) in order
+  std::vector<std::array<int, 3>> poseSlots_;   // per pose: (x,x), (y,x), (y,y)
+  std::vector<int> dtSlots_;                    // per interval: (dt, dt)
 };
 
 }  // namespace lightnav::local

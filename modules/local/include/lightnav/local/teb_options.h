@@ -34,6 +34,9 @@ struct TebOptions {
 
   // --- objective weights ---
   double weight_optimaltime = 1.0;   // on the band's duration sum(dt) (1/s)
+  // Pins the spacing of the poses, which the time-optimal objective leaves free (at v_max any spacing
+  // gives the same duration): on squared deviations of each dt from dt_ref (1/s).
+  double weight_dt_ref = 1.0;
   double weight_viapoint = 10.0;     // on squared cross-track distance of each pose to the reference (1/m^2)
   double weight_acc_lim_x = 0.1;     // smoothness: on squared linear accelerations (s^4/m^2)
   double weight_acc_lim_theta = 0.1; // smoothness: on squared angular accelerations (s^4/rad^2)
@@ -42,6 +45,9 @@ struct TebOptions {
   int max_iterations = 100;     // Ipopt max_iter per cycle
   double solver_tolerance = 1e-4;  // Ipopt tol (optimality) and the constraint violation accepted (SI units)
   bool warm_start = true;       // start each cycle from the previous band (pruned and resized)
+  // Ipopt's Hessian: true, the exact Hessian of the Lagrangian (sparse, from the element functions);
+  // false, Ipopt's limited-memory quasi-Newton approximation. docs/teb.md compares them.
+  bool exact_hessian = true;
 
   // Reads and validates [teb] (unknown keys and out-of-range values are Errors naming [teb] KEY).
   static TebOptions load(const Config& config);
