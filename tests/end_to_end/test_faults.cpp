@@ -19,6 +19,7 @@ const std::string kRoom = std::string(LIGHTNAV_SOURCE_DIR) + "/scenarios/paper_r
 const std::string kNear = " --set \"target.near.pose=-2.8 -4.2\" --target near";
 
 struct FaultRun {
+  std::string dir;
   CliResult cli;
   std::map<std::string, std::string> metrics;
   std::vector<std::vector<double>> trajectory;  // trajectory.csv rows
@@ -27,6 +28,7 @@ struct FaultRun {
 FaultRun runWithFaults(const std::string& name, const std::string& args) {
   const std::string dir = scratchDir("faults_" + name);
   FaultRun r;
+  r.dir = dir;
   r.cli = runLightnav("run " + kRoom + " --localization vslam --local-planner none " + args + " --out " + dir);
   if (!pathExists(dir + "/metrics.json")) return r;
   r.metrics = readFlatJson(dir + "/metrics.json");
@@ -90,6 +92,10 @@ TEST(Faults, RandomlyDroppedFrames) {
   const double dropped = std::stod(r.metrics.at("dropped_frames"));
   const double frames = dropped + std::stod(r.metrics.at("tracked_frames")) + std::stod(r.metrics.at("lost_frames"));
   EXPECT_NEAR(dropped, 0.3 * frames, 4 * std::sqrt(frames * 0.3 * 0.7));  // binomial, 4 sigma
+  // The same seed, the same drops and the same drive, byte for byte.
+  const FaultRun again = runWithFaults("drop_random_again", kNear + " --set faults.drop_probability=0.3");
+  EXPECT_EQ(readFile(again.dir + "/trajectory.csv"), readFile(r.dir + "/trajectory.csv"));
+  EXPECT_EQ(again.metrics.at("dropped_frames"), r.metrics.at("dropped_frames"));
 }
 
 TEST(Faults, DepthHolesMotionBlurAndALightingChange) {
