@@ -110,11 +110,13 @@ IpoptBandSolver::IpoptBandSolver(const TebOptions& options) : impl_(std::make_un
   o.SetStringValue("sb", "yes");  // no banner
   o.SetNumericValue("tol", options.solver_tolerance);
   o.SetNumericValue("constr_viol_tol", options.solver_tolerance);
-  o.SetNumericValue("acceptable_tol", 10 * options.solver_tolerance);
+  o.SetNumericValue("acceptable_tol", 1e-2);
+  o.SetIntegerValue("acceptable_iter", 3);
   o.SetNumericValue("acceptable_constr_viol_tol", options.solver_tolerance);
   o.SetIntegerValue("max_iter", options.max_iterations);
   o.SetStringValue("hessian_approximation", options.exact_hessian ? "exact" : "limited-memory");
   o.SetStringValue("mu_strategy", "monotone");
+  o.SetIntegerValue("mumps_mem_percent", 5);
   // Warm starts: keep the carried-over point and multipliers nearly where they are.
   o.SetNumericValue("warm_start_bound_push", 1e-6);
   o.SetNumericValue("warm_start_bound_frac", 1e-6);

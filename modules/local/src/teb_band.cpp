@@ -14,8 +14,9 @@ constexpr std::size_t kPruneLookahead = 10;
 // Fresh and resized bands space poses at most this share of max_pose_separation apart, so the
 // optimiser has room before the separation constraint binds.
 constexpr double kSpacingShare = 0.9;
-// Pruning shortens the first interval with the first segment, to at most this share of it.
-constexpr double kMinShare = 0.05;
+// Pruning shortens the first interval with the first segment; below this share of it left, the
+// first pose after the car is dropped too.
+constexpr double kMergeShare = 0.5;
 
 double segmentLength(const TebBand& b, std::size_t k) {
   return (b.poses[k + 1].position() - b.poses[k].position()).norm();
@@ -157,7 +158,17 @@ int pruneBand(TebBand& band, const Pose2& start, double max_distance) {
   // The car is part-way along the first segment: its interval shrinks with it (same speed).
   const double before = segmentLength(band, 0);
   band.poses[0] = {start.x, start.y, startTheta};
-  if (before > 1e-9) band.dt[0] *= std::clamp(segmentLength(band, 0) / before, kMinShare, 1.0);
+  const double share = before > 1e-9 ? std::min(1.0, segmentLength(band, 0) / before) : 1.0;
+  if (share < kMergeShare && band.poses.size() > 2) {
+    // Little of the first segment is left: a tiny first interval would turn small pose errors into
+    // large accelerations. The car's segment absorbs the next one instead.
+    band.dt[0] = share * band.dt[0] + band.dt[1];
+    band.poses.erase(band.poses.begin() + 1);
+    band.dt.erase(band.dt.begin() + 1);
+    ++nearest;
+  } else {
+    band.dt[0] *= share;
+  }
   for (auto& p : band.poses) p.theta += shift;
   return int(nearest);
 }

@@ -35,7 +35,7 @@ struct TebOptions {
   // --- objective weights ---
   double weight_optimaltime = 1.0;   // on the band's duration sum(dt) (1/s)
   // Pins the spacing of the poses, which the time-optimal objective leaves free (at v_max any spacing
-  // gives the same duration): on squared deviations of each dt from dt_ref (1/s).
+  // gives the same duration): on squared deviations of each dt from dt_ref (1/s^2).
   double weight_dt_ref = 1.0;
   double weight_viapoint = 10.0;     // on squared cross-track distance of each pose to the reference (1/m^2)
   double weight_acc_lim_x = 0.1;     // smoothness: on squared linear accelerations (s^4/m^2)

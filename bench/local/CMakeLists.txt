@@ -1,0 +1,1 @@
+lightnav_add_bench(bench_teb SOURCES bench_teb.cpp DEPS lightnav::local)

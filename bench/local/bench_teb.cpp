@@ -1,0 +1,107 @@
+// One TEB control cycle (warm-started, as at the 20 Hz control rate) with a 50-pose band and 20
+// obstacles (3 on the reference, 4 crossing it, 13 beside it), the car driven by each command.
+// Each variant drives the same course; the first (cold) cycle is not timed.
+//   build/bench/local/bench_teb --benchmark_min_time=5
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "lightnav/common/random.h"
+#include "lightnav/local/teb_planner.h"
+
+using namespace lightnav;
+using namespace lightnav::local;
+
+namespace {
+
+constexpr double kControlPeriod = 0.05;  // s (20 Hz)
+constexpr double kCorridor = 6.0;        // obstacles live in [car x - 1, car x + 5] (m)
+constexpr int kPoses = 50;
+constexpr int kObstacles = 20;
+
+// The bench world: a straight reference along +x and obstacles that are moved ahead by kCorridor
+// once the car has passed them, so every cycle sees the same kind of problem.
+struct Course {
+  explicit Course(std::uint64_t seed) {
+    Random rng(seed);
+    for (int j = 0; j < kObstacles; ++j) {
+      LocalObstacle o;
+      const double x = 1.0 + kCorridor * j / kObstacles;
+      if (j % 7 == 3) {  // on the reference
+        o.center = {x, rng.uniform(-0.05, 0.05)};
+        o.radius = rng.uniform(0.05, 0.1);
+      } else if (j % 5 == 1) {  // crossing it slowly
+        const double side = rng.uniform() < 0.5 ? -1 : 1;
+        o.center = {x, side * rng.uniform(1.0, 1.5)};
+        o.velocity = {0, -side * rng.uniform(0.05, 0.15)};
+        o.radius = 0.05;
+      } else {  // beside it
+        const double side = rng.uniform() < 0.5 ? -1 : 1;
+        o.center = {x, side * rng.uniform(0.9, 1.5)};
+        o.radius = rng.uniform(0.05, 0.1);
+      }
+      obstacles.push_back(o);
+    }
+  }
+  // Advances moving obstacles by dt and recycles those behind the car.
+  void step(double dt, double carX) {
+    for (auto& o : obstacles) {
+      o.center = o.center + o.velocity * dt;
+      if (std::abs(o.center.y) > 1.6) o.velocity = o.velocity * -1.0;
+      if (o.center.x < carX - 1.0) o.center.x += kCorridor;
+    }
+  }
+  std::vector<LocalObstacle> obstacles;
+};
+
+TebOptions benchOptions() {
+  TebOptions o;
+  o.dt_ref = 0.1;
+  o.dt_hysteresis = 0.03;
+  o.min_samples = o.max_samples = kPoses;
+  o.max_global_plan_lookahead_dist = 2.4;
+  return o;
+}
+
+void BM_TebCycle(benchmark::State& state, bool exactHessian) {
+  TebOptions options = benchOptions();
+  options.exact_hessian = exactHessian;
+  TebPlanner planner(options);
+  Course course(7);
+  LocalProblem p;
+  for (double s = -1; s <= 100; s += 0.1) p.reference.push_back({s, 0, 0});
+  p.vehicle.v_max = 0.5;
+  p.vehicle.omega_max = 1.0;
+  p.clearance = 0.25;
+  int ok = 0, cycles = 0, iterations = 0;
+  std::size_t poses = 0;
+  // Drives the command for one control period (unicycle), the obstacles likewise.
+  auto drive = [&](const LocalPlan& plan) {
+    p.start.x += plan.v * std::cos(p.start.theta) * kControlPeriod;
+    p.start.y += plan.v * std::sin(p.start.theta) * kControlPeriod;
+    p.start.theta = wrapToPi(p.start.theta + plan.omega * kControlPeriod);
+    p.v = plan.v;
+    p.omega = plan.omega;
+    course.step(kControlPeriod, p.start.x);
+    p.obstacles = course.obstacles;
+  };
+  p.obstacles = course.obstacles;
+  drive(planner.plan(p));  // the cold first cycle is not timed
+  for (auto _ : state) {
+    if (p.start.x > 90) state.SkipWithError("the car reached the end of the bench reference");
+    const LocalPlan plan = planner.plan(p);
+    ++cycles;
+    iterations += plan.iterations;
+    poses = plan.poses.size();
+    if (plan.ok()) ++ok;
+    drive(plan);
+  }
+  state.counters["ok_fraction"] = double(ok) / cycles;
+  state.counters["iterations"] = double(iterations) / cycles;
+  state.counters["poses"] = double(poses);
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(BM_TebCycle, exact_hessian, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TebCycle, limited_memory, false)->Unit(benchmark::kMillisecond);
