@@ -69,11 +69,14 @@ struct MappingRun {
   std::vector<vslam::StampedPose> truth;     // true optical camera pose per frame (t = frame time)
   std::vector<vslam::StampedPose> estimate;  // the tracker's, per frame
   int frames = 0, lost = 0;
+  vslam::TrackerStats stats;                 // the tracker's at the end
+  std::vector<std::size_t> loop_frames;      // frames whose keyframe closed a loop
+  std::vector<std::size_t> detection_frames; // frames whose keyframe found a verified loop candidate
 };
 
 // progress: a line to stderr every 300 frames (frames, lost, keyframes, seconds so far).
 inline MappingRun mapRoom(render::Renderer& renderer, const std::vector<Pose2>& route, std::uint64_t seed = 1,
-                          bool progress = false) {
+                          bool progress = false, const vslam::TrackerOptions& options = vslam::TrackerOptions()) {
   const auto t0 = std::chrono::steady_clock::now();
   const vslam::RgbdCamera cam = vslam::cameraFor(renderer.intrinsics());
   MappingRun run;
@@ -83,18 +86,21 @@ inline MappingRun mapRoom(render::Renderer& renderer, const std::vector<Pose2>& 
     const double t = double(k) / 15.0;
     renderer.render(route[k], t, k, f);
     const Eigen::Isometry3d Twc = vslam::opticalPoseInWorld(f.sensor_in_world);
-    if (!tracker) tracker = std::make_unique<vslam::Tracker>(cam, vslam::TrackerOptions(), seed, Twc);
+    if (!tracker) tracker = std::make_unique<vslam::Tracker>(cam, options, seed, Twc);
     const vslam::FrameResult r = tracker->track(vslam::inputFromFrame(f));
     run.truth.push_back({t, Twc});
     run.estimate.push_back({t, r.T_wc});
     ++run.frames;
     run.lost += r.state != vslam::TrackingState::Ok;
+    if (r.loop_closed) run.loop_frames.push_back(k);
+    if (r.loop_detected) run.detection_frames.push_back(k);
     if (progress && (k % 300 == 299 || k + 1 == route.size()))
       std::fprintf(stderr, "mapping: %zu/%zu frames, %d lost, %zu keyframes, %.1f s\n", k + 1, route.size(), run.lost,
                    tracker->stats().keyframes,
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   run.atlas = tracker->atlas();
+  run.stats = tracker->stats();
   return run;
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <unordered_map>
 
 #include "lightnav/common/random.h"
@@ -119,6 +120,20 @@ std::vector<int> Relocalizer::candidates(const FeatureSet& query, std::size_t n)
 
 RelocResult Relocalizer::relocalize(const Map& map, const FeatureSet& query, std::uint64_t seed) const {
   RelocResult best;
+  Random rng(seed);
+  for (int kf : candidates(query, std::size_t(opt_.reloc.candidates))) {
+    ++best.candidates_tried;
+    RelocResult r = verify(map, query, kf, std::numeric_limits<int>::max(), opt_.reloc.min_inliers, rng);
+    if (!r.ok) continue;
+    r.candidates_tried = best.candidates_tried;
+    return r;  // the first candidate that passes (candidates come best first)
+  }
+  return best;
+}
+
+RelocResult Relocalizer::verify(const Map& map, const FeatureSet& query, int kf, int newestGroupKeyframe, int minInliers,
+                                Random& rng) const {
+  RelocResult best;
   const RelocalizationOptions& ro = opt_.reloc;
   const auto observation = [&](int kp, const Eigen::Vector3d& X) {
     const Keypoint& k = query.keypoints[std::size_t(kp)];
@@ -129,139 +144,135 @@ RelocResult Relocalizer::relocalize(const Map& map, const FeatureSet& query, std
     o.inv_sigma2 = invSigma2_[std::size_t(k.level)];
     return o;
   };
-  Random rng(seed);
-  for (int kf : candidates(query, std::size_t(ro.candidates))) {
-    ++best.candidates_tried;
-    // The candidate group's points.
-    std::vector<int> group = {kf};
-    for (int k : map.bestCovisible(kf, std::size_t(ro.covisible))) group.push_back(k);
-    std::vector<int> pts;
-    std::vector<char> inGroup(map.points.size(), 0);
-    for (int k : group)
-      for (int p : map.keyframes[std::size_t(k)].points)
-        if (p >= 0 && !map.points[std::size_t(p)].bad && !inGroup[std::size_t(p)]) inGroup[std::size_t(p)] = 1, pts.push_back(p);
-    if (int(pts.size()) < ro.min_inliers) continue;
-    // Brute-force matches query -> points, ratio test, one query feature per point (the closest).
-    std::vector<int> matchOfPoint(map.points.size(), -1), distOfPoint(map.points.size(), 1 << 30);
-    for (std::size_t i = 0; i < query.size(); ++i) {
-      int b1 = 1 << 30, b2 = 1 << 30, bp = -1;
-      for (int p : pts) {
-        const int h = hammingDistance(query.descriptors[i], map.points[std::size_t(p)].descriptor);
-        if (h < b1) b2 = b1, b1 = h, bp = p;
-        else if (h < b2) b2 = h;
-      }
-      if (bp < 0 || b1 > ro.max_distance || double(b1) >= ro.ratio * double(b2)) continue;
-      if (b1 < distOfPoint[std::size_t(bp)]) distOfPoint[std::size_t(bp)] = b1, matchOfPoint[std::size_t(bp)] = int(i);
+  // The candidate group's points.
+  std::vector<int> group = {kf};
+  for (int k : map.bestCovisible(kf, std::size_t(ro.covisible)))
+    if (k <= newestGroupKeyframe) group.push_back(k);
+  std::vector<int> pts;
+  std::vector<char> inGroup(map.points.size(), 0);
+  for (int k : group)
+    for (int p : map.keyframes[std::size_t(k)].points)
+      if (p >= 0 && !map.points[std::size_t(p)].bad && !inGroup[std::size_t(p)]) inGroup[std::size_t(p)] = 1, pts.push_back(p);
+  if (int(pts.size()) < ro.min_inliers) return best;
+  // Brute-force matches query -> points, ratio test, one query feature per point (the closest).
+  std::vector<int> matchOfPoint(map.points.size(), -1), distOfPoint(map.points.size(), 1 << 30);
+  for (std::size_t i = 0; i < query.size(); ++i) {
+    int b1 = 1 << 30, b2 = 1 << 30, bp = -1;
+    for (int p : pts) {
+      const int h = hammingDistance(query.descriptors[i], map.points[std::size_t(p)].descriptor);
+      if (h < b1) b2 = b1, b1 = h, bp = p;
+      else if (h < b2) b2 = h;
     }
-    std::vector<std::pair<int, int>> m;  // (query keypoint, point)
-    for (int p : pts)
-      if (matchOfPoint[std::size_t(p)] >= 0) m.emplace_back(matchOfPoint[std::size_t(p)], p);
-    if (int(m.size()) < ro.min_inliers / 2) continue;
-    // 3D-3D RANSAC on the matches whose query keypoint has a depth.
-    std::vector<int> withDepth;
-    std::vector<Eigen::Vector3d> Pc(m.size());
+    if (bp < 0 || b1 > ro.max_distance || double(b1) >= ro.ratio * double(b2)) continue;
+    if (b1 < distOfPoint[std::size_t(bp)]) distOfPoint[std::size_t(bp)] = b1, matchOfPoint[std::size_t(bp)] = int(i);
+  }
+  std::vector<std::pair<int, int>> m;  // (query keypoint, point)
+  for (int p : pts)
+    if (matchOfPoint[std::size_t(p)] >= 0) m.emplace_back(matchOfPoint[std::size_t(p)], p);
+  if (int(m.size()) < ro.min_inliers / 2) return best;
+  // 3D-3D RANSAC on the matches whose query keypoint has a depth.
+  std::vector<int> withDepth;
+  std::vector<Eigen::Vector3d> Pc(m.size());
+  for (std::size_t j = 0; j < m.size(); ++j) {
+    const Keypoint& k = query.keypoints[std::size_t(m[j].first)];
+    if (k.depth > 0) Pc[j] = backProject(cam_, k.ux, k.uy, k.depth), withDepth.push_back(int(j));
+  }
+  if (withDepth.size() < 3) return best;
+  const auto inliersOf = [&](const Eigen::Isometry3d& T, std::vector<char>* flags) {
+    int n = 0;
     for (std::size_t j = 0; j < m.size(); ++j) {
       const Keypoint& k = query.keypoints[std::size_t(m[j].first)];
-      if (k.depth > 0) Pc[j] = backProject(cam_, k.ux, k.uy, k.depth), withDepth.push_back(int(j));
-    }
-    if (withDepth.size() < 3) continue;
-    const auto inliersOf = [&](const Eigen::Isometry3d& T, std::vector<char>* flags) {
-      int n = 0;
-      for (std::size_t j = 0; j < m.size(); ++j) {
-        const Keypoint& k = query.keypoints[std::size_t(m[j].first)];
-        const Eigen::Vector3d Xc = T * map.points[std::size_t(m[j].second)].X;
-        bool in = false;
-        if (Xc.z() > 0.05) {
-          const Eigen::Vector3d p = projectRgbd(cam_, Xc);
-          const double du = k.ux - p.x(), dv = k.uy - p.y(), dr = k.u_right >= 0 ? k.u_right - p.z() : 0.0;
-          const double chi2 = (du * du + dv * dv + dr * dr) * invSigma2_[std::size_t(k.level)];
-          in = chi2 < (k.u_right >= 0 ? opt_.pose.chi2_stereo : opt_.pose.chi2_mono);
-        }
-        if (flags) (*flags)[j] = in;
-        n += in;
+      const Eigen::Vector3d Xc = T * map.points[std::size_t(m[j].second)].X;
+      bool in = false;
+      if (Xc.z() > 0.05) {
+        const Eigen::Vector3d p = projectRgbd(cam_, Xc);
+        const double du = k.ux - p.x(), dv = k.uy - p.y(), dr = k.u_right >= 0 ? k.u_right - p.z() : 0.0;
+        const double chi2 = (du * du + dv * dv + dr * dr) * invSigma2_[std::size_t(k.level)];
+        in = chi2 < (k.u_right >= 0 ? opt_.pose.chi2_stereo : opt_.pose.chi2_mono);
       }
-      return n;
-    };
-    Eigen::Isometry3d bestT = Eigen::Isometry3d::Identity();
-    int bestN = 0;
-    int iterations = ro.ransac_iterations;
-    for (int it = 0; it < iterations; ++it) {
-      int s[3];
-      s[0] = withDepth[std::size_t(rng.nextU64() % withDepth.size())];
-      s[1] = withDepth[std::size_t(rng.nextU64() % withDepth.size())];
-      s[2] = withDepth[std::size_t(rng.nextU64() % withDepth.size())];
-      if (s[0] == s[1] || s[1] == s[2] || s[0] == s[2]) continue;
-      Eigen::Matrix3d A, B;  // columns: world points, camera points
-      for (int c = 0; c < 3; ++c) A.col(c) = map.points[std::size_t(m[std::size_t(s[c])].second)].X, B.col(c) = Pc[std::size_t(s[c])];
-      // Degenerate (nearly collinear or inconsistent) samples: distances must agree.
-      bool ok = true;
-      for (int a = 0; a < 3 && ok; ++a) {
-        const int b = (a + 1) % 3;
-        const double dw = (A.col(a) - A.col(b)).norm(), dc = (B.col(a) - B.col(b)).norm();
-        ok = dw > 0.05 && std::abs(dw - dc) < 0.05 + 0.05 * dw;
-      }
-      if (!ok) continue;
-      const Eigen::Matrix4d U = Eigen::umeyama(A, B, false);
-      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-      T.matrix() = U;
-      const int n = inliersOf(T, nullptr);
-      if (n > bestN) {
-        bestN = n, bestT = T;
-        // Adaptive stop at 99% confidence of one all-inlier sample.
-        const double w = double(n) / double(m.size());
-        const double need = std::log(0.01) / std::log(std::max(1e-12, 1.0 - w * w * w));
-        iterations = std::min(iterations, int(std::ceil(need)) + it + 1);
-      }
+      if (flags) (*flags)[j] = in;
+      n += in;
     }
-    if (bestN < ro.min_inliers / 2) continue;
-    // Motion-only BA on all matches from the RANSAC pose.
-    std::vector<PoseObservation> obs;
-    for (const auto& [kp, p] : m) obs.push_back(observation(kp, map.points[std::size_t(p)].X));
-    PoseOptimizationResult po = optimizePose(cam_, obs, bestT, opt_.pose);
-    if (po.inliers < ro.min_inliers / 2) continue;
-    // More matches by projection of the group's points, then the BA again.
-    std::vector<int> pointOfKp(query.size(), -1);
-    std::vector<char> taken(query.size(), 0);
-    std::vector<char> used(map.points.size(), 0);
-    for (std::size_t j = 0; j < m.size(); ++j)
-      if (po.inlier[j]) pointOfKp[std::size_t(m[j].first)] = m[j].second, taken[std::size_t(m[j].first)] = 1, used[std::size_t(m[j].second)] = 1;
-    const Eigen::Vector3d Ow = po.T_cw.inverse().translation();
-    std::vector<MatchSource> src;
-    std::vector<int> srcPoint;
-    for (int p : pts) {
-      if (used[std::size_t(p)]) continue;
-      const MapPoint& mp = map.points[std::size_t(p)];
-      const Eigen::Vector3d Xc = po.T_cw * mp.X;
-      if (!(Xc.z() > 0.05)) continue;
-      const Eigen::Vector2d uv = projectPinhole(cam_, Xc);
-      if (uv.x() < query.grid.min_x || uv.x() >= query.grid.max_x || uv.y() < query.grid.min_y || uv.y() >= query.grid.max_y) continue;
-      const double dist = (mp.X - Ow).norm();
-      if (dist < 0.8 * mp.min_distance || dist > 1.2 * mp.max_distance) continue;
-      MatchSource s;
-      s.predicted = uv;
-      s.level = std::clamp(int(std::ceil(std::log(mp.max_distance / dist) / std::log(opt_.extractor.scale))), 0, opt_.extractor.levels - 1);
-      s.descriptor = mp.descriptor;
-      src.push_back(s);
-      srcPoint.push_back(p);
+    return n;
+  };
+  Eigen::Isometry3d bestT = Eigen::Isometry3d::Identity();
+  int bestN = 0;
+  int iterations = ro.ransac_iterations;
+  for (int it = 0; it < iterations; ++it) {
+    int s[3];
+    s[0] = withDepth[std::size_t(rng.nextU64() % withDepth.size())];
+    s[1] = withDepth[std::size_t(rng.nextU64() % withDepth.size())];
+    s[2] = withDepth[std::size_t(rng.nextU64() % withDepth.size())];
+    if (s[0] == s[1] || s[1] == s[2] || s[0] == s[2]) continue;
+    Eigen::Matrix3d A, B;  // columns: world points, camera points
+    for (int c = 0; c < 3; ++c) A.col(c) = map.points[std::size_t(m[std::size_t(s[c])].second)].X, B.col(c) = Pc[std::size_t(s[c])];
+    // Degenerate (nearly collinear or inconsistent) samples: distances must agree.
+    bool ok = true;
+    for (int a = 0; a < 3 && ok; ++a) {
+      const int b = (a + 1) % 3;
+      const double dw = (A.col(a) - A.col(b)).norm(), dc = (B.col(a) - B.col(b)).norm();
+      ok = dw > 0.05 && std::abs(dw - dc) < 0.05 + 0.05 * dw;
     }
-    MatchOptions mo = opt_.map_match;
-    mo.radius = 2 * opt_.map_match.radius;
-    for (const Match& mt : matchByProjection(src, query, mo, &taken)) pointOfKp[std::size_t(mt.feature)] = srcPoint[std::size_t(mt.source)];
-    obs.clear();
-    std::vector<int> obsKp;
-    for (std::size_t i = 0; i < query.size(); ++i)
-      if (pointOfKp[i] >= 0) obs.push_back(observation(int(i), map.points[std::size_t(pointOfKp[i])].X)), obsKp.push_back(int(i));
-    po = optimizePose(cam_, obs, po.T_cw, opt_.pose);
-    if (po.inliers < ro.min_inliers || po.inliers <= best.inliers) continue;
-    best.ok = true;
-    best.T_cw = po.T_cw;
-    best.keyframe = kf;
-    best.inliers = po.inliers;
-    best.points.assign(query.size(), -1);
-    for (std::size_t j = 0; j < obs.size(); ++j)
-      if (po.inlier[j]) best.points[std::size_t(obsKp[j])] = pointOfKp[std::size_t(obsKp[j])];
-    break;  // the first candidate that passes (candidates come best first)
+    if (!ok) continue;
+    const Eigen::Matrix4d U = Eigen::umeyama(A, B, false);
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.matrix() = U;
+    const int n = inliersOf(T, nullptr);
+    if (n > bestN) {
+      bestN = n, bestT = T;
+      // Adaptive stop at 99% confidence of one all-inlier sample.
+      const double w = double(n) / double(m.size());
+      const double need = std::log(0.01) / std::log(std::max(1e-12, 1.0 - w * w * w));
+      iterations = std::min(iterations, int(std::ceil(need)) + it + 1);
+    }
   }
+  if (bestN < ro.min_inliers / 2) return best;
+  // Motion-only BA on all matches from the RANSAC pose.
+  std::vector<PoseObservation> obs;
+  for (const auto& [kp, p] : m) obs.push_back(observation(kp, map.points[std::size_t(p)].X));
+  PoseOptimizationResult po = optimizePose(cam_, obs, bestT, opt_.pose);
+  if (po.inliers < ro.min_inliers / 2) return best;
+  // More matches by projection of the group's points, then the BA again.
+  std::vector<int> pointOfKp(query.size(), -1);
+  std::vector<char> taken(query.size(), 0);
+  std::vector<char> used(map.points.size(), 0);
+  for (std::size_t j = 0; j < m.size(); ++j)
+    if (po.inlier[j]) pointOfKp[std::size_t(m[j].first)] = m[j].second, taken[std::size_t(m[j].first)] = 1, used[std::size_t(m[j].second)] = 1;
+  const Eigen::Vector3d Ow = po.T_cw.inverse().translation();
+  std::vector<MatchSource> src;
+  std::vector<int> srcPoint;
+  for (int p : pts) {
+    if (used[std::size_t(p)]) continue;
+    const MapPoint& mp = map.points[std::size_t(p)];
+    const Eigen::Vector3d Xc = po.T_cw * mp.X;
+    if (!(Xc.z() > 0.05)) continue;
+    const Eigen::Vector2d uv = projectPinhole(cam_, Xc);
+    if (uv.x() < query.grid.min_x || uv.x() >= query.grid.max_x || uv.y() < query.grid.min_y || uv.y() >= query.grid.max_y) continue;
+    const double dist = (mp.X - Ow).norm();
+    if (dist < 0.8 * mp.min_distance || dist > 1.2 * mp.max_distance) continue;
+    MatchSource s;
+    s.predicted = uv;
+    s.level = std::clamp(int(std::ceil(std::log(mp.max_distance / dist) / std::log(opt_.extractor.scale))), 0, opt_.extractor.levels - 1);
+    s.descriptor = mp.descriptor;
+    src.push_back(s);
+    srcPoint.push_back(p);
+  }
+  MatchOptions mo = opt_.map_match;
+  mo.radius = 2 * opt_.map_match.radius;
+  for (const Match& mt : matchByProjection(src, query, mo, &taken)) pointOfKp[std::size_t(mt.feature)] = srcPoint[std::size_t(mt.source)];
+  obs.clear();
+  std::vector<int> obsKp;
+  for (std::size_t i = 0; i < query.size(); ++i)
+    if (pointOfKp[i] >= 0) obs.push_back(observation(int(i), map.points[std::size_t(pointOfKp[i])].X)), obsKp.push_back(int(i));
+  po = optimizePose(cam_, obs, po.T_cw, opt_.pose);
+  if (po.inliers < minInliers) return best;
+  best.ok = true;
+  best.T_cw = po.T_cw;
+  best.keyframe = kf;
+  best.inliers = po.inliers;
+  best.points.assign(query.size(), -1);
+  for (std::size_t j = 0; j < obs.size(); ++j)
+    if (po.inlier[j]) best.points[std::size_t(obsKp[j])] = pointOfKp[std::size_t(obsKp[j])];
   return best;
 }
 

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "lightnav/common/random.h"
 #include "lightnav/vslam/camera.h"
 #include "lightnav/vslam/features.h"
 #include "lightnav/vslam/tracker_options.h"
@@ -55,7 +56,13 @@ class Relocalizer {
   bool built() const { return !ix_.words.empty(); }
   // Keyframes ranked by retrieval score, best first (at most n).
   std::vector<int> candidates(const FeatureSet& query, std::size_t n) const;
+  // Tries the `candidates` best keyframes in turn (verify()); the first that passes gives the pose.
   RelocResult relocalize(const Map& map, const FeatureSet& query, std::uint64_t seed) const;
+  // Steps 2-3 for one candidate keyframe `kf`: its group (it and its best covisible keyframes with
+  // ids up to `newestGroupKeyframe`), matching, RANSAC, BA; ok with at least `minInliers` inliers.
+  // The RANSAC samples are drawn from `rng`. Also the loop closer's geometric check (loop_closing.h).
+  RelocResult verify(const Map& map, const FeatureSet& query, int kf, int newestGroupKeyframe, int minInliers,
+                     Random& rng) const;
 
  private:
   struct Bag {

@@ -18,6 +18,7 @@
 #include "lightnav/vslam/pose_optimizer.h"
 #include "atlas_data.h"
 #include "local_ba.h"
+#include "loop_closing.h"
 #include "map.h"
 #include "relocalizer.h"
 
@@ -77,10 +78,22 @@ struct Tracker::Impl {
   bool hasAtlas = false;
   bool relocalizing = false;
   std::unique_ptr<detail::Relocalizer> reloc;
+  // Loop closing: `reloc` is also its keyframe database; without an atlas it is built from the map
+  // once it has `indexBuildAt` keyframes and rebuilt each time the map doubles (the words and their
+  // idf then describe the whole map, not only its first keyframes).
+  detail::LoopCloser loopCloser;
+  std::size_t indexBuildAt = 0;
 
   Impl(const RgbdCamera& c, const TrackerOptions& o)
-      : cam(c), opt(o), extractor(c, o.extractor), flow(c, o.flow) {
-    for (int l = 0; l < o.extractor.levels; ++l) invSigma2.push_back(extractor.levelInvSigma2(l));
+      : cam(c), opt(o), extractor(c, o.extractor), flow(c, o.flow), loopCloser(c, o, levelInvSigma2(extractor, o)) {
+    invSigma2 = levelInvSigma2(extractor, o);
+    indexBuildAt = std::size_t(o.loop.min_gap);
+  }
+
+  static std::vector<double> levelInvSigma2(const FeatureExtractor& e, const TrackerOptions& o) {
+    std::vector<double> v;
+    for (int l = 0; l < o.extractor.levels; ++l) v.push_back(e.levelInvSigma2(l));
+    return v;
   }
 
   // Relocalisation of `cur` in the map; on success `cur` has its pose and matched points.
@@ -108,6 +121,38 @@ struct Tracker::Impl {
 
   int weight(const MapPoint& mp) const { return mp.observationWeight(map.keyframes); }
 
+  // The loop step for keyframe kf, made from frame f (docs/tracker.md "Loop closing"). After a
+  // correction the frame takes its keyframe's new pose and points (fused duplicates replaced); the
+  // motion model, a relative step, stays valid.
+  void closeLoop(Frame& f, int kf, FrameResult& res) {
+    if (!hasAtlas && map.keyframes.size() >= indexBuildAt) {
+      if (!reloc) reloc = std::make_unique<detail::Relocalizer>(cam, opt, invSigma2);
+      reloc->build(map);
+      indexBuildAt = 2 * map.keyframes.size();
+    }
+    if (!reloc || !reloc->built()) return;
+    const auto t0 = std::chrono::steady_clock::now();
+    const detail::LoopReport r = loopCloser.process(map, kf, *reloc, mix(seed ^ mix(std::uint64_t(kf) + 0x4C4F4F50ull)));
+    stats.loops_detected += r.detected;
+    res.loop_detected = r.detected;
+    if (r.closed || r.fused > 0) {
+      const KeyFrame& k = map.keyframes[std::size_t(kf)];
+      f.T_cw = k.T_cw;
+      for (std::size_t i = 0; i < f.points.size(); ++i) {
+        if (k.points[i] >= 0) f.points[i] = k.points[i], f.outlier[i] = 0;
+        else if (f.points[i] >= 0 && map.points[std::size_t(f.points[i])].bad) f.points[i] = -1;
+      }
+    }
+    if (r.closed) {
+      ++stats.loop_closures;
+      res.loop_closed = true;
+      res.loop_keyframe = r.match;
+      res.loop_correction_m = r.correction_m;
+      res.loop_correction_deg = r.correction_deg;
+    }
+    stats.loop_ms_total += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  }
+
   // The camera's angular rate (rad/s, camera frame) of a step T_cw(b) = step T_cw(a) taking dt.
   static Eigen::Vector3d angularRate(const Eigen::Isometry3d& step, double dt) {
     if (!(dt > 1e-4 && dt < 0.5)) return Eigen::Vector3d::Zero();
@@ -133,6 +178,9 @@ struct Tracker::Impl {
   void startMap(Frame& f, const Eigen::Isometry3d& T) {
     map.clear();
     recentPoints.clear();
+    loopCloser.reset();
+    if (!hasAtlas) reloc.reset();
+    indexBuildAt = std::size_t(opt.loop.min_gap);
     f.T_cw = T;
     f.points.assign(f.features.size(), -1);
     f.outlier.assign(f.features.size(), 0);
@@ -586,6 +634,7 @@ struct Tracker::Impl {
           if (cur.points[i] >= 0 && map.points[std::size_t(cur.points[i])].bad) cur.points[i] = -1;
       }
       if (opt.map_point_culling) cullMapPoints(kf);
+      if (opt.loop.enabled) closeLoop(cur, kf, res);
     }
     res.state = TrackingState::Ok;
     res.T_wc = cur.T_cw.inverse();

@@ -98,6 +98,18 @@ TrackerOptions TrackerOptions::loadFrom(ConfigSection& s) {
   r.ratio = s.number("reloc_ratio", r.ratio, NumberRule::between(0.1, 1.0));
   r.ransac_iterations = int(s.integer("reloc_ransac_iterations", r.ransac_iterations, 1, 100000));
   r.min_inliers = int(s.integer("reloc_min_inliers", r.min_inliers, 6, 10000));
+  LoopClosingOptions& c = o.loop;
+  c.enabled = s.flag("loop_closing", c.enabled);
+  c.min_gap = int(s.integer("loop_min_gap", c.min_gap, 1, 100000));
+  c.candidates = int(s.integer("loop_candidates", c.candidates, 1, 100));
+  c.min_inliers = int(s.integer("loop_min_inliers", c.min_inliers, 6, 10000));
+  c.consistency_window = int(s.integer("loop_consistency_window", c.consistency_window, 1, 100));
+  c.consistency_distance = s.number("loop_consistency_distance", c.consistency_distance, pos);
+  c.consistency_angle_deg = s.number("loop_consistency_angle_deg", c.consistency_angle_deg, NumberRule::between(0.01, 180));
+  c.edge_min_shared = int(s.integer("loop_edge_min_shared", c.edge_min_shared, 1, 100000));
+  c.loop_edge_weight = s.number("loop_edge_weight", c.loop_edge_weight, pos);
+  c.pose_graph_iterations = int(s.integer("loop_pose_graph_iterations", c.pose_graph_iterations, 1, 1000));
+  c.full_ba = s.flag("loop_full_ba", c.full_ba);
   s.rejectUnreadKeys();
   return o;
 }

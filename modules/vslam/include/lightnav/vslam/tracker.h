@@ -13,7 +13,9 @@
 //   6. keyframe decision (tracked-point ratio, frames since the last keyframe, close points); a new
 //      keyframe creates map points from depth, then local BA over it and its covisible keyframes and
 //      their points, with the other observers fixed (eq. 8-9); points too young to be in the BA move
-//      with their reference keyframe (eq. 5, unit scale).
+//      with their reference keyframe (eq. 5, unit scale);
+//   7. with [vslam] loop_closing: the new keyframe is looked up among the old ones, and a consistent
+//      loop corrects the map (SE(3) pose graph, points, fusion, full BA; docs/tracker.md).
 // A frame is lost when it has too few features (no texture), too few depth readings (no depth) or
 // too few inliers; then the next frames are matched against the last tracked frame with a wider
 // search, and after `lost_reset_frames` lost frames a new map starts at the last pose.
@@ -57,6 +59,12 @@ struct FrameResult {
   bool initialized_map = false;           // this frame started a (new) map
   bool relocalized = false;               // this frame was relocalised in the atlas (state ok)
   int reloc_candidates = 0;               // keyframes tried by the relocalisation this frame
+  // Loop closing (this frame's keyframe; docs/tracker.md "Loop closing"): a verified loop candidate,
+  // and whether the map was corrected (then T_wc is the corrected pose), the old keyframe matched
+  // and the size of the correction.
+  bool loop_detected = false, loop_closed = false;
+  int loop_keyframe = -1;
+  double loop_correction_m = 0, loop_correction_deg = 0;
   int features = 0, features_with_depth = 0;
   int frame_matches = 0;                  // frame-to-frame matches after the checks
   int rejected_direction = 0;             // frame-to-frame matches dropped by the direction check
@@ -74,6 +82,9 @@ struct TrackerStats {
   std::size_t local_ba_runs = 0;
   std::size_t relocalizations = 0;        // frames relocalised in the atlas
   std::size_t reloc_attempts = 0;         // frames on which relocalisation was tried
+  std::size_t loops_detected = 0;         // keyframes with a verified loop candidate
+  std::size_t loop_closures = 0;          // map corrections
+  double loop_ms_total = 0;               // time in the loop step (detection, correction, full BA)
 };
 
 class Tracker {

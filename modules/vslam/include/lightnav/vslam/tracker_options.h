@@ -20,6 +20,25 @@ struct RelocalizationOptions {
   int min_inliers = 30;          // inliers of the final motion-only BA needed to accept the pose
 };
 
+// Loop closing on keyframe insertion (docs/tracker.md "Loop closing").
+struct LoopClosingOptions {
+  bool enabled = false;          // loop_closing
+  int min_gap = 30;              // (keyframes) a loop candidate is at least this many keyframes older
+  int candidates = 3;            // retrieval's best non-covisible keyframes verified per keyframe
+  int min_inliers = 60;          // inliers of the 3D-3D RANSAC + BA check needed for a loop
+  // Two keyframes at most `consistency_window` keyframes apart must find loops whose corrections
+  // agree within these bounds before the loop is closed.
+  int consistency_window = 2;
+  double consistency_distance = 0.05;   // (m)
+  double consistency_angle_deg = 2.0;   // (deg)
+  int edge_min_shared = 100;     // shared points for a covisibility edge of the pose graph
+  // Information weight of a loop edge (the others: 1). The RANSAC + BA pose is good to about a
+  // centimetre while the chain has drifted by decimetres: the loop edges are near-hard constraints.
+  double loop_edge_weight = 1000;
+  int pose_graph_iterations = 20;
+  bool full_ba = true;           // a full BA right after each correction
+};
+
 struct TrackerOptions {
   ExtractorOptions extractor;       // features, levels, scale, fast_threshold, oversample, cell_size, min/max_depth
 
@@ -71,6 +90,7 @@ struct TrackerOptions {
   // Lost this many frames in a row: start a new map at the last pose or, with an atlas, relocalise in it.
   int lost_reset_frames = 5;
   RelocalizationOptions reloc;
+  LoopClosingOptions loop;
 
   TrackerOptions();  // the defaults (map_match: radius 4 px, ratio 0.8, no direction check)
 

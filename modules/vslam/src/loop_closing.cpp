@@ -1,0 +1,161 @@
+#include "loop_closing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "lightnav/common/random.h"
+#include "lightnav/vslam/pose_graph.h"
+#include "lightnav/vslam/se3.h"
+#include "full_ba.h"
+
+namespace lightnav::vslam::detail {
+namespace {
+
+constexpr double kDegPerRad = 57.29577951308232;
+// Below these a correction is within the geometric check's noise: fuse, do not move the map.
+constexpr double kNegligibleMetres = 0.01, kNegligibleDeg = 0.3;
+
+double angleDeg(const Eigen::Isometry3d& T) { return Eigen::AngleAxisd(T.linear()).angle() * kDegPerRad; }
+
+}  // namespace
+
+LoopCloser::LoopCloser(const RgbdCamera& camera, const TrackerOptions& options, const std::vector<double>& levelInvSigma2)
+    : cam_(camera), opt_(options), invSigma2_(levelInvSigma2) {}
+
+std::optional<LoopCloser::Detection> LoopCloser::detect(const Map& map, int kf, const Relocalizer& database,
+                                                         std::uint64_t seed) const {
+  const LoopClosingOptions& lo = opt_.loop;
+  const KeyFrame& K = map.keyframes[std::size_t(kf)];
+  const int newestOld = kf - lo.min_gap;
+  if (newestOld < 0) return std::nullopt;
+  // Ranked keyframes; enough of them that the covisible and recent ones can be skipped.
+  const std::size_t asked = std::size_t(lo.candidates) + K.covisibility.size() + std::size_t(lo.min_gap);
+  Random rng(seed);
+  int tried = 0;
+  for (int c : database.candidates(K.features, asked)) {
+    if (tried >= lo.candidates) break;
+    if (c > newestOld || map.keyframes[std::size_t(c)].bad || K.covisibility.count(c)) continue;
+    ++tried;
+    RelocResult r = database.verify(map, K.features, c, newestOld, lo.min_inliers, rng);
+    if (!r.ok) continue;
+    Detection d;
+    d.keyframe = kf;
+    d.correction = r.T_cw.inverse() * K.T_cw;
+    d.loop = std::move(r);
+    return d;
+  }
+  return std::nullopt;
+}
+
+bool LoopCloser::agree(const Detection& a, const Detection& b) const {
+  const Eigen::Isometry3d D = a.correction.inverse() * b.correction;
+  return D.translation().norm() <= opt_.loop.consistency_distance && angleDeg(D) <= opt_.loop.consistency_angle_deg;
+}
+
+std::pair<double, double> LoopCloser::correct(Map& map, const std::vector<Detection>& loops) const {
+  const LoopClosingOptions& lo = opt_.loop;
+  const std::size_t n = map.keyframes.size();
+  std::vector<Eigen::Isometry3d> poses(n);
+  std::vector<char> fixed(n, 1);
+  for (std::size_t k = 0; k < n; ++k) poses[k] = map.keyframes[k].T_cw;
+  std::vector<PoseGraphEdge> edges;
+  int previous = -1;
+  for (const KeyFrame& k : map.keyframes) {
+    if (k.bad) continue;
+    if (previous < 0) {  // the origin: the gauge
+      previous = k.id;
+      continue;
+    }
+    fixed[std::size_t(k.id)] = 0;
+    const auto relative = [&](int other) { return poses[std::size_t(k.id)] * poses[std::size_t(other)].inverse(); };
+    edges.push_back({k.id, previous, relative(previous), 1.0});
+    for (const auto& [other, shared] : k.covisibility)
+      if (other < k.id && other != previous && shared >= lo.edge_min_shared && !map.keyframes[std::size_t(other)].bad)
+        edges.push_back({k.id, other, relative(other), 1.0});
+    previous = k.id;
+  }
+  for (const Detection& d : loops)
+    edges.push_back({d.keyframe, d.loop.keyframe, d.loop.T_cw * poses[std::size_t(d.loop.keyframe)].inverse(), lo.loop_edge_weight});
+  PoseGraphOptions po;
+  po.iterations = lo.pose_graph_iterations;
+  const std::vector<Eigen::Isometry3d> old = poses;
+  const PoseGraphReport rep = optimizePoseGraph(poses, edges, fixed, po);
+  for (std::size_t k = 0; k < n; ++k) map.keyframes[k].T_cw = poses[k];
+  // Eq. 5 with unit scale: X' = T_rw'^-1 T_rw X, r the point's reference keyframe.
+  for (MapPoint& mp : map.points) {
+    if (mp.bad || mp.ref_kf < 0) continue;
+    const std::size_t r = std::size_t(mp.ref_kf);
+    mp.X = poses[r].inverse() * (old[r] * mp.X);
+  }
+  return {rep.cost_before, rep.cost_after};
+}
+
+int LoopCloser::fuse(Map& map, const Detection& d) const {
+  int fused = 0;
+  const int kf = d.keyframe;
+  const std::vector<int>& matched = d.loop.points;  // old point per keypoint of kf
+  for (std::size_t i = 0; i < matched.size(); ++i) {
+    const int q = matched[i];
+    if (q < 0 || map.points[std::size_t(q)].bad) continue;
+    const int p = map.keyframes[std::size_t(kf)].points[i];
+    if (p == q) continue;
+    if (p >= 0) {  // the duplicate: its observers now see the old point
+      const auto observers = map.points[std::size_t(p)].observations;
+      for (const auto& [k, idx] : observers) {
+        map.eraseObservation(p, k);
+        bool seen = false;
+        for (const auto& o : map.points[std::size_t(q)].observations) seen = seen || o.first == k;
+        if (!seen) map.addObservation(q, k, idx);
+      }
+      map.points[std::size_t(p)].bad = true;
+    } else {
+      bool seen = false;
+      for (const auto& o : map.points[std::size_t(q)].observations) seen = seen || o.first == kf;
+      if (seen) continue;
+      map.addObservation(q, kf, int(i));
+    }
+    map.updateNormalAndDepth(q, opt_.extractor.scale, opt_.extractor.levels);
+    map.updateDescriptor(q);
+    ++fused;
+  }
+  return fused;
+}
+
+LoopReport LoopCloser::process(Map& map, int kf, const Relocalizer& database, std::uint64_t seed) {
+  LoopReport rep;
+  rep.keyframe = kf;
+  if (previous_ && kf - previous_->keyframe > opt_.loop.consistency_window) previous_.reset();
+  std::optional<Detection> d = detect(map, kf, database, seed);
+  if (!d) return rep;
+  rep.detected = true;
+  rep.match = d->loop.keyframe;
+  rep.inliers = d->loop.inliers;
+  rep.correction_m = d->correction.translation().norm();
+  rep.correction_deg = angleDeg(d->correction);
+  if (!previous_ || !agree(*previous_, *d)) {
+    previous_ = std::move(d);
+    return rep;
+  }
+  std::vector<Detection> loops = {*previous_, *d};
+  previous_.reset();
+  if (rep.correction_m >= kNegligibleMetres || rep.correction_deg >= kNegligibleDeg) {
+    const auto [before, after] = correct(map, loops);
+    rep.graph_cost_before = before;
+    rep.graph_cost_after = after;
+    rep.closed = true;
+  }
+  for (const Detection& l : loops) rep.fused += fuse(map, l);
+  for (const KeyFrame& k : map.keyframes)
+    if (!k.bad) map.updateCovisibility(k.id);
+  if (rep.closed && opt_.loop.full_ba) {
+    LocalBaOptions bo;
+    bo.iterations = opt_.local_ba_iterations;
+    bo.chi2_mono = opt_.pose.chi2_mono;
+    bo.chi2_stereo = opt_.pose.chi2_stereo;
+    fullBundleAdjustment(map, cam_, invSigma2_, opt_.extractor.scale, opt_.extractor.levels, bo);
+  }
+  return rep;
+}
+
+}  // namespace lightnav::vslam::detail

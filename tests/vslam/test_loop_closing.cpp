@@ -1,0 +1,118 @@
+// Loop closing in the tracker's mapping (docs/tracker.md "Loop closing"), on the paper room with
+// rendered frames (tests/vslam/paper_room_atlas.h: true poses rendered, the tracker estimating its own
+// from the known first pose): a closed drive around the centre table is detected as a loop and its
+// correction brings the keyframes nearer the truth than the same drive without loop closing; along
+// the part of the drive that never comes back no loop is detected; the [vslam] loop keys are read
+// and validated.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "lightnav/common/error.h"
+#include "paper_room_atlas.h"
+
+namespace {
+
+using namespace lightnav;
+using namespace lightnav::vslam;
+
+TrackerOptions loopOptions(bool on) {
+  TrackerOptions o;
+  o.loop.enabled = on;
+  return o;
+}
+
+// Keyframe position errors against the truth at their frame times: (RMS, max).
+std::pair<double, double> keyframeErrors(const paper_room::MappingRun& run) {
+  double sum = 0, worst = 0;
+  int n = 0;
+  for (const StampedPose& k : run.atlas.keyframePoses()) {
+    const std::size_t f = std::size_t(std::lround(k.t * 15.0));
+    const double e = (k.T_wc.translation() - run.truth[f].T_wc.translation()).norm();
+    sum += e * e, worst = std::max(worst, e), ++n;
+  }
+  return {std::sqrt(sum / std::max(n, 1)), worst};
+}
+
+// Around the centre table in the aisles (x, y = +-1.5), back past the start: 14 m.
+std::vector<Pose2> closedDrive() {
+  return paper_room::routePoses({{-1.5, -1.5, false}, {1.5, -1.5, false}, {1.5, 1.5, false}, {-1.5, 1.5, false},
+                                 {-1.5, -1.5, false}, {0.5, -1.5, false}},
+                                0.0, 0.4, 0.8, 15.0);
+}
+
+struct Shared {
+  world::Scenario scenario = paper_room::scenario();
+  render::Renderer renderer{scenario, render::RenderOptions{}};
+  paper_room::MappingRun off, on;
+  Shared() {
+    off = paper_room::mapRoom(renderer, closedDrive(), 1, false, loopOptions(false));
+    on = paper_room::mapRoom(renderer, closedDrive(), 1, false, loopOptions(true));
+  }
+};
+Shared& shared() {
+  static Shared s;
+  return s;
+}
+
+TEST(LoopClosing, ClosedDriveIsDetectedAndCorrected) {
+  const Shared& s = shared();
+  const auto [offRms, offMax] = keyframeErrors(s.off);
+  const auto [onRms, onMax] = keyframeErrors(s.on);
+  std::printf("closed drive: %d frames, %zu keyframes; loops detected %zu, closed %zu (first at frame %zu)\n", s.on.frames,
+              s.on.atlas.keyframeCount(), s.on.stats.loops_detected, s.on.stats.loop_closures,
+              s.on.loop_frames.empty() ? std::size_t(0) : s.on.loop_frames.front());
+  std::printf("keyframe position error: off RMS %.4f max %.4f m, on RMS %.4f max %.4f m\n", offRms, offMax, onRms, onMax);
+  EXPECT_EQ(s.off.stats.loop_closures, 0u);
+  EXPECT_EQ(s.on.lost, 0);
+  ASSERT_GE(s.on.stats.loop_closures, 1u);
+  // No false loop: until the drive comes back within 1 m of its start (60 keyframes, more than
+  // loop_min_gap, along places it never passed before) no loop is closed. (One keyframe at the
+  // second corner, frame 291, finds a candidate that the next keyframes do not confirm: the
+  // consistency check is what keeps it out.)
+  const std::vector<Pose2> route = closedDrive();
+  std::size_t back = 0;
+  for (std::size_t k = 0; k < route.size() && !back; ++k)
+    if (k > 150 && std::hypot(route[k].x - route[0].x, route[k].y - route[0].y) < 1.0) back = k;
+  std::printf("back within 1 m of the start at frame %zu; detections at frames", back);
+  for (std::size_t f : s.on.detection_frames) std::printf(" %zu", f);
+  std::printf("\n");
+  for (std::size_t f : s.on.loop_frames) EXPECT_GE(f, back);
+  // The correction: measured RMS 0.064 -> 0.028 m, max 0.132 -> 0.047 m.
+  EXPECT_LT(onRms, 0.6 * offRms);
+  EXPECT_LT(onMax, 0.5 * offMax);
+  EXPECT_LT(onMax, 0.07);
+}
+
+TEST(LoopClosing, OptionsAreReadAndValidated) {
+  Config ok;
+  ok.set("vslam", "loop_closing", "true");
+  ok.set("vslam", "loop_min_gap", "12");
+  ok.set("vslam", "loop_min_inliers", "80");
+  ok.set("vslam", "loop_consistency_distance", "0.1");
+  ok.set("vslam", "loop_full_ba", "false");
+  const TrackerOptions o = TrackerOptions::load(ok);
+  EXPECT_TRUE(o.loop.enabled);
+  EXPECT_EQ(o.loop.min_gap, 12);
+  EXPECT_EQ(o.loop.min_inliers, 80);
+  EXPECT_EQ(o.loop.consistency_distance, 0.1);
+  EXPECT_FALSE(o.loop.full_ba);
+  EXPECT_FALSE(TrackerOptions::load(Config()).loop.enabled);
+  for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
+           {"loop_closing", "maybe"}, {"loop_min_gap", "0"}, {"loop_candidates", "0"}, {"loop_min_inliers", "3"},
+           {"loop_consistency_window", "0"}, {"loop_consistency_distance", "-1"}, {"loop_consistency_angle_deg", "200"},
+           {"loop_edge_min_shared", "0"}, {"loop_edge_weight", "0"}, {"loop_pose_graph_iterations", "x"},
+           {"loop_full_ba", "2"}}) {
+    Config bad;
+    bad.set("vslam", key, value);
+    try {
+      TrackerOptions::load(bad);
+      ADD_FAILURE() << key << " = " << value << " accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("[vslam] " + key), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
