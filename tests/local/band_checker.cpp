@@ -63,6 +63,13 @@ std::vector<std::string> checkPlan(const LocalProblem& pr, const LocalPlan& plan
   };
   accel(v, v0, o.acc_lim_x, "acceleration");
   accel(w, w0, o.acc_lim_theta, "angular acceleration");
+  // A band that ends at the goal comes to rest there within the limits.
+  if (pr.reference_ends_at_goal && (P.back().position() - pr.reference.back().position()).norm() <= tol.position) {
+    const double stop = v.back() / plan.dt.back(), turnStop = std::abs(w.back()) / plan.dt.back();
+    if (stop > o.acc_lim_x + tol.acceleration) bad.push_back(at("braking to rest", v.size() - 1, stop, o.acc_lim_x));
+    if (turnStop > o.acc_lim_theta + tol.acceleration)
+      bad.push_back(at("turning to rest", w.size() - 1, turnStop, o.acc_lim_theta));
+  }
 
   for (std::size_t i = 1; i < P.size(); ++i)
     for (std::size_t j = 0; j < pr.obstacles.size(); ++j) {

@@ -1,8 +1,9 @@
 #pragma once
 // An independent check of a local plan against every constraint the TEB promises, written from the
 // problem statement (not from the planner's NLP code): the band starts at the car, ends on the
-// reference, moves along its mean heading, forward, within the speed and acceleration limits, and
-// keeps the clearance from every obstacle at the times the band predicts.
+// reference, moves along its mean heading, forward, within the speed and acceleration limits (from
+// the car's speeds, and to rest at a goal), and keeps the clearance from every obstacle at the times
+// the band predicts.
 #include <string>
 #include <vector>
 

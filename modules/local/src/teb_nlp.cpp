@@ -337,12 +337,14 @@ SecondOrder rowFunction(TebNlp::Kind kind, int n, const SecondOrder* a, double v
   return SecondOrder::constant(n, 0);
 }
 
-bool isAcceleration(TebNlp::Kind k) {
-  return k == TebNlp::Kind::AccelerationStart || k == TebNlp::Kind::Acceleration || k == TebNlp::Kind::AccelerationEnd;
-}
-bool isAngularAcceleration(TebNlp::Kind k) {
-  return k == TebNlp::Kind::AngularAccelerationStart || k == TebNlp::Kind::AngularAcceleration ||
-         k == TebNlp::Kind::AngularAccelerationEnd;
+// The objective's weight on the square of a row's value: the smoothness terms on accelerations, 0 for
+// every other row.
+double squareWeight(TebNlp::Kind k, const TebOptions& o) {
+  using K = TebNlp::Kind;
+  if (k == K::AccelerationStart || k == K::Acceleration || k == K::AccelerationEnd) return o.weight_acc_lim_x;
+  if (k == K::AngularAccelerationStart || k == K::AngularAcceleration || k == K::AngularAccelerationEnd)
+    return o.weight_acc_lim_theta;
+  return 0;
 }
 
 }  // namespace
@@ -404,9 +406,7 @@ void TebNlp::hessianValues(const double* x, double sigma, const double* lambda, 
     for (int i = 0; i < n; ++i) a[i] = SecondOrder::variable(n, i, x[vars[i]]);
     const SecondOrder f = rowSecondOrder(row, a);
     // Accelerations also enter the objective as w f^2: Hessian w (2 f f'' + 2 f' f'').
-    double w = 0;
-    if (isAcceleration(row.kind)) w = sigma * o.weight_acc_lim_x;
-    if (isAngularAcceleration(row.kind)) w = sigma * o.weight_acc_lim_theta;
+    const double w = sigma * squareWeight(row.kind, o);
     const double curvature = lambda[r] + 2 * w * f.v;
     const int* slots = &rowHessianSlots_[std::size_t(row.hessian)];
     int q = 0;
@@ -470,10 +470,10 @@ double TebNlp::objective(const double* x) const {
   }
   Term t;
   for (const auto& r : rows_) {
-    const bool linear = isAcceleration(r.kind), angular = isAngularAcceleration(r.kind);
-    if (!linear && !angular) continue;
+    const double w = squareWeight(r.kind, o);
+    if (w == 0) continue;
     evalRow(r, x, t);
-    f += (linear ? o.weight_acc_lim_x : o.weight_acc_lim_theta) * t.value * t.value;
+    f += w * t.value * t.value;
   }
   return f;
 }
@@ -492,11 +492,10 @@ void TebNlp::objectiveGradient(const double* x, double* grad) const {
   }
   Term t;
   for (const auto& r : rows_) {
-    const bool linear = isAcceleration(r.kind), angular = isAngularAcceleration(r.kind);
-    if (!linear && !angular) continue;
+    const double w = squareWeight(r.kind, o);
+    if (w == 0) continue;
     evalRow(r, x, t);
-    const double w = 2 * (linear ? o.weight_acc_lim_x : o.weight_acc_lim_theta) * t.value;
-    for (std::size_t j = 0; j < t.var.size(); ++j) grad[t.var[j]] += w * t.d[j];
+    for (std::size_t j = 0; j < t.var.size(); ++j) grad[t.var[j]] += 2 * w * t.value * t.d[j];
   }
 }
 

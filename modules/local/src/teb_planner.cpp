@@ -160,30 +160,25 @@ bool deflect(TebBand& band, const LocalProblem& problem, bool flip) {
   return true;
 }
 
-// (pose, obstacle) pairs whose distance at the band's times is within obstacle_range.
-std::vector<std::pair<int, int>> nearPairs(const TebBand& band, const LocalProblem& problem, double range) {
+// (pose, obstacle) pairs whose gap (distance at the band's predicted times minus the obstacle's
+// radius) is below `gap`.
+std::vector<std::pair<int, int>> pairsCloserThan(const TebBand& band, const LocalProblem& problem, double gap) {
   std::vector<std::pair<int, int>> pairs;
   const std::vector<double> t = poseTimes(band);
   for (std::size_t i = 1; i < band.poses.size(); ++i)
     for (std::size_t j = 0; j < problem.obstacles.size(); ++j) {
       const auto& o = problem.obstacles[j];
-      if ((band.poses[i].position() - predicted(o, t[i])).norm() - o.radius <= range) pairs.push_back({int(i), int(j)});
+      if ((band.poses[i].position() - predicted(o, t[i])).norm() - o.radius < gap) pairs.push_back({int(i), int(j)});
     }
   return pairs;
 }
 
-// Pairs not yet constrained that the band violates (by more than tol).
+// Pairs not in `have` that the band violates (by more than tol).
 std::vector<std::pair<int, int>> violatedPairs(const TebBand& band, const LocalProblem& problem,
                                                const std::vector<std::pair<int, int>>& have, double tol) {
   std::vector<std::pair<int, int>> out;
-  const std::vector<double> t = poseTimes(band);
-  for (std::size_t i = 1; i < band.poses.size(); ++i)
-    for (std::size_t j = 0; j < problem.obstacles.size(); ++j) {
-      const auto& o = problem.obstacles[j];
-      if ((band.poses[i].position() - predicted(o, t[i])).norm() >= o.radius + problem.clearance - tol) continue;
-      const std::pair<int, int> pr{int(i), int(j)};
-      if (std::find(have.begin(), have.end(), pr) == have.end()) out.push_back(pr);
-    }
+  for (const auto& pr : pairsCloserThan(band, problem, problem.clearance - tol))
+    if (std::find(have.begin(), have.end(), pr) == have.end()) out.push_back(pr);
   return out;
 }
 
@@ -263,7 +258,7 @@ struct TebPlanner::Impl {
   Attempt optimise(const LocalProblem& problem, TebNlpSetup setup, TebBand band, const std::vector<int>* origin,
                    bool isWarm) {
     Attempt a;
-    setup.pairs = nearPairs(band, problem, options.obstacle_range);
+    setup.pairs = pairsCloserThan(band, problem, options.obstacle_range);
     for (int round = 0; round < kPairRounds; ++round) {
       const TebNlp nlp(setup, band);
       const bool carry = origin && round == 0;
@@ -320,7 +315,12 @@ struct TebPlanner::Impl {
     const double oldGap = (last.position() - before).norm(), gap = (end - before).norm();
     last.x = end.x;
     last.y = end.y;
-    if (oldGap > 1e-9) band.dt.back() *= gap / oldGap;
+    if (oldGap > 1e-9) {
+      // Same speed and turn rate on the stretched segment: its interval and turn grow with it.
+      const double stretch = gap / oldGap, prevTheta = band.poses[band.poses.size() - 2].theta;
+      band.dt.back() *= stretch;
+      last.theta = prevTheta + (last.theta - prevTheta) * stretch;
+    }
     band.dt.back() = std::clamp(std::max(band.dt.back(), gap / problem.vehicle.v_max), options.dt_min, options.dt_max);
     return band;
   }
