@@ -68,6 +68,9 @@ struct MappingRun {
   vslam::Atlas atlas;
   std::vector<vslam::StampedPose> truth;     // true optical camera pose per frame (t = frame time)
   std::vector<vslam::StampedPose> estimate;  // the tracker's, per frame
+  // Per tracked frame at the end of the drive: its keyframe anchor's pose then (keyframePose x T_kc,
+  // so after any loop correction); lost frames keep their estimate.
+  std::vector<vslam::StampedPose> anchored;
   int frames = 0, lost = 0;
   vslam::TrackerStats stats;                 // the tracker's at the end
   std::vector<std::size_t> loop_frames;      // frames whose keyframe closed a loop
@@ -82,6 +85,7 @@ inline MappingRun mapRoom(render::Renderer& renderer, const std::vector<Pose2>& 
   MappingRun run;
   render::RgbdFrame f;
   std::unique_ptr<vslam::Tracker> tracker;
+  std::vector<std::pair<int, Eigen::Isometry3d>> anchors;  // (keyframe, T_kc) per frame
   for (std::size_t k = 0; k < route.size(); ++k) {
     const double t = double(k) / 15.0;
     renderer.render(route[k], t, k, f);
@@ -90,6 +94,7 @@ inline MappingRun mapRoom(render::Renderer& renderer, const std::vector<Pose2>& 
     const vslam::FrameResult r = tracker->track(vslam::inputFromFrame(f));
     run.truth.push_back({t, Twc});
     run.estimate.push_back({t, r.T_wc});
+    anchors.emplace_back(r.reference_keyframe, r.T_kc);
     ++run.frames;
     run.lost += r.state != vslam::TrackingState::Ok;
     if (r.loop_closed) run.loop_frames.push_back(k);
@@ -99,6 +104,9 @@ inline MappingRun mapRoom(render::Renderer& renderer, const std::vector<Pose2>& 
                    tracker->stats().keyframes,
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
+  for (std::size_t k = 0; k < anchors.size(); ++k)
+    run.anchored.push_back({run.estimate[k].t, anchors[k].first >= 0 ? tracker->keyframePose(anchors[k].first) * anchors[k].second
+                                                                       : run.estimate[k].T_wc});
   run.atlas = tracker->atlas();
   run.stats = tracker->stats();
   return run;

@@ -35,6 +35,13 @@ std::pair<double, double> keyframeErrors(const paper_room::MappingRun& run) {
   return {std::sqrt(sum / std::max(n, 1)), worst};
 }
 
+// RMS position error of poses against the truth, frame by frame.
+double rmsError(const std::vector<StampedPose>& poses, const std::vector<StampedPose>& truth) {
+  double sum = 0;
+  for (std::size_t k = 0; k < poses.size(); ++k) sum += (poses[k].T_wc.translation() - truth[k].T_wc.translation()).squaredNorm();
+  return std::sqrt(sum / double(std::max<std::size_t>(poses.size(), 1)));
+}
+
 // Around the centre table in the aisles (x, y = +-1.5), back past the start: 14 m.
 std::vector<Pose2> closedDrive() {
   return paper_room::routePoses({{-1.5, -1.5, false}, {1.5, -1.5, false}, {1.5, 1.5, false}, {-1.5, 1.5, false},
@@ -79,6 +86,14 @@ TEST(LoopClosing, ClosedDriveIsDetectedAndCorrected) {
   for (std::size_t f : s.on.detection_frames) std::printf(" %zu", f);
   std::printf("\n");
   for (std::size_t f : s.on.loop_frames) EXPECT_GE(f, back);
+  // The frames' keyframe anchors follow the correction: where the corrected map puts every frame
+  // (what a grid built after the drive would use), against the poses reported at the time.
+  const double onlineRms = rmsError(s.on.estimate, s.on.truth), anchoredRms = rmsError(s.on.anchored, s.on.truth);
+  const double offAnchoredRms = rmsError(s.off.anchored, s.off.truth);
+  std::printf("frame position error RMS: online %.4f m, at the anchors %.4f m (off: %.4f m at the anchors)\n", onlineRms,
+              anchoredRms, offAnchoredRms);
+  EXPECT_LT(anchoredRms, 0.7 * onlineRms);
+  EXPECT_LT(anchoredRms, 0.7 * offAnchoredRms);
   // The correction: measured RMS 0.064 -> 0.028 m, max 0.132 -> 0.047 m.
   EXPECT_LT(onRms, 0.6 * offRms);
   EXPECT_LT(onMax, 0.5 * offMax);

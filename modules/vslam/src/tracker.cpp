@@ -420,6 +420,7 @@ struct Tracker::Impl {
       const Eigen::LDLT<Matrix6d> ldlt(po.information);
       if (ldlt.info() == Eigen::Success && ldlt.isPositive()) res.covariance = ldlt.solve(Matrix6d::Identity());
       lostInRow = 0;
+      anchor(res);
       last = std::move(cur);
       return finish(res);
     }
@@ -434,6 +435,7 @@ struct Tracker::Impl {
       // A first map's pose is the given origin; a restarted one's is a guess (1 m^2, 1 rad^2).
       res.covariance = stats.maps_started > 1 ? Matrix6d(Matrix6d::Identity()) : Matrix6d(Matrix6d::Zero());
       lostInRow = 0;
+      anchor(res);
       last = std::move(cur);
       return finish(res);
     }
@@ -638,8 +640,16 @@ struct Tracker::Impl {
     }
     res.state = TrackingState::Ok;
     res.T_wc = cur.T_cw.inverse();
+    anchor(res);
     last = std::move(cur);
     return finish(res);
+  }
+
+  // FrameResult's keyframe anchor of a tracked frame's pose.
+  void anchor(FrameResult& res) const {
+    if (refKf < 0 || std::size_t(refKf) >= map.keyframes.size()) return;
+    res.reference_keyframe = refKf;
+    res.T_kc = map.keyframes[std::size_t(refKf)].T_cw * res.T_wc;
   }
 };
 
@@ -693,6 +703,12 @@ TrackerStats Tracker::stats() const {
 }
 const RgbdCamera& Tracker::camera() const { return impl_->cam; }
 bool Tracker::relocalizing() const { return impl_->relocalizing; }
+Eigen::Isometry3d Tracker::keyframePose(int id) const {
+  const auto& kfs = impl_->map.keyframes;
+  if (id < 0 || std::size_t(id) >= kfs.size())
+    throw Error("tracker: no keyframe " + std::to_string(id) + " (the map has " + std::to_string(kfs.size()) + ")");
+  return kfs[std::size_t(id)].T_cw.inverse();
+}
 Atlas Tracker::atlas() const {
   detail::AtlasData d;
   d.camera = impl_->cam;

@@ -56,6 +56,11 @@ struct FrameResult {
   // the inverse of the motion-only BA Hessian (1 px noise at pyramid level 0). Zero when lost.
   Matrix6d covariance = Matrix6d::Zero();
   bool keyframe = false;                  // a keyframe was created from this frame
+  // The keyframe this pose is anchored to (-1 when lost) and the pose relative to it,
+  // T_wc = T_wc(keyframe) T_kc: a later loop correction moves the keyframe (keyframePose(), the
+  // atlas's keyframePoses() in the same order) and with it, through T_kc, where this frame was.
+  int reference_keyframe = -1;
+  Eigen::Isometry3d T_kc = Eigen::Isometry3d::Identity();
   bool initialized_map = false;           // this frame started a (new) map
   bool relocalized = false;               // this frame was relocalised in the atlas (state ok)
   int reloc_candidates = 0;               // keyframes tried by the relocalisation this frame
@@ -108,6 +113,9 @@ class Tracker {
   // The current map as an atlas (keyframes, good points, covisibility; camera and pyramid).
   Atlas atlas() const;
   bool relocalizing() const;              // the next frame will be relocalised in the atlas
+  // The current T_wc of keyframe `id` (FrameResult::reference_keyframe); throws lightnav::Error for
+  // an id the map does not have.
+  Eigen::Isometry3d keyframePose(int id) const;
   const RgbdCamera& camera() const;
   const TrackerOptions& options() const;
 
