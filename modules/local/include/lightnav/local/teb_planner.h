@@ -5,8 +5,10 @@
 // Each plan(): the reference window ahead of the car (max_global_plan_lookahead_dist) gives the band's
 // end; the previous band, pruned to the car's new pose and resized, is the starting point (a fresh
 // band along the window when there is none, warm_start is off, or the car or the end jumped); Ipopt
-// optimises it under hard kinematic, limit and obstacle constraints; an independent check of every
-// constraint on the result decides Ok; the command is the first segment's (v, omega).
+// optimises it under hard kinematic, limit and obstacle constraints; every constraint evaluated on
+// Ipopt's final point decides Ok (if not, fresh bands that pass the obstacles later, then on their
+// other sides, are tried); the command is the first segment's (v, omega). Not thread-safe: one
+// planner per thread.
 #include <memory>
 
 #include "lightnav/local/local_problem.h"
