@@ -1,8 +1,9 @@
 // Study tool (not a benchmark): what loop closing does for an occupancy grid built from the tracker's
 // poses, on the paper room with rendered frames (tests/vslam/paper_room_atlas.h).
-//   loop_grid_study [route=centre|corridor] [KEY=VALUE ...]   ([vslam] options, e.g. loop_closing=true)
+//   loop_grid_study [route=centre|corridor|south] [KEY=VALUE ...]   ([vslam] options, e.g. loop_closing=true)
 // centre: around the centre table in the aisles and back past the start (test_vslam_loop_closing);
-// corridor: the corridor loop 0.8 m from the walls (test_vslam_atlas) and on along its first leg.
+// corridor: the corridor loop 0.8 m from the walls (test_vslam_atlas) and on along its first leg;
+// south: the south half of the room (the south corridor, the aisle y = -1.5) and on past the start.
 // The frames are tracked once; then rendered again (same pose and index: the same frame) and put
 // into three grids: at the true camera pose, at the pose the tracker gave at that frame (what
 // `lightnav map` does), and at the frame's keyframe anchor after the drive
@@ -44,13 +45,11 @@ int main(int argc, char** argv) {
     else cfg.set("vslam", k, val);
   }
   const double o = 4.2;
-  const std::vector<Pose2> route =
-      routeName == "corridor"
-          ? paper_room::routePoses({{-o, -o, false}, {o, -o, false}, {o, o, false}, {-o, o, false}, {-o, -o, false}, {0, -o, false}},
-                                   0.0, 0.4, 0.8, 15.0)
-          : paper_room::routePoses({{-1.5, -1.5, false}, {1.5, -1.5, false}, {1.5, 1.5, false}, {-1.5, 1.5, false},
-                                    {-1.5, -1.5, false}, {0.5, -1.5, false}},
-                                   0.0, 0.4, 0.8, 15.0);
+  std::vector<paper_room::Waypoint> wps = {{-1.5, -1.5, false}, {1.5, -1.5, false}, {1.5, 1.5, false},
+                                           {-1.5, 1.5, false},  {-1.5, -1.5, false}, {0.5, -1.5, false}};
+  if (routeName == "corridor") wps = {{-o, -o, false}, {o, -o, false}, {o, o, false}, {-o, o, false}, {-o, -o, false}, {0, -o, false}};
+  if (routeName == "south") wps = {{-o, -o, false}, {o, -o, false}, {o, -1.5, false}, {-o, -1.5, false}, {-o, -o, false}, {0, -o, false}};
+  const std::vector<Pose2> route = paper_room::routePoses(wps, 0.0, 0.4, 0.8, 15.0);
   const world::Scenario s = paper_room::scenario();
   render::Renderer renderer(s, render::RenderOptions{});
   const vslam::TrackerOptions topt = vslam::TrackerOptions::load(cfg);
@@ -65,6 +64,11 @@ int main(int argc, char** argv) {
     if (!tracker) tracker = std::make_unique<vslam::Tracker>(cam, topt, 1, T);
     results.push_back(tracker->track(vslam::inputFromFrame(f)));
     truth.push_back(T);
+    const vslam::FrameResult& r = results.back();
+    if (r.loop_detected)
+      std::printf("frame %zu: loop candidate%s, position error %.3f m\n", k,
+                  r.loop_closed ? (" closed with keyframe " + std::to_string(r.loop_keyframe)).c_str() : "",
+                  (r.T_wc.translation() - T.translation()).norm());
   }
   const vslam::TrackerStats st = tracker->stats();
   double kfSum = 0, kfMax = 0;
