@@ -40,7 +40,7 @@ std::vector<bool> knownCells(const mapping::OccupancyGrid& grid, const std::vect
 }
 
 struct Group {
-  Vec2 center;
+  OrientedRect rect;
   std::vector<Circle> circles;
 };
 
@@ -49,30 +49,33 @@ struct Group {
 struct LocalObstacleLayer::Impl {
   LocalObstacleLayerOptions options;
   mapping::MapExtent room;
-  mapping::GridBuilder builder;
+  mapping::GridBuilder older, younger;  // `older` started memory/2 before `younger`
+  double older_start = 0, younger_start = 0;
+  bool started = false;
   std::vector<bool> known;
   mapping::ObstacleExtractionOptions extraction;
   std::size_t frames = 0, frames_at_query = 0;
   double latest_t = 0;
   std::deque<std::pair<double, std::vector<Vec2>>> history;  // group centres of earlier queries
   std::vector<local::LocalObstacle> obstacles;
+  std::vector<OrientedRect> rectangles;
 
   Impl(const mapping::MapExtent& r, const std::vector<planning::MapObstacle>& k, const LocalObstacleLayerOptions& o)
-      : options(o), room(r), builder(r, gridOptions(o)) {
-    known = knownCells(builder.grid(), k, o.known_margin);
+      : options(o), room(r), older(r, gridOptions(o)), younger(r, gridOptions(o)) {
+    known = knownCells(older.grid(), k, o.known_margin);
     extraction.merge_distance = 2 * o.resolution;
     extraction.min_obstacle_area = o.min_area;
     extraction.wall_margin = o.wall_margin;
   }
 
   std::vector<Group> groups() const {
-    mapping::OccupancyGrid grid = builder.grid();
+    mapping::OccupancyGrid grid = older.grid();
     for (std::size_t i = 0; i < grid.cellCount(); ++i)
       if (known[i]) grid.occupancy[i] = 0.0f;
     const mapping::CircleCoverOptions cover{mapping::CircleCover::Multiple, 8};
     std::vector<Group> out;
     for (const mapping::ExtractedObstacle& e : mapping::extractObstacles(grid, extraction, room))
-      out.push_back({e.rect.center, mapping::coverCircles(e.rect, cover)});
+      out.push_back({e.rect, mapping::coverCircles(e.rect, cover)});
     return out;
   }
 
@@ -99,11 +102,13 @@ struct LocalObstacleLayer::Impl {
     const double t = latest_t;
     const std::vector<Group> found = groups();
     obstacles.clear();
+    rectangles.clear();
     std::vector<Vec2> centres;
     for (const Group& g : found) {
-      const Vec2 v = velocityOf(g.center, t);
+      const Vec2 v = velocityOf(g.rect.center, t);
       for (const Circle& c : g.circles) obstacles.push_back({c.center, c.radius, v});
-      centres.push_back(g.center);
+      rectangles.push_back(g.rect);
+      centres.push_back(g.rect.center);
     }
     history.emplace_back(t, std::move(centres));
     while (history.size() > 2 && t - history[1].first >= options.velocity_window) history.pop_front();
@@ -118,7 +123,21 @@ LocalObstacleLayer::LocalObstacleLayer(LocalObstacleLayer&&) noexcept = default;
 LocalObstacleLayer& LocalObstacleLayer::operator=(LocalObstacleLayer&&) noexcept = default;
 
 void LocalObstacleLayer::addFrame(const render::RgbdFrame& frame, const render::Pose3& cameraInWorld) {
-  impl_->builder.insert(frame, cameraInWorld);
+  Impl& im = *impl_;
+  const double t = frame.timestamp;
+  if (!im.started) {
+    im.older_start = t;
+    im.younger_start = t + im.options.memory / 2;  // takes frames from then on
+    im.started = true;
+  }
+  if (t - im.older_start >= im.options.memory) {  // the older grid forgets: the younger takes over
+    std::swap(im.older, im.younger);
+    im.older_start = im.younger_start;
+    im.younger = mapping::GridBuilder(im.room, gridOptions(im.options));
+    im.younger_start = t;
+  }
+  im.older.insert(frame, cameraInWorld);
+  if (t >= im.younger_start) im.younger.insert(frame, cameraInWorld);
   impl_->latest_t = frame.timestamp;
   ++impl_->frames;
 }
@@ -129,6 +148,11 @@ const std::vector<local::LocalObstacle>& LocalObstacleLayer::obstacles() {
     impl_->frames_at_query = impl_->frames;
   }
   return impl_->obstacles;
+}
+
+const std::vector<OrientedRect>& LocalObstacleLayer::rectangles() {
+  obstacles();
+  return impl_->rectangles;
 }
 
 std::size_t LocalObstacleLayer::framesAdded() const { return impl_->frames; }

@@ -30,6 +30,10 @@ struct LocalObstacleLayerOptions {
   // localisation errors, the sensor's noise.
   double known_margin = 0.15;
   double wall_margin = 0.15;   // cells this close to the room's walls are walls (m)
+  // What was seen is kept between memory/2 and memory (s): long enough to pass beside a box out of
+  // the camera's view, short enough that where a moving box was seen last (out of view now) does not
+  // block the way for long. Two grids, started memory/2 apart, take every frame; the older answers.
+  double memory = 3.0;
   double min_area = 0.01;      // smaller groups of cells are noise (m^2)
   // Velocities: a group's centre is compared with the nearest centre of the groups found about
   // `velocity_window` earlier (within `association_distance`, else it is new and static). A static
@@ -55,6 +59,8 @@ class LocalObstacleLayer {
   // The unmapped obstacles as discs at the time of the latest frame, with velocities. Recomputed
   // only when frames were added since the last call.
   const std::vector<local::LocalObstacle>& obstacles();
+  // The same obstacles as the rectangles their discs cover (what a global re-plan takes).
+  const std::vector<OrientedRect>& rectangles();
   std::size_t framesAdded() const;
 
  private:
