@@ -7,9 +7,11 @@
 
 #include "lightnav/common/error.h"
 #include "lightnav/common/interrupt.h"
+#include "lightnav/nav/local_obstacle_layer.h"
 #include "lightnav/nav/mapped_obstacles.h"
 #include "lightnav/nav/navigator.h"
 #include "lightnav/nav/run_recorder.h"
+#include "lightnav/nav/teb_controller.h"
 #include "lightnav/planning/planner_registry.h"
 #include "lightnav/planning/scenario_problem.h"
 #include "lightnav/planning/srp.h"
@@ -21,8 +23,8 @@ namespace {
 void requireSupported(const world::Scenario& s) {
   if (s.run.localization != "truth" && s.run.localization != "vslam")
     s.config.fail("run", "localization", "'" + s.run.localization + "' is not known (expected truth or vslam)");
-  if (s.run.local_planner != "none")
-    s.config.fail("run", "local_planner", "'" + s.run.local_planner + "' is not available in this build yet (expected none)");
+  if (s.run.local_planner != "none" && s.run.local_planner != "teb")
+    s.config.fail("run", "local_planner", "'" + s.run.local_planner + "' is not known (expected teb or none)");
 }
 
 const char* toString(NavStatus st) {
@@ -75,17 +77,31 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
   auto planner = planning::makePlanner(s.run.planner, s.config);
 
   const bool vslamLocalization = s.run.localization == "vslam";
+  const bool teb = s.run.local_planner == "teb";
+  std::optional<TebControllerOptions> tebOptions;
+  if (teb) tebOptions = TebControllerOptions{local::TebOptions::load(s.config)};
   std::optional<vslam::Atlas> atlas;
   if (vslamLocalization && !options.map_dir.empty()) atlas = vslam::Atlas::load(options.map_dir);
-  detail::SimulatedRig rig(s, !options.record_dir.empty(), vslamLocalization, atlas ? &*atlas : nullptr);
+  detail::SimulatedRig rig(s, !options.record_dir.empty() || teb, vslamLocalization, atlas ? &*atlas : nullptr);
   sim::Simulator& simulator = rig.simulator();
   std::unique_ptr<RunRecorder> recorder;
-  if (!options.record_dir.empty()) {
-    recorder = std::make_unique<RunRecorder>(s, options.record_dir);
-    rig.setStepHook([&](const sim::Simulator& sm, const render::RgbdFrame* frame) {
-      recorder->onPhysicsStep(sm, rig.physicsDt(), frame);
-    });
+  if (!options.record_dir.empty()) recorder = std::make_unique<RunRecorder>(s, options.record_dir);
+  // The local planner's obstacle layer sees the depth frames at the pose the car believes: the true
+  // camera pose with truth localisation, the tracker's estimate (tracked frames only) with vslam.
+  std::unique_ptr<LocalObstacleLayer> layer;
+  if (teb) {
+    const mapping::MapExtent room{s.room.minX(), s.room.maxX(), s.room.minY(), s.room.maxY()};
+    layer = std::make_unique<LocalObstacleLayer>(room, r.problem.obstacles, LocalObstacleLayerOptions{});
+    if (LocalizedRobot* localized = rig.localized())
+      localized->setTrackedFrameObserver([&](const render::RgbdFrame& frame, const CameraPoseEstimate& e) {
+        if (e.ok) layer->addFrame(frame, e.camera);
+      });
   }
+  if (recorder || (layer && !vslamLocalization))
+    rig.setStepHook([&](const sim::Simulator& sm, const render::RgbdFrame* frame) {
+      if (recorder) recorder->onPhysicsStep(sm, rig.physicsDt(), frame);
+      if (frame && layer && !vslamLocalization) layer->addFrame(*frame, frame->sensor_in_world);
+    });
   RobotInterface& robot = rig.robot();
   r.min_h = std::numeric_limits<double>::infinity();
   const auto t0 = std::chrono::steady_clock::now();
@@ -101,7 +117,13 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
   if (located) {
     r.plan = planner->plan(r.problem);
     r.plan_time_ms = r.plan.plan_time_ms;
-    controller = planner->makeController(r.problem, r.plan);
+    if (teb) {
+      const VisualLocalizer* loc = rig.localizer();
+      auto sigma = [loc]() { return loc && loc->hasEstimate() ? loc->latest().sigma_xy : 0.0; };
+      controller = std::make_unique<TebController>(r.problem, r.plan, *tebOptions, layer.get(), planner.get(), sigma);
+    } else {
+      controller = planner->makeController(r.problem, r.plan);
+    }
     NavigatorOptions navOptions{1.0 / s.run.control_rate_hz, s.run.max_time};
     // With an atlas a car lost mid-run can find itself again: it searches as at the start.
     if (atlas) {

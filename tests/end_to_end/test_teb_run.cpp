@@ -1,0 +1,53 @@
+// lightnav run --local-planner teb: the car follows the global reference through the TEB band.
+// The paper room reaches its targets; two boxes the map does not hold, across the reference, stop a
+// run without a local planner (a collision) but not the TEB run, which sees them in the depth frames
+// and goes around (re-planning the global reference around them); a box shuttling across the
+// reference, into which a run without a local planner drives, is passed with room to spare.
+#include <gtest/gtest.h>
+
+#include "cli_runner.h"
+
+using namespace lightnav::testutil;
+
+namespace {
+
+std::string scenario(const std::string& name) { return std::string(LIGHTNAV_SOURCE_DIR) + "/scenarios/" + name; }
+
+std::map<std::string, std::string> run(const std::string& args, const std::string& dir, int expected_exit) {
+  const CliResult r = runLightnav("run " + args + " --out " + dir);
+  EXPECT_EQ(r.exit_code, expected_exit) << r.err;
+  return readFlatJson(dir + "/metrics.json");
+}
+
+}  // namespace
+
+TEST(TebRun, PaperRoomT1ReachesTheGoal) {
+  const std::string dir = scratchDir("teb_run");
+  auto m = run(scenario("paper_room.ini") + " --target t1 --local-planner teb", dir + "/t1", 0);
+  EXPECT_EQ(m["local_planner"], "teb");
+  EXPECT_EQ(m["reason"], "goal");
+  EXPECT_EQ(m["collisions"], "0");
+  EXPECT_GT(std::stod(m["min_clearance_m"]), 0.0);
+}
+
+TEST(TebRun, GoesAroundBoxesTheMapDoesNotHold) {
+  const std::string dir = scratchDir("teb_unmapped");
+  // Without a local planner the global reference runs into the boxes.
+  auto none = run(scenario("paper_room_unmapped.ini") + " --target t1 --local-planner none", dir + "/none", 3);
+  EXPECT_EQ(none["reason"], "collision");
+  auto teb = run(scenario("paper_room_unmapped.ini") + " --target t1", dir + "/teb", 0);
+  EXPECT_EQ(teb["reason"], "goal");
+  EXPECT_EQ(teb["collisions"], "0");
+  EXPECT_GT(std::stod(teb["min_clearance_m"]), 0.0);
+}
+
+TEST(TebRun, PassesAShuttlingBox) {
+  const std::string dir = scratchDir("teb_moving");
+  // The box crosses the reference as the car comes: without a local planner they collide.
+  auto none = run(scenario("paper_room_moving.ini") + " --target t1 --local-planner none", dir + "/none", 3);
+  EXPECT_EQ(none["reason"], "collision");
+  auto m = run(scenario("paper_room_moving.ini") + " --target t1", dir + "/teb", 0);
+  EXPECT_EQ(m["reason"], "goal");
+  EXPECT_EQ(m["collisions"], "0");
+  EXPECT_GT(std::stod(m["min_clearance_m"]), 0.1);  // measured 0.31 m
+}
