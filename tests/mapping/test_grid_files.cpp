@@ -227,6 +227,18 @@ TEST(GridFiles, DamagedGridmapIsOneLineNamingTheFile) {
   expectOneLineError(load, path, "cannot open");
 }
 
+TEST(GridFiles, AGridOffMrptsLatticeIsAnErrorNotACrash) {
+  // A map_server grid may have any origin; MRPT's grid only multiples of its resolution (fuzz_grid).
+  const std::string dir = freshDir("off_lattice");
+  OccupancyGrid g = sampleGrid();
+  g.origin_x += 0.013;
+  const std::string path = joinPath(dir, "grid.gridmap");
+  expectOneLineError([&] { saveGridMap(path, g); }, path, "is not a multiple of the resolution");
+  EXPECT_TRUE(filesIn(dir).empty());  // nothing half written
+  saveMapServerGrid(joinPath(dir, "grid.yaml"), joinPath(dir, "grid.pgm"), g);  // map_server's files can
+  EXPECT_NEAR(loadMapServerGrid(joinPath(dir, "grid.yaml")).origin_x, g.origin_x, 1e-9);
+}
+
 TEST(MappingOptions, DefaultsAndValidation) {
   const MappingOptions d = MappingOptions::fromConfig(Config());
   EXPECT_DOUBLE_EQ(d.grid.resolution, 0.02);

@@ -6,6 +6,7 @@
 #include <mrpt/io/CMemoryStream.h>
 #include <mrpt/serialization/CArchive.h>
 
+#include <stdexcept>
 #include <string>
 
 #include "lightnav/common/atomic_file.h"
@@ -67,7 +68,14 @@ std::string gzipDecompress(const std::string& path, const std::string& bytes) {
 
 void saveGridMap(const std::string& path, const OccupancyGrid& grid) {
   mrpt::maps::COccupancyGridMap2D map;
-  copyToMrpt(grid, map);
+  try {
+    copyToMrpt(grid, map);
+  } catch (const std::logic_error&) {
+    // MRPT keeps a grid's bounds at multiples of its resolution; a grid loaded from elsewhere (a
+    // map_server map's origin can be anything) would move by a part of a cell. Found by fuzz_grid.
+    throw Error(path + ": cannot save as an MRPT gridmap: origin (" + std::to_string(grid.origin_x) + ", " +
+                std::to_string(grid.origin_y) + ") is not a multiple of the resolution " + std::to_string(grid.resolution));
+  }
   mrpt::io::CMemoryStream mem;
   mrpt::serialization::archiveFrom(mem) << map;
   writeFileAtomically(path, gzipCompress(mem.getRawBufferData(), std::size_t(mem.getTotalBytesCount())));
