@@ -6,14 +6,14 @@
 # crash, sanitizer report, leak, uncaught non-lightnav::Error exception or slow input (> 10 s);
 # the input is saved as build-fuzz/artifacts/<target>/crash-* (or leak-, timeout-, oom-) and can
 # be replayed with: build-fuzz/tests/fuzz/fuzz_<target> FILE
-#   scripts/fuzz.sh [SECONDS] [TARGET...]        (targets: scenario tum rawlog atlas; default all)
+#   scripts/fuzz.sh [SECONDS] [TARGET...]        (targets: scenario tum rawlog atlas grid; default all)
 # Long runs, docs/RELIABILITY.md: scripts/fuzz.sh 3600 rawlog, or the binary with -jobs=N.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 secs="${1:-60}"
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(scenario tum rawlog atlas)
+[ ${#targets[@]} -gt 0 ] || targets=(scenario tum rawlog atlas grid)
 dir=build-fuzz
 gen=()
 command -v ninja >/dev/null 2>&1 && gen=(-G Ninja)

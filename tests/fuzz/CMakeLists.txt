@@ -4,6 +4,7 @@
 #   fuzz_tum       a TUM RGB-D folder (lists, ground truth, camera INI, PNG/JPEG images) as an archive
 #   fuzz_rawlog    MRPT rawlog bytes, through the reader and the tracker's frame conversion
 #   fuzz_atlas     atlas.bin bytes (vslam::Atlas::load, then the loaded atlas's accessors and save)
+#   fuzz_grid      a map folder's grid.yaml + grid.pgm and grid.gridmap as an archive (mapping's loaders)
 # With -DLIGHTNAV_FUZZ=ON (clang; scripts/fuzz.sh) they link libFuzzer's driver. In ordinary builds
 # they get a replay main (replay_main.cpp) and ctest runs each over its committed corpus, so the
 # release and sanitizer test builds check that no seed regresses.
@@ -29,6 +30,9 @@ endfunction()
 lightnav_add_fuzz_target(fuzz_scenario SOURCES fuzz_scenario.cpp DEPS lightnav::world lightnav::render lightnav::vslam)
 lightnav_add_fuzz_target(fuzz_tum SOURCES fuzz_tum.cpp DEPS lightnav::vslam)
 lightnav_add_fuzz_target(fuzz_atlas SOURCES fuzz_atlas.cpp DEPS lightnav::vslam z)
+if(TARGET lightnav_mapping)
+  lightnav_add_fuzz_target(fuzz_grid SOURCES fuzz_grid.cpp DEPS lightnav::mapping)
+endif()
 # allocation_cap.cpp: a memory budget (256 MiB per allocation, 1 GiB live) and a throwing
 # mrpt::aligned_malloc (see the file).
 # jpeg_error_handler.cpp: libjpeg's error_exit throws instead of calling exit() (see the file).
