@@ -230,7 +230,13 @@ TEST(TebPlanner, RandomProblemsGiveSoundBands) {
   TebOptions o;
   TebPlanner planner(o);
   Random rng(2024);
+#ifdef __SANITIZE_ADDRESS__
+  // Under ASan+UBSan (CI) the first 100 of the same seeded sequence: each problem is a cold Ipopt solve
+  // (docs/teb.md), and ASan intercepts MUMPS's many allocations: 1000 take over ten minutes there.
+  constexpr int kProblems = 100;
+#else
   constexpr int kProblems = 1000;
+#endif
   int ok = 0, unsound = 0;
   for (int i = 0; i < kProblems; ++i) {
     const LocalProblem p = randomProblem(rng);
