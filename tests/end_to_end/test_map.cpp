@@ -76,11 +76,13 @@ TEST(MapCommand, ShortDriveMapsTheTablesItPasses) {
   const CliResult run = runLightnav("run " + kRoom + " --target t1 --atlas " + dir + " --out " + dir + "-run");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(readFlatJson(dir + "-run/metrics.json")["collisions"], "0");
-  // run --atlas --localization vslam: the start pose unknown, the car relocalises in the atlas first.
+  // run --atlas --localization vslam --local-planner teb, the whole system: the start pose unknown, the
+  // car relocalises in the atlas first, plans on the mapped obstacles, sees the tables this short
+  // mapping drive did not map in its depth frames, and drives through the TEB band on the camera.
   EXPECT_TRUE(pathExists(dir + "/atlas.bin"));
   EXPECT_GT(std::stoi(m["atlas_keyframes"]), 10);
   const CliResult reloc = runLightnav("run " + kRoom + " --target t1 --atlas " + dir +
-                                      " --localization vslam --local-planner none --out " + dir + "-reloc");
+                                      " --localization vslam --local-planner teb --out " + dir + "-reloc");
   ASSERT_EQ(reloc.exit_code, 0) << reloc.err;
   auto rm = readFlatJson(dir + "-reloc/metrics.json");
   EXPECT_EQ(rm["reason"], "goal");
@@ -88,6 +90,7 @@ TEST(MapCommand, ShortDriveMapsTheTablesItPasses) {
   EXPECT_LT(std::stod(rm["reloc_error_m"]), 0.05);
   EXPECT_LT(std::stod(rm["reloc_error_deg"]), 2.0);
   EXPECT_LT(std::stod(rm["ate_rmse_m"]), 0.03);
+  EXPECT_GT(std::stod(rm["min_clearance_m"]), 0.0);
   const CliResult missing = runLightnav("run " + kRoom + " --target t1 --atlas " + dir + "-none --out " + dir + "-bad");
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("grid.yaml"), std::string::npos) << missing.err;
