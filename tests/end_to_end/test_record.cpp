@@ -3,6 +3,7 @@
 // rawlog-edit; groundtruth.txt has one TUM line per frame.
 #include <gtest/gtest.h>
 #include <mrpt/obs/CObservation3DRangeScan.h>
+#include <mrpt/obs/CObservationComment.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -11,6 +12,7 @@
 
 #include "cli_runner.h"
 #include "lightnav/render/rawlog_reader.h"
+#include "lightnav/render/recording_start.h"
 
 using namespace lightnav::testutil;
 
@@ -35,17 +37,25 @@ TEST(Record, RawlogAndGroundTruthOfAPaperRoomRun) {
     }
   EXPECT_GT(gtLines, 5 * 10);  // t1 takes about 14 s at 5 Hz
   lightnav::render::RawlogReader reader(dir + "/run.rawlog");
-  int scans = 0, others = 0;
+  int scans = 0, starts = 0, others = 0;
   while (auto obs = reader.next()) {
     if (auto scan = std::dynamic_pointer_cast<mrpt::obs::CObservation3DRangeScan>(obs)) {
       EXPECT_EQ(scan->rangeImage.cols(), 160);
       EXPECT_TRUE(scan->hasIntensityImage);
       ++scans;
+    } else if (auto comment = std::dynamic_pointer_cast<mrpt::obs::CObservationComment>(obs)) {
+      // The known start (render/recording_start.h), once, before the first frame.
+      EXPECT_EQ(scans, 0);
+      const auto start = lightnav::render::parseRecordingStart(comment->text, "test");
+      ASSERT_TRUE(start.has_value()) << comment->text;
+      EXPECT_NEAR(start->car_start.x, -4.0, 1e-12);
+      ++starts;
     } else {
       ++others;
     }
   }
   EXPECT_EQ(scans, gtLines);
+  EXPECT_EQ(starts, 1);
   EXPECT_EQ(others, 2 * gtLines);  // odometry and ground truth
   if (std::system("command -v rawlog-edit >/dev/null 2>&1") == 0) {
     const std::string out = dir + "/info.txt";
