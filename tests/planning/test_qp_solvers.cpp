@@ -60,13 +60,19 @@ TEST(QpSolvers, ActiveSetSolvesKnownQpExactly) {
   EXPECT_NEAR(b.z[1], 0.8, 1e-14);
 }
 
-TEST(QpSolvers, AgreeOnTenThousandRandomClfCbfQps) {
+TEST(QpSolvers, AgreeOnRandomClfCbfQps) {
   Random rng(2024);
   ActiveSetQpSolver exact;
   IpoptQpSolver ipopt;
   int active = 0;
   double worst = 0;
+#ifdef __SANITIZE_ADDRESS__
+  // Under ASan+UBSan (CI) the first 1,000 of the same seeded sequence: each Ipopt solve's many
+  // allocations are intercepted, and 10,000 ran past the 900 s ctest limit there.
+  const int N = 1000;
+#else
   const int N = 10000;
+#endif
   for (int i = 0; i < N; ++i) {
     const QpProblem qp = randomFeasibleClfCbfQp(rng);
     const QpSolution a = exact.solve(qp);
