@@ -36,6 +36,13 @@ void appendOutlineDiscs(const planning::MapObstacle& o, double spacing, std::vec
   }
 }
 
+// True when `p` is within `clearance` of some obstacle's boundary.
+bool withinClearance(const Vec2& p, const std::vector<local::LocalObstacle>& obstacles, double clearance) {
+  for (const local::LocalObstacle& o : obstacles)
+    if ((p - o.center).norm() < o.radius + clearance) return true;
+  return false;
+}
+
 }  // namespace
 
 TebController::TebController(const planning::PlanningProblem& problem, const planning::PlanResult& plan,
@@ -75,8 +82,7 @@ void TebController::replanIfBlocked(const planning::ControlInput& in) {
   // ended short of the goal (a deadlock in front of what the planner then knew).
   bool blocked = !plan_reached_;
   for (std::size_t i = progress_; i < reference_.size() && arc_[i] <= end && !blocked; ++i)
-    for (const local::LocalObstacle& o : seen)
-      if ((reference_[i].position() - o.center).norm() < o.radius + clearance) blocked = true;
+    blocked = withinClearance(reference_[i].position(), seen, clearance);
   if (!blocked) return;
   last_replan_t_ = in.t;
   planning::PlanningProblem p = problem_;
@@ -125,14 +131,10 @@ local::LocalProblem TebController::localProblem(const planning::ControlInput& in
   }
 
   // The reference window: the global plan from the progress point on, up to the look-ahead distance.
-  // Where the global plan runs through an obstacle the map did not hold, its poses are no via-points
-  // (they would pull the band into the obstacle) and the window reaches past the blocked stretch, so
-  // the band never has to end inside an obstacle.
-  const auto blocked = [&](const Pose2& p) {
-    for (const local::LocalObstacle& o : lp.obstacles)
-      if ((p.position() - o.center).norm() < o.radius + lp.clearance) return true;
-    return false;
-  };
+  // Reference poses within the clearance of any obstacle (in practice one the map did not hold: the
+  // global plan keeps clear of the mapped ones) are no via-points (they would pull the band into the
+  // obstacle), and the window reaches past the blocked stretch, so the band never has to end inside.
+  const auto blocked = [&](const Pose2& p) { return withinClearance(p.position(), lp.obstacles, lp.clearance); };
   const std::size_t first = advanceProgress(in.pose.position());
   double end = arc_[first] + options_.teb.max_global_plan_lookahead_dist;
   for (std::size_t i = first; i < reference_.size() && arc_[i] <= end; ++i) {
