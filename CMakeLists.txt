@@ -52,6 +52,7 @@ if(LIGHTNAV_FUZZ)  # nothing past the readers: planning, nav, apps, tests, bench
   add_subdirectory(tests/fuzz)
   return()
 endif()
+add_subdirectory(modules/ldl)
 add_subdirectory(modules/planning)
 add_subdirectory(modules/local)
 add_subdirectory(modules/nav)

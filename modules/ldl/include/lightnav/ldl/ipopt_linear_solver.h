@@ -1,0 +1,15 @@
+#pragma once
+// lightnav's LDL' as Ipopt's linear solver.
+//
+// Ipopt 3.11 (Debian) loads HSL solvers at run time from a library named libhsl.so. The library
+// lightnav_ipopt_ldl is built under that name (src/ma27_interface.cpp: the MA27 calling
+// convention, implemented with lightnav::ldl, no HSL code) and linked into every program that
+// calls ipoptLinearSolverName(); the dynamic loader then finds it already loaded when Ipopt asks
+// for "libhsl.so", so Ipopt's "ma27" runs lightnav's factorization.
+
+namespace lightnav::ldl {
+
+/// The value of Ipopt's `linear_solver` option that selects lightnav's LDL' ("ma27").
+const char* ipoptLinearSolverName();
+
+}  // namespace lightnav::ldl

@@ -1,0 +1,163 @@
+// The MA27 calling convention (Fortran: every argument by pointer, 1-based triplets) over
+// lightnav::ldl, for Ipopt's run-time HSL loader. Ipopt owns every array; the factor lives in them:
+//   IW: [header 8][perm n][L column starts n + 1][L row indices]
+//   A:  [the matrix's nz triplet values, written by Ipopt][D n][L entries]
+// The header records the pattern (n, nz, a hash of the triplets) so that a later factorization of
+// the same pattern can reuse the pivot order; Ipopt reallocates IW only on a size change.
+// Status codes as MA27 reports them and Ipopt reads them: INFO(1) = 0 ok, 3 singular (INFO(2) the
+// rank), -3 / -4 IW / A too small (INFO(2) the size needed), 1 an index out of range; INFO(15) the
+// number of negative eigenvalues. MA27CD reports nothing (Ipopt 3.11 gives it no INFO array).
+#include <algorithm>
+#include <cstdint>
+
+#include "lightnav/ldl/ipopt_linear_solver.h"
+#include "lightnav/ldl/sparse_ldl.h"
+
+namespace {
+
+using lightnav::ldl::FactorResult;
+using lightnav::ldl::FactorStatus;
+using lightnav::ldl::FactorStorage;
+
+constexpr int kMagic = 0x314C444C;  // "LDL1"
+constexpr int kHeader = 8;
+// A new pivot order takes Ipopt's threshold u (ma27_pivtol, 1e-8 by default): an active
+// inequality's row has a pivot near -s/z, tiny and harmless (it condenses into H + J' (z/s) J).
+// Factoring in a stored order accepts entries of L up to 1 / (u * kGrowthAllowance)
+// (sparse_ldl.h) before choosing anew: the same order then serves the whole solve.
+enum HeaderField { kMagicAt, kN, kNz, kHashLow, kHashHigh, kEntries, kValid };
+
+std::uint64_t patternHash(int n, int nz, const int* irn, const int* icn) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a
+  auto mix = [&h](std::uint32_t v) {
+    for (int b = 0; b < 4; ++b) h = (h ^ ((v >> (8 * b)) & 0xffu)) * 1099511628211ull;
+  };
+  mix(static_cast<std::uint32_t>(n));
+  mix(static_cast<std::uint32_t>(nz));
+  for (int k = 0; k < nz; ++k) mix(static_cast<std::uint32_t>(irn[k])), mix(static_cast<std::uint32_t>(icn[k]));
+  return h;
+}
+
+std::int64_t integersNeeded(int n, std::int64_t entries) { return kHeader + 2 * std::int64_t(n) + 1 + entries; }
+std::int64_t doublesNeeded(int n, int nz, std::int64_t entries) { return std::int64_t(nz) + n + entries; }
+
+int clampToInt(std::int64_t v) { return static_cast<int>(std::min<std::int64_t>(v, 2147483647)); }
+
+}  // namespace
+
+namespace lightnav::ldl {
+const char* ipoptLinearSolverName() { return "ma27"; }
+}  // namespace lightnav::ldl
+
+extern "C" {
+
+void ma27id_(int* icntl, double* cntl) {
+  std::fill(icntl, icntl + 30, 0);
+  std::fill(cntl, cntl + 5, 0.0);
+  cntl[0] = 0.1;  // the relative pivot threshold u (Ipopt sets its own, ma27_pivtol)
+}
+
+void ma27ad_(const int* n, const int* nz, const int* irn, const int* icn, int* /*iw*/, const int* /*liw*/,
+             int* ikeep, int* /*iw1*/, int* nsteps, int* iflag, const int* /*icntl*/, const double* /*cntl*/,
+             int* info, double* ops) {
+  std::fill(info, info + 20, 0);
+  *ops = 0.0;
+  *nsteps = 1;
+  lightnav::ldl::SymmetricPattern pattern;
+  if (!lightnav::ldl::buildPattern(*n, *nz, irn, icn, 1, pattern)) {
+    info[0] = *iflag = 1;
+    return;
+  }
+  std::fill(ikeep, ikeep + 3 * std::int64_t(*n), 0);
+  // Sizes from a minimum-degree order on the pattern; the numeric order may need more (then -3/-4).
+  const std::int64_t entries = lightnav::ldl::choosePivotOrder(pattern, nullptr, 0.0, 0.0).factorEntries;
+  info[4] = clampToInt(doublesNeeded(*n, *nz, entries));
+  info[5] = clampToInt(integersNeeded(*n, entries));
+  *iflag = 0;
+}
+
+void ma27bd_(const int* n, const int* nz, const int* irn, const int* icn, double* a, const int* la, int* iw,
+             const int* liw, const int* /*ikeep*/, const int* /*nsteps*/, int* maxfrt, int* /*iw1*/,
+             const int* /*icntl*/, const double* cntl, int* info) {
+  std::fill(info, info + 20, 0);
+  const int N = *n, NZ = *nz;
+  *maxfrt = std::max(N, 1);  // MA27CD's W: the solve's work vector
+  lightnav::ldl::SymmetricPattern pattern;
+  if (!lightnav::ldl::buildPattern(N, NZ, irn, icn, 1, pattern)) {
+    info[0] = 1;
+    return;
+  }
+  if (*liw < kHeader + N) {
+    info[0] = -3;
+    info[1] = clampToInt(integersNeeded(N, 0));
+    return;
+  }
+  lightnav::ldl::SymmetricValues values;
+  lightnav::ldl::assemble(pattern, a, values);
+  const double threshold = std::clamp(cntl[0], 1e-12, 0.5);
+  const std::uint64_t hash = patternHash(N, NZ, irn, icn);
+  const bool sameOrder = iw[kMagicAt] == kMagic && iw[kN] == N && iw[kNz] == NZ && iw[kValid] == 1 &&
+                         iw[kHashLow] == int(hash & 0xffffffffu) && iw[kHashHigh] == int(hash >> 32);
+  iw[kValid] = 0;
+  int* perm = iw + kHeader;
+  FactorStorage storage;
+  storage.colStart = perm + N;
+  storage.rowIndex = storage.colStart + N + 1;
+  storage.d = a + NZ;
+  storage.l = storage.d + N;
+  storage.capacity = std::max<std::int64_t>(
+      0, std::min<std::int64_t>(std::int64_t(*liw) - integersNeeded(N, 0), std::int64_t(*la) - doublesNeeded(N, NZ, 0)));
+
+  FactorResult result;
+  result.status = FactorStatus::PivotFailed;
+  if (sameOrder) result = lightnav::ldl::factorInOrder(pattern, values, perm, threshold * lightnav::ldl::kGrowthAllowance, storage);
+  if (result.status == FactorStatus::PivotFailed) {
+    const lightnav::ldl::PivotOrder order = lightnav::ldl::choosePivotOrder(pattern, &values, threshold, threshold);
+    if (order.rank < N) {
+      info[0] = 3;
+      info[1] = order.rank;
+      return;
+    }
+    std::copy(order.perm.begin(), order.perm.end(), perm);
+    result = lightnav::ldl::factorInOrder(pattern, values, perm, threshold * lightnav::ldl::kGrowthAllowance, storage);
+  }
+  if (result.status == FactorStatus::TooSmall) {
+    if (std::int64_t(*liw) < integersNeeded(N, result.neededEntries)) {
+      info[0] = -3;
+      info[1] = clampToInt(integersNeeded(N, result.neededEntries));
+    } else {
+      info[0] = -4;
+      info[1] = clampToInt(doublesNeeded(N, NZ, result.neededEntries));
+    }
+    return;
+  }
+  if (result.status == FactorStatus::PivotFailed) {  // the fresh order's pivots failed in this pass
+    info[0] = 3;
+    info[1] = N - 1;
+    return;
+  }
+  iw[kMagicAt] = kMagic;
+  iw[kN] = N;
+  iw[kNz] = NZ;
+  iw[kHashLow] = int(hash & 0xffffffffu);
+  iw[kHashHigh] = int(hash >> 32);
+  iw[kEntries] = clampToInt(result.neededEntries);
+  iw[kValid] = 1;
+  info[8] = clampToInt(doublesNeeded(N, NZ, result.neededEntries));
+  info[9] = clampToInt(integersNeeded(N, result.neededEntries));
+  info[14] = result.negativePivots;
+}
+
+void ma27cd_(const int* n, const double* a, const int* /*la*/, const int* iw, const int* /*liw*/, double* w,
+             const int* /*maxfrt*/, double* rhs, int* /*iw1*/, const int* /*nsteps*/, const int* /*icntl*/,
+             const void* /*cntl: Ipopt 3.11 passes CNTL here, 3.12+ INFO; neither is touched*/) {
+  const int N = *n;
+  const int* perm = iw + kHeader;
+  const int* colStart = perm + N;
+  const int* rowIndex = colStart + N + 1;
+  const double* d = a + iw[kNz];
+  const double* l = d + N;
+  lightnav::ldl::solveInPlace(N, perm, colStart, rowIndex, l, d, rhs, w);
+}
+
+}  // extern "C"

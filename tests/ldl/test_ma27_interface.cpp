@@ -1,0 +1,133 @@
+// The MA27 calling convention as Ipopt 3.11 uses it (lightnav_ipopt_ldl, loaded as libhsl.so):
+// analysis sizes, the work-space protocol (-3 / -4 and the size needed), the inertia in INFO(15),
+// singular matrices (INFO(1) = 3), and a factor that survives in Ipopt's arrays between calls.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "lightnav/ldl/ipopt_linear_solver.h"
+
+extern "C" {
+void ma27id_(int* icntl, double* cntl);
+void ma27ad_(const int* n, const int* nz, const int* irn, const int* icn, int* iw, const int* liw, int* ikeep,
+             int* iw1, int* nsteps, int* iflag, const int* icntl, const double* cntl, int* info, double* ops);
+void ma27bd_(const int* n, const int* nz, const int* irn, const int* icn, double* a, const int* la, int* iw,
+             const int* liw, const int* ikeep, const int* nsteps, int* maxfrt, int* iw1, const int* icntl,
+             const double* cntl, int* info);
+void ma27cd_(const int* n, const double* a, const int* la, const int* iw, const int* liw, double* w,
+             const int* maxfrt, double* rhs, int* iw1, const int* nsteps, const int* icntl, const void* cntl);
+}
+
+namespace {
+
+// Ipopt's Ma27TSolverInterface, reduced to its calls: analyse, allocate as advised, factor
+// (growing on -3 / -4), solve.
+struct Ma27Caller {
+  int n, nz;
+  std::vector<int> irn, icn;  // 1-based
+  int icntl[30];
+  double cntl[5];
+  std::vector<int> iw, ikeep, iw1;
+  std::vector<double> a;
+  int nsteps = 0, maxfrt = 0;
+  int info[20];
+
+  Ma27Caller(int n_, std::vector<int> rows, std::vector<int> cols)
+      : n(n_), nz(int(rows.size())), irn(std::move(rows)), icn(std::move(cols)) {
+    ma27id_(icntl, cntl);
+    cntl[0] = 1e-8;  // Ipopt's ma27_pivtol
+  }
+  int analyse(double liwFactor = 5.0, double laFactor = 5.0) {
+    iw.assign(size_t(2 * (2 * nz + 3 * n + 1)), 0);
+    ikeep.assign(size_t(3 * n), 0);
+    iw1.assign(size_t(2 * n), 0);
+    int liw = int(iw.size()), iflag = 0;
+    double ops = 0;
+    ma27ad_(&n, &nz, irn.data(), icn.data(), iw.data(), &liw, ikeep.data(), iw1.data(), &nsteps, &iflag, icntl,
+            cntl, info, &ops);
+    if (info[0] != 0) return info[0];
+    iw.assign(size_t(liwFactor * info[5]), 0);
+    a.assign(size_t(std::max<double>(nz, laFactor * info[4])), 0.0);
+    return 0;
+  }
+  int factor(const std::vector<double>& values) {
+    std::copy(values.begin(), values.end(), a.begin());
+    int la = int(a.size()), liw = int(iw.size());
+    ma27bd_(&n, &nz, irn.data(), icn.data(), a.data(), &la, iw.data(), &liw, ikeep.data(), &nsteps, &maxfrt,
+            iw1.data(), icntl, cntl, info);
+    return info[0];
+  }
+  std::vector<double> solve(std::vector<double> rhs) {
+    std::vector<double> w(static_cast<size_t>(maxfrt));
+    std::vector<int> iw1b(size_t(std::max(nsteps, 1)));
+    int la = int(a.size()), liw = int(iw.size());
+    ma27cd_(&n, a.data(), &la, iw.data(), &liw, w.data(), &maxfrt, rhs.data(), iw1b.data(), &nsteps, icntl, cntl);
+    return rhs;
+  }
+};
+
+// A 4 x 4 KKT system [[2, 0, 1, 0], [0, 1, 1, 1], [1, 1, 0, 0], [0, 1, 0, 0]] (lower triangle,
+// 1-based): two positive and two negative eigenvalues, zero constraint diagonals.
+Ma27Caller smallKkt() { return Ma27Caller(4, {1, 2, 3, 3, 4, 3, 4}, {1, 2, 1, 2, 2, 3, 4}); }
+const std::vector<double> kSmallValues = {2.0, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0};
+
+Eigen::Matrix4d smallDense() {
+  Eigen::Matrix4d m;
+  m << 2, 0, 1, 0, 0, 1, 1, 1, 1, 1, 0, 0, 0, 1, 0, 0;
+  return m;
+}
+
+}  // namespace
+
+TEST(Ma27Interface, IpoptSelectsItAsMa27) { EXPECT_EQ(std::string(lightnav::ldl::ipoptLinearSolverName()), "ma27"); }
+
+TEST(Ma27Interface, FactorsSolvesAndReportsTheInertia) {
+  Ma27Caller m = smallKkt();
+  ASSERT_EQ(m.analyse(), 0);
+  ASSERT_EQ(m.factor(kSmallValues), 0);
+  EXPECT_EQ(m.info[14], 2);  // negative eigenvalues
+  const std::vector<double> x = m.solve({1.0, 2.0, 3.0, 4.0});
+  const Eigen::Vector4d xs(x[0], x[1], x[2], x[3]);
+  EXPECT_LT((smallDense() * xs - Eigen::Vector4d(1, 2, 3, 4)).norm(), 1e-12);
+  // The second factorization (new numbers, same pattern) reuses the stored order; the solve is still right.
+  std::vector<double> v = kSmallValues;
+  v[0] = 5.0;
+  ASSERT_EQ(m.factor(v), 0);
+  Eigen::Matrix4d d = smallDense();
+  d(0, 0) = 5.0;
+  const std::vector<double> y = m.solve({1.0, 0.0, 0.0, 0.0});
+  EXPECT_LT((d * Eigen::Vector4d(y[0], y[1], y[2], y[3]) - Eigen::Vector4d(1, 0, 0, 0)).norm(), 1e-12);
+}
+
+TEST(Ma27Interface, TooLittleWorkSpaceAsksForMoreAndThenSucceeds) {
+  Ma27Caller m = smallKkt();
+  ASSERT_EQ(m.analyse(0.5, 1.0), 0);  // IW at half the advised size
+  const int status = m.factor(kSmallValues);
+  ASSERT_TRUE(status == -3 || status == -4) << status;
+  const int needed = m.info[1];
+  EXPECT_GT(needed, status == -3 ? int(m.iw.size()) : int(m.a.size()));
+  if (status == -3) m.iw.assign(size_t(needed), 0);
+  else m.a.assign(size_t(needed), 0.0);
+  int again = m.factor(kSmallValues);
+  if (again == -3 || again == -4) {  // the other array may be short too
+    if (again == -3) m.iw.assign(size_t(m.info[1]), 0);
+    else m.a.assign(size_t(m.info[1]), 0.0);
+    again = m.factor(kSmallValues);
+  }
+  EXPECT_EQ(again, 0);
+  EXPECT_EQ(m.info[14], 2);
+}
+
+TEST(Ma27Interface, ASingularMatrixIsFlagThreeWithItsRank) {
+  Ma27Caller m(2, {1, 2, 2}, {1, 1, 2});  // [[1, 1], [1, 1]]
+  ASSERT_EQ(m.analyse(), 0);
+  EXPECT_EQ(m.factor({1.0, 1.0, 1.0}), 3);
+  EXPECT_EQ(m.info[1], 1);
+}
+
+TEST(Ma27Interface, AnIndexOutOfRangeIsFlagOne) {
+  Ma27Caller m(2, {1, 3}, {1, 1});
+  EXPECT_EQ(m.analyse(), 1);
+}
