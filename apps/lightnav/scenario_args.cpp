@@ -2,6 +2,7 @@
 
 #include "lightnav/common/error.h"
 #include "lightnav/common/text.h"
+#include "lightnav/local/teb_options.h"
 #include "lightnav/planning/planner_registry.h"
 #include "lightnav/render/render_options.h"
 #include "lightnav/mapping/mapping_options.h"
@@ -34,12 +35,7 @@ void validateAlgorithmSections(const world::Scenario& s) {
     nav::MappingRouteOptions::readFrom(mappingSection, s);
     mapping::MappingOptions::loadFrom(mappingSection);
   }
-  // Sections whose algorithms are not in this build yet: any key there would be silently ignored.
-  for (const char* name : {"teb"}) {
-    bool registered = false;
-    for (const auto& p : planning::plannerNames()) registered |= ("planner." + p) == name;
-    if (!registered) s.config.section(name).rejectUnreadKeys();
-  }
+  local::TebOptions::load(s.config);
 }
 }  // namespace
 

@@ -63,9 +63,10 @@ TebOptions benchOptions() {
   return o;
 }
 
-void BM_TebCycle(benchmark::State& state, bool exactHessian) {
+void BM_TebCycle(benchmark::State& state, bool exactHessian, const char* linearSolver) {
   TebOptions options = benchOptions();
   options.exact_hessian = exactHessian;
+  options.linear_solver = linearSolver;
   TebPlanner planner(options);
   Course course(7);
   LocalProblem p;
@@ -103,5 +104,7 @@ void BM_TebCycle(benchmark::State& state, bool exactHessian) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_TebCycle, exact_hessian, true)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_TebCycle, limited_memory, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TebCycle, exact_hessian_ldl, true, "ldl")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TebCycle, exact_hessian_mumps, true, "mumps")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TebCycle, limited_memory_ldl, false, "ldl")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TebCycle, limited_memory_mumps, false, "mumps")->Unit(benchmark::kMillisecond);

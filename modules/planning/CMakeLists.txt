@@ -7,4 +7,4 @@ lightnav_add_module(planning
     src/voronoi/voronoi_options.cpp src/voronoi/obstacle_grid.cpp src/voronoi/voronoi_diagram.cpp
     src/voronoi/voronoi_roadmap.cpp src/voronoi/path_follower.cpp src/voronoi/voronoi_planner.cpp
   PUBLIC_DEPS lightnav::world
-  PRIVATE_DEPS Eigen3::Eigen PkgConfig::IPOPT)
+  PRIVATE_DEPS Eigen3::Eigen PkgConfig::IPOPT lightnav::ipopt_ldl)

@@ -90,6 +90,8 @@ TEST(CliErrors, BadFlagsAndOverrides) {
   expectCleanFailure(runLightnav("run " + room + " --set car.v_max=-1 --out " + out), "[car] v_max", out, "set value");
   expectCleanFailure(runLightnav("run " + room + " --set carvmax --out " + out), "expected SECTION.KEY=VALUE", out, "set syntax");
   expectCleanFailure(runLightnav("run " + room + " --set car.wheels=4 --out " + out), "[car] wheels: unknown key", out, "set key");
+  expectCleanFailure(runLightnav("run " + room + " --set teb.linear_solver=ma27 --out " + out), "[teb] linear_solver", out, "teb value");
+  expectCleanFailure(runLightnav("run " + room + " --set teb.wobble=1 --out " + out), "[teb] wobble: unknown key", out, "teb key");
   expectCleanFailure(runLightnav("run " + room + " --target"), "needs a value", out, "missing value");
   expectCleanFailure(runLightnav("drive " + room), "unknown subcommand 'drive'", out, "subcommand");
   std::ofstream(dir + "/file").put('x');

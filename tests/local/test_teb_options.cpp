@@ -38,6 +38,7 @@ TEST(TebOptions, DefaultsLoadFromAnEmptyConfig) {
   EXPECT_EQ(o.obstacle_range, d.obstacle_range);
   EXPECT_EQ(o.max_iterations, d.max_iterations);
   EXPECT_EQ(o.solver_tolerance, d.solver_tolerance);
+  EXPECT_EQ(o.linear_solver, d.linear_solver);
   EXPECT_EQ(o.warm_start, d.warm_start);
   EXPECT_EQ(o.exact_hessian, d.exact_hessian);
   // The defaults satisfy the load-time rules themselves.
@@ -64,7 +65,7 @@ TEST(TebOptions, BadValuesAreErrorsNamingTheKey) {
       {"min_obstacle_dist", "-0.1"}, {"obstacle_range", "0"}, {"weight_optimaltime", "-1"},
       {"weight_viapoint", "nan"}, {"max_iterations", "0"}, {"solver_tolerance", "1"},
       {"warm_start", "maybe"},  {"max_global_plan_lookahead_dist", "0"}, {"max_pose_separation", "0"},
-      {"exact_hessian", "2"}};
+      {"exact_hessian", "2"},   {"linear_solver", "ma27"}};
   for (const auto& [key, value] : bad) {
     const std::string msg = loadError(key, value);
     EXPECT_NE(msg.find("[teb] " + key), std::string::npos) << key << " = " << value << " gave '" << msg << "'";

@@ -41,6 +41,7 @@ TebOptions TebOptions::load(const Config& config) {
   o.solver_tolerance = s.number("solver_tolerance", o.solver_tolerance, NumberRule::between(1e-12, 1e-1));
   o.warm_start = s.flag("warm_start", o.warm_start);
   o.exact_hessian = s.flag("exact_hessian", o.exact_hessian);
+  o.linear_solver = s.choice("linear_solver", o.linear_solver, {"ldl", "mumps"});
   s.rejectUnreadKeys();
   return o;
 }

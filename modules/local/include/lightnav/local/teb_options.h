@@ -2,6 +2,8 @@
 // Parameters of the Timed-Elastic-Band local planner, section [teb] (docs/scenario-format.md, docs/teb.md).
 // Names follow teb_local_planner where the meaning is the same. Velocity limits are not here: they are
 // the vehicle's (LocalProblem::vehicle; v_min = 0, the band never reverses).
+#include <string>
+
 #include "lightnav/common/config.h"
 
 namespace lightnav::local {
@@ -48,6 +50,10 @@ struct TebOptions {
   // Ipopt's Hessian: true, the exact Hessian of the Lagrangian (sparse, from the element functions);
   // false, Ipopt's limited-memory quasi-Newton approximation. docs/teb.md compares them.
   bool exact_hessian = true;
+  // Ipopt's linear solver for its KKT systems: "ldl", lightnav's sparse LDL' (modules/ldl, microseconds
+  // per factorization on these banded systems); "mumps", Ipopt's MUMPS (about 2 ms fixed cost per
+  // factorization here). docs/teb.md compares them.
+  std::string linear_solver = "ldl";
 
   // Reads and validates [teb] (unknown keys and out-of-range values are Errors naming [teb] KEY).
   static TebOptions load(const Config& config);
