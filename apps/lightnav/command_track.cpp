@@ -17,6 +17,7 @@
 #include "lightnav/common/interrupt.h"
 #include "lightnav/common/json_writer.h"
 #include "lightnav/common/text.h"
+#include "lightnav/render/rawlog_probe.h"
 #include "lightnav/vslam/render_frames.h"
 #include "lightnav/vslam/tracker.h"
 #include "lightnav/vslam/trajectory.h"
@@ -137,6 +138,7 @@ int trackCommand(const std::vector<std::string>& argv) {
     seq = vslam::TumSequence::open(input);
     total = maxFrames > 0 ? std::min(seq->size(), std::size_t(maxFrames)) : seq->size();
   } else {
+    render::probeRawlog(input);  // a file MRPT's reader would crash on is an Error, not a crash
     rawlog.emplace(input);
   }
   cv::setNumThreads(1);  // one core, as the performance targets are stated

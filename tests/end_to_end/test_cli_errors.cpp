@@ -108,3 +108,23 @@ TEST(CliErrors, HelpAndVersion) {
   EXPECT_EQ(runLightnav("--version").exit_code, 0);
   EXPECT_EQ(runLightnav("").exit_code, 2);
 }
+
+// Rawlogs MRPT 2.5's deserialiser crashes on (a null pointer read, an impossible allocation written
+// through, libjpeg's exit(); docs/RELIABILITY.md "Bugs found" 2): the test read in a child process
+// (render::probeRawlog) makes each one line and exit 2, with nothing written, for track and export-tum.
+TEST(CliErrors, RawlogsThatCrashMrptAreOneLineErrors) {
+  const std::string dir = scratchDir("mrpt-crashes");
+  const std::string out = dir + "/out";
+  const std::vector<std::string> files = {
+      kSource + "/tests/fuzz/known_mrpt_crashes/action_collection_null.rawlog",
+      kSource + "/tests/fuzz/known_mrpt_crashes/action_movement2d_null_pdf.rawlog",
+      kSource + "/tests/fuzz/known_mrpt_crashes/jpeg_image_exit.rawlog",
+      kSource + "/tests/fuzz/corpus/rawlog/huge_range_image.rawlog"};
+  for (const auto& f : files) {
+    for (const std::string& cmd : {std::string("track --rawlog "), std::string("export-tum ")}) {
+      const CliResult r = runLightnav(cmd + "'" + f + "' --out '" + out + "'");
+      expectCleanFailure(r, "damaged rawlog: MRPT's reader", out, cmd + f);
+      EXPECT_NE(r.err.find(f), std::string::npos) << "the message names the file: " << r.err;
+    }
+  }
+}
