@@ -1,7 +1,7 @@
 // One TEB control cycle (warm-started, as at the 20 Hz control rate) with a 50-pose band and 20
 // obstacles (3 on the reference, 4 crossing it, 13 beside it), the car driven by each command.
 // Each variant drives the same course; the first (cold) cycle is not timed.
-//   build/bench/local/bench_teb --benchmark_min_time=5
+//   build/bench/local/bench_teb [--benchmark_repetitions=3]
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -104,7 +104,10 @@ void BM_TebCycle(benchmark::State& state, bool exactHessian, const char* linearS
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_TebCycle, exact_hessian_ldl, true, "ldl")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_TebCycle, exact_hessian_mumps, true, "mumps")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_TebCycle, limited_memory_ldl, false, "ldl")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_TebCycle, limited_memory_mumps, false, "mumps")->Unit(benchmark::kMillisecond);
+// A fixed number of cycles (3 s of driving), so every variant solves the same problems: the course
+// changes as the car drives, and so does the cycle's cost.
+constexpr int kCycles = 60;
+BENCHMARK_CAPTURE(BM_TebCycle, exact_hessian_ldl, true, "ldl")->Iterations(kCycles)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TebCycle, exact_hessian_mumps, true, "mumps")->Iterations(kCycles)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TebCycle, limited_memory_ldl, false, "ldl")->Iterations(kCycles)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TebCycle, limited_memory_mumps, false, "mumps")->Iterations(kCycles)->Unit(benchmark::kMillisecond);
