@@ -3,6 +3,7 @@
 
 #include "lightnav/common/error.h"
 #include "lightnav/world/scenario_loader.h"
+#include "lightnav/world/scenario_writer.h"
 
 using namespace lightnav;
 
@@ -72,4 +73,19 @@ TEST(ScenarioLoader, MovingObstacleShuttlesBackAndForth) {
   EXPECT_NEAR(o.centerAt(2.5).y, 0.5, 1e-12);
   EXPECT_NEAR(o.centerAt(3.5).y, 0.5, 1e-12);  // on its way back
   EXPECT_NEAR(o.centerAt(6.0).x, 0.0, 1e-12);  // back at the start
+}
+
+// `run --set` rewrites the scenario (scenarioToIni) before applying the overrides: every section the
+// model does not own must come through as given (the [render] and [faults] keys used to be dropped).
+TEST(ScenarioLoader, WritingKeepsEveryAlgorithmSection) {
+  const std::string text = kMinimal +
+                           "[render]\nnoise = false\n[faults]\ndrop_probability = 0.1\n[vslam]\nfeatures = 800\n"
+                           "[teb]\ndt_ref = 0.25\n[planner.cbf]\ndt = 0.05\n";
+  const world::Scenario s = world::scenarioFromConfig(Config::fromText(text, "t.ini"));
+  const world::Scenario back = world::scenarioFromConfig(Config::fromText(world::scenarioToIni(s), "t.ini"));
+  for (const auto& [section, key] : std::vector<std::pair<std::string, std::string>>{
+           {"render", "noise"}, {"faults", "drop_probability"}, {"vslam", "features"}, {"teb", "dt_ref"},
+           {"planner.cbf", "dt"}})
+    EXPECT_EQ(back.config.value(section, key), s.config.value(section, key)) << "[" << section << "] " << key;
+  EXPECT_EQ(world::scenarioToIni(back), world::scenarioToIni(s));
 }

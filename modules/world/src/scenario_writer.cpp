@@ -58,9 +58,16 @@ std::string scenarioToIni(const Scenario& s, const std::string& header_comment) 
        num(r.physics_rate_hz) + "\ngoal_tolerance = " + num(r.goal_tolerance) + "\ngoal_yaw_tolerance_deg = " +
        num(rad2deg(r.goal_yaw_tolerance)) + "\nstop_on_collision = " + (r.stop_on_collision ? "true" : "false") +
        "\ndeadlock_time = " + num(r.deadlock_time) + "\n";
-  // Algorithm sections ([planner.cbf], [vslam], ...) as they were given.
+  // Every other section ([planner.cbf], [render], [vslam], [teb], [mapping], [faults], ...) as it was
+  // given: the model above owns only these, so a section added to the format is never dropped here.
+  const auto writtenAbove = [](const std::string& sec) {
+    static const char* const kModel[] = {"scenario", "room", "car", "camera", "run"};
+    for (const char* m : kModel)
+      if (sec == m) return true;
+    return sec.rfind("obstacle.", 0) == 0 || sec.rfind("target.", 0) == 0;
+  };
   for (const auto& sec : s.config.sections()) {
-    if (sec.rfind("planner.", 0) != 0 && sec != "vslam" && sec != "teb" && sec != "mapping") continue;
+    if (writtenAbove(sec)) continue;
     o += "\n[" + sec + "]\n";
     for (const auto& k : s.config.keys(sec)) o += k + " = " + s.config.value(sec, k) + "\n";
   }
