@@ -2,11 +2,12 @@
 
 #include "lightnav/common/error.h"
 #include "lightnav/common/text.h"
-#include "lightnav/local/teb_options.h"
 #include "lightnav/planning/planner_registry.h"
 #include "lightnav/render/render_options.h"
 #include "lightnav/mapping/mapping_options.h"
+#include "lightnav/nav/local_obstacle_layer.h"
 #include "lightnav/nav/mapping_route.h"
+#include "lightnav/nav/teb_controller.h"
 #include "lightnav/vslam/tracker_options.h"
 #include "lightnav/world/scenario_loader.h"
 #include "lightnav/world/scenario_writer.h"
@@ -35,7 +36,8 @@ void validateAlgorithmSections(const world::Scenario& s) {
     nav::MappingRouteOptions::readFrom(mappingSection, s);
     mapping::MappingOptions::loadFrom(mappingSection);
   }
-  local::TebOptions::load(s.config);
+  nav::TebControllerOptions::load(s.config);  // [teb] and [teb_controller]
+  nav::LocalObstacleLayerOptions::load(s.config);
 }
 }  // namespace
 

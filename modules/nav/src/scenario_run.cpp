@@ -79,7 +79,7 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
   const bool vslamLocalization = s.run.localization == "vslam";
   const bool teb = s.run.local_planner == "teb";
   std::optional<TebControllerOptions> tebOptions;
-  if (teb) tebOptions = TebControllerOptions{local::TebOptions::load(s.config)};
+  if (teb) tebOptions = TebControllerOptions::load(s.config);
   std::optional<vslam::Atlas> atlas;
   if (vslamLocalization && !options.map_dir.empty()) atlas = vslam::Atlas::load(options.map_dir);
   detail::SimulatedRig rig(s, !options.record_dir.empty() || teb, vslamLocalization, atlas ? &*atlas : nullptr);
@@ -91,7 +91,7 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
   std::unique_ptr<LocalObstacleLayer> layer;
   if (teb) {
     const mapping::MapExtent room{s.room.minX(), s.room.maxX(), s.room.minY(), s.room.maxY()};
-    layer = std::make_unique<LocalObstacleLayer>(room, r.problem.obstacles, LocalObstacleLayerOptions{});
+    layer = std::make_unique<LocalObstacleLayer>(room, r.problem.obstacles, LocalObstacleLayerOptions::load(s.config));
     if (LocalizedRobot* localized = rig.localized())
       localized->setTrackedFrameObserver([&](const render::RgbdFrame& frame, const CameraPoseEstimate& e) {
         if (e.ok) layer->addFrame(frame, e.camera);

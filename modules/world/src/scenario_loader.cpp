@@ -163,7 +163,8 @@ ConfigOverride parseOverride(const std::string& text) {
 const std::vector<std::string>& knownScenarioSections() {
   static const std::vector<std::string> names = {"scenario", "room", "car", "camera", "run",
                                                  "planner.cbf", "planner.apf", "planner.voronoi",
-                                                 "render", "vslam", "teb", "mapping", "faults"};
+                                                 "render", "vslam", "teb", "teb_controller", "local_layer",
+                                                 "mapping", "faults"};
   return names;
 }
 

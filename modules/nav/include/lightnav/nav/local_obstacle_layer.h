@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "lightnav/common/config.h"
 #include "lightnav/local/local_problem.h"
 #include "lightnav/mapping/occupancy_grid.h"
 #include "lightnav/planning/problem.h"
@@ -43,6 +44,10 @@ struct LocalObstacleLayerOptions {
   double association_distance = 0.4; // (m)
   double min_speed = 0.15;           // (m/s)
   double max_speed = 1.0;            // estimated speeds above this are clamped (m/s)
+
+  // Reads and validates [local_layer] (docs/scenario-format.md); unknown keys and out-of-range values
+  // are Errors naming [local_layer] KEY.
+  static LocalObstacleLayerOptions load(const Config& config);
 };
 
 class LocalObstacleLayer {

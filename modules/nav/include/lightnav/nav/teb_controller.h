@@ -35,6 +35,10 @@ struct TebControllerOptions {
   // itself drops what is beyond its obstacle_range.
   double mapped_obstacle_range = 2.5;
   double replan_period = 1.0;    // least simulated time between two global re-plans (s)
+
+  // Reads [teb] (local::TebOptions) and [teb_controller] (the rest, docs/scenario-format.md);
+  // unknown keys and out-of-range values are Errors naming the section and key.
+  static TebControllerOptions load(const Config& config);
 };
 
 class TebController : public planning::Controller {
