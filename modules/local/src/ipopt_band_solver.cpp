@@ -118,13 +118,7 @@ IpoptBandSolver::IpoptBandSolver(const TebOptions& options) : impl_(std::make_un
   o.SetIntegerValue("max_iter", options.max_iterations);
   o.SetStringValue("hessian_approximation", options.exact_hessian ? "exact" : "limited-memory");
   o.SetStringValue("mu_strategy", "monotone");
-  if (options.linear_solver == "ldl") {
-    o.SetStringValue("linear_solver", ldl::ipoptLinearSolverName());
-    o.SetStringValue("linear_system_scaling", "none");  // MC19 is HSL's; lightnav's LDL' needs none
-  } else {
-    o.SetStringValue("linear_solver", "mumps");
-    o.SetIntegerValue("mumps_mem_percent", 5);
-  }
+  ldl::selectIpoptLinearSolver(o, options.linear_solver);
   // Warm starts: keep the carried-over point and multipliers nearly where they are.
   o.SetNumericValue("warm_start_bound_push", 1e-6);
   o.SetNumericValue("warm_start_bound_frac", 1e-6);

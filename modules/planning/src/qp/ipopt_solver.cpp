@@ -120,13 +120,7 @@ IpoptQpSolver::IpoptQpSolver(const IpoptQpOptions& options) : impl_(std::make_un
   o.SetStringValue("jac_d_constant", "yes");
   o.SetNumericValue("bound_relax_factor", 1e-12);  // default 1e-8 would loosen bounds visibly
   o.SetStringValue("mu_strategy", "adaptive");
-  if (options.linear_solver == "ldl") {
-    o.SetStringValue("linear_solver", ldl::ipoptLinearSolverName());
-    o.SetStringValue("linear_system_scaling", "none");  // MC19 is HSL's; lightnav's LDL' needs none
-  } else {
-    o.SetStringValue("linear_solver", "mumps");
-    o.SetIntegerValue("mumps_mem_percent", 5);
-  }
+  ldl::selectIpoptLinearSolver(o, options.linear_solver);
   impl_->app->Initialize();
 }
 

@@ -7,9 +7,24 @@
 // calls ipoptLinearSolverName(); the dynamic loader then finds it already loaded when Ipopt asks
 // for "libhsl.so", so Ipopt's "ma27" runs lightnav's factorization.
 
+#include <string>
+
 namespace lightnav::ldl {
 
 /// The value of Ipopt's `linear_solver` option that selects lightnav's LDL' ("ma27").
 const char* ipoptLinearSolverName();
+
+/// Sets Ipopt's linear solver in `options` (an Ipopt::OptionsList; a template, so this header needs
+/// no Ipopt header): `solver` "ldl", lightnav's LDL' (no MC19 scaling: that is HSL's), or "mumps".
+template <typename IpoptOptionsList>
+void selectIpoptLinearSolver(IpoptOptionsList& options, const std::string& solver) {
+  if (solver == "ldl") {
+    options.SetStringValue("linear_solver", ipoptLinearSolverName());
+    options.SetStringValue("linear_system_scaling", "none");
+  } else {
+    options.SetStringValue("linear_solver", "mumps");
+    options.SetIntegerValue("mumps_mem_percent", 5);  // a small work-space reserve: less per-call cost (platform-facts.md)
+  }
+}
 
 }  // namespace lightnav::ldl
