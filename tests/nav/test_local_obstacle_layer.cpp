@@ -93,3 +93,25 @@ TEST(LocalObstacleLayer, EstimatesTheVelocityOfAMovingBox) {
   EXPECT_LT(seen.velocity.y, 0.45);
   EXPECT_LT(std::abs(seen.velocity.x), 0.15);
 }
+
+// Two thin unmapped walls forming an L (each 1.6 m long): one group of cells that fills a tenth of its
+// rectangle. The free corner inside the L must stay free for the band and the re-planner; the
+// rectangle's own discs would close it (the deadlocks of the vslam + TEB soak, docs/RELIABILITY.md).
+TEST(LocalObstacleLayer, AnLShapedGroupLeavesTheSpaceInsideItFree) {
+  const world::Scenario s = world::scenarioFromConfig(Config::fromText(
+      "[room]\nsize = 10 10\n[car]\nstart = -4 -4 45\n[target.t]\npose = 3 3\n"
+      "[obstacle.arm_x]\nshape = box\ncenter = 0 0\nsize = 1.6 0.1 0.5\nmapped = false\n"
+      "[obstacle.arm_y]\nshape = box\ncenter = 0.75 0.8\nsize = 0.1 1.5 0.5\nmapped = false\n",
+      "test.ini"));
+  render::Renderer r(s, render::RenderOptions::fromConfig(s.config));
+  nav::LocalObstacleLayer layer = layerFor(s);
+  observe(layer, r, {-1.5, 1.3, -0.45}, 0.0, 10);  // from the open side, both inner faces in view
+  const auto& obs = layer.obstacles();
+  ASSERT_FALSE(obs.empty());
+  // Both arms are seen ...
+  EXPECT_LT(nearestDistance(obs, {-0.3, 0.0}), 0.05);
+  EXPECT_LT(nearestDistance(obs, {0.75, 1.0}), 0.05);
+  // ... and the corner inside the L, 0.5 m from each arm, is free (discs of at most 0.15 m on them).
+  EXPECT_GT(nearestDistance(obs, {0.2, 0.55}), 0.25);
+  for (const OrientedRect& rect : layer.rectangles()) EXPECT_GT(pointRectDistance({0.2, 0.55}, rect), 0.25);
+}

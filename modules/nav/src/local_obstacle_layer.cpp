@@ -8,6 +8,7 @@
 #include "lightnav/mapping/circle_cover.h"
 #include "lightnav/mapping/grid_builder.h"
 #include "lightnav/mapping/obstacle_extraction.h"
+#include "sparse_group_cover.h"
 
 namespace lightnav::nav {
 namespace {
@@ -39,10 +40,17 @@ std::vector<bool> knownCells(const mapping::OccupancyGrid& grid, const std::vect
   return mask;
 }
 
+// A group of occupied cells as the band and the re-planner see it: its rectangle and that
+// rectangle's discs when the cells fill it, else discs and rectangles over its cells.
 struct Group {
-  OrientedRect rect;
+  Vec2 centre;                      // its rectangle's centre: what the velocity estimate follows
+  std::vector<OrientedRect> parts;
   std::vector<Circle> circles;
 };
+
+// Cells filling less than this share of their group's rectangle are covered block by block.
+constexpr double kSolidFill = 0.5;
+constexpr double kBlock = 0.2;  // block side for sparse groups (m)
 
 }  // namespace
 
@@ -74,8 +82,16 @@ struct LocalObstacleLayer::Impl {
       if (known[i]) grid.occupancy[i] = 0.0f;
     const mapping::CircleCoverOptions cover{mapping::CircleCover::Multiple, 8};
     std::vector<Group> out;
-    for (const mapping::ExtractedObstacle& e : mapping::extractObstacles(grid, extraction, room))
-      out.push_back({e.rect, mapping::coverCircles(e.rect, cover)});
+    const double cellArea = grid.resolution * grid.resolution;
+    for (const mapping::ExtractedObstacle& e : mapping::extractObstacles(grid, extraction, room)) {
+      const double fill = e.cells * cellArea / std::max(e.rect.length * e.rect.width, cellArea);
+      if (fill >= kSolidFill) {
+        out.push_back({e.rect.center, {e.rect}, mapping::coverCircles(e.rect, cover)});
+      } else {
+        CellBlockCover blocks = coverOccupiedCells(grid, e.rect, kBlock, room, extraction.wall_margin);
+        out.push_back({e.rect.center, std::move(blocks.parts), std::move(blocks.circles)});
+      }
+    }
     return out;
   }
 
@@ -105,10 +121,10 @@ struct LocalObstacleLayer::Impl {
     rectangles.clear();
     std::vector<Vec2> centres;
     for (const Group& g : found) {
-      const Vec2 v = velocityOf(g.rect.center, t);
+      const Vec2 v = velocityOf(g.centre, t);
       for (const Circle& c : g.circles) obstacles.push_back({c.center, c.radius, v});
-      rectangles.push_back(g.rect);
-      centres.push_back(g.rect.center);
+      rectangles.insert(rectangles.end(), g.parts.begin(), g.parts.end());
+      centres.push_back(g.centre);
     }
     history.emplace_back(t, std::move(centres));
     while (history.size() > 2 && t - history[1].first >= options.velocity_window) history.pop_front();
