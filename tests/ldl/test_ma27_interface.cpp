@@ -131,3 +131,25 @@ TEST(Ma27Interface, AnIndexOutOfRangeIsFlagOne) {
   Ma27Caller m(2, {1, 3}, {1, 1});
   EXPECT_EQ(m.analyse(), 1);
 }
+
+TEST(Ma27Interface, WorkArraysTooSmallForTheFactorsFrameAreRefusedBeforeAnyWrite) {
+  // A diagonal matrix: L has no entries, so only the fixed parts (IW: header, order, column starts;
+  // A: the values and D) must fit. Arrays one short of them are refused with the size needed.
+  Ma27Caller m(3, {1, 2, 3}, {1, 2, 3});
+  ASSERT_EQ(m.analyse(), 0);
+  const std::vector<double> values = {1.0, -2.0, 3.0};
+  m.a.assign(3 + 3 - 1, 0.0);  // nz + n - 1
+  EXPECT_EQ(m.factor(values), -4);
+  EXPECT_EQ(m.info[1], 6);
+  m.a.assign(6, 0.0);
+  m.iw.assign(8 + 2 * 3, 0);  // one short of header 8 + order 3 + column starts 4
+  EXPECT_EQ(m.factor(values), -3);
+  EXPECT_EQ(m.info[1], 15);
+  m.iw.assign(15, 0);
+  ASSERT_EQ(m.factor(values), 0);
+  EXPECT_EQ(m.info[14], 1);
+  const std::vector<double> x = m.solve({2.0, 2.0, 3.0});
+  EXPECT_DOUBLE_EQ(x[0], 2.0);
+  EXPECT_DOUBLE_EQ(x[1], -1.0);
+  EXPECT_DOUBLE_EQ(x[2], 1.0);
+}

@@ -87,9 +87,15 @@ void ma27bd_(const int* n, const int* nz, const int* irn, const int* icn, double
     info[0] = 1;
     return;
   }
-  if (*liw < kHeader + N) {
+  // Room for the header, the order and L's column starts in IW, for D in A, before any write.
+  if (std::int64_t(*liw) < integersNeeded(N, 0)) {
     info[0] = -3;
     info[1] = clampToInt(integersNeeded(N, 0));
+    return;
+  }
+  if (std::int64_t(*la) < doublesNeeded(N, NZ, 0)) {
+    info[0] = -4;
+    info[1] = clampToInt(doublesNeeded(N, NZ, 0));
     return;
   }
   lightnav::ldl::SymmetricValues values;
