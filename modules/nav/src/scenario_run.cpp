@@ -15,6 +15,7 @@
 #include "lightnav/planning/planner_registry.h"
 #include "lightnav/planning/scenario_problem.h"
 #include "lightnav/planning/srp.h"
+#include "lightnav/render/camera_model.h"
 #include "simulated_rig.h"
 
 namespace lightnav::nav {
@@ -87,14 +88,17 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
   std::unique_ptr<RunRecorder> recorder;
   if (!options.record_dir.empty()) recorder = std::make_unique<RunRecorder>(s, options.record_dir);
   // The local planner's obstacle layer sees the depth frames at the pose the car believes: the true
-  // camera pose with truth localisation, the tracker's estimate (tracked frames only) with vslam.
+  // camera pose with truth localisation; with vslam (tracked frames only) the tracker's planar car
+  // pose with the camera's known mount, not its full camera pose: the car drives on the floor, and
+  // the tracker's small pitch, roll and height errors would lift the floor at 2-3 m range above the
+  // layer's z_min (1 degree: 4-5 cm), phantom obstacles over the free floor (vslam + TEB soak).
   std::unique_ptr<LocalObstacleLayer> layer;
   if (teb) {
     const mapping::MapExtent room{s.room.minX(), s.room.maxX(), s.room.minY(), s.room.maxY()};
     layer = std::make_unique<LocalObstacleLayer>(room, r.problem.obstacles, LocalObstacleLayerOptions::load(s.config));
     if (LocalizedRobot* localized = rig.localized())
       localized->setTrackedFrameObserver([&](const render::RgbdFrame& frame, const CameraPoseEstimate& e) {
-        if (e.ok) layer->addFrame(frame, e.camera);
+        if (e.ok) layer->addFrame(frame, render::composeOnCar(e.car, frame.sensor_on_car));
       });
   }
   if (recorder || (layer && !vslamLocalization))
