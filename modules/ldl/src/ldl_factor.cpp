@@ -1,6 +1,8 @@
 // Factoring in a given order: the up-looking LDL' (row k of L by a sparse triangular solve over the
 // elimination tree), as in T. Davis' LDL, written for the symmetric pattern of symmetric_pattern.cpp
-// and caller-owned storage. Then the solve with the factor.
+// and caller-owned storage; the policy that reuses an order across a solve's factorizations; the
+// solve with the factor.
+#include <algorithm>
 #include <cmath>
 
 #include "lightnav/ldl/sparse_ldl.h"
@@ -82,6 +84,28 @@ FactorResult factorInOrder(const SymmetricPattern& pattern, const SymmetricValue
     if (dk < 0.0) ++result.negativePivots;
   }
   return result;
+}
+
+OrderedFactorResult factorReusingOrder(const SymmetricPattern& pattern, const SymmetricValues& values, int* perm,
+                                       bool reuse, double threshold, const FactorStorage& out) {
+  const int n = pattern.n;
+  const double refactorThreshold = threshold * kGrowthAllowance;
+  OrderedFactorResult r;
+  r.rank = n;
+  if (reuse) {
+    r.factor = factorInOrder(pattern, values, perm, refactorThreshold, out);
+    if (r.factor.status != FactorStatus::PivotFailed) return r;
+  }
+  const PivotOrder order = choosePivotOrder(pattern, &values, threshold, threshold);
+  if (order.rank < n) {
+    r.factor.status = FactorStatus::PivotFailed;
+    r.rank = order.rank;
+    return r;
+  }
+  std::copy(order.perm.begin(), order.perm.end(), perm);
+  r.factor = factorInOrder(pattern, values, perm, refactorThreshold, out);
+  if (r.factor.status == FactorStatus::PivotFailed) r.rank = n - 1;  // the new order's pivots failed in this pass
+  return r;
 }
 
 void solveInPlace(int n, const int* perm, const int* colStart, const int* rowIndex, const double* l,

@@ -21,11 +21,7 @@ using lightnav::ldl::FactorStorage;
 
 constexpr int kMagic = 0x314C444C;  // "LDL1"
 constexpr int kHeader = 8;
-// A new pivot order takes Ipopt's threshold u (ma27_pivtol, 1e-8 by default): an active
-// inequality's row has a pivot near -s/z, tiny and harmless (it condenses into H + J' (z/s) J).
-// Factoring in a stored order accepts entries of L up to 1 / (u * kGrowthAllowance)
-// (sparse_ldl.h) before choosing anew: the same order then serves the whole solve.
-enum HeaderField { kMagicAt, kN, kNz, kHashLow, kHashHigh, kEntries, kValid };
+enum HeaderField { kMagicAt, kN, kNz, kHashLow, kHashHigh, kValid };  // slots 6 and 7 unused
 
 std::uint64_t patternHash(int n, int nz, const int* irn, const int* icn) {
   std::uint64_t h = 1469598103934665603ull;  // FNV-1a
@@ -114,18 +110,15 @@ void ma27bd_(const int* n, const int* nz, const int* irn, const int* icn, double
   storage.capacity = std::max<std::int64_t>(
       0, std::min<std::int64_t>(std::int64_t(*liw) - integersNeeded(N, 0), std::int64_t(*la) - doublesNeeded(N, NZ, 0)));
 
-  FactorResult result;
-  result.status = FactorStatus::PivotFailed;
-  if (sameOrder) result = lightnav::ldl::factorInOrder(pattern, values, perm, threshold * lightnav::ldl::kGrowthAllowance, storage);
-  if (result.status == FactorStatus::PivotFailed) {
-    const lightnav::ldl::PivotOrder order = lightnav::ldl::choosePivotOrder(pattern, &values, threshold, threshold);
-    if (order.rank < N) {
-      info[0] = 3;
-      info[1] = order.rank;
-      return;
-    }
-    std::copy(order.perm.begin(), order.perm.end(), perm);
-    result = lightnav::ldl::factorInOrder(pattern, values, perm, threshold * lightnav::ldl::kGrowthAllowance, storage);
+  // Ipopt's threshold u (ma27_pivtol, 1e-8 by default) for a new order: an active inequality's row
+  // has a pivot near -s/z, tiny and harmless (it condenses into H + J' (z/s) J).
+  const lightnav::ldl::OrderedFactorResult ordered =
+      lightnav::ldl::factorReusingOrder(pattern, values, perm, sameOrder, threshold, storage);
+  const FactorResult& result = ordered.factor;
+  if (ordered.rank < N) {
+    info[0] = 3;
+    info[1] = ordered.rank;
+    return;
   }
   if (result.status == FactorStatus::TooSmall) {
     if (std::int64_t(*liw) < integersNeeded(N, result.neededEntries)) {
@@ -137,17 +130,11 @@ void ma27bd_(const int* n, const int* nz, const int* irn, const int* icn, double
     }
     return;
   }
-  if (result.status == FactorStatus::PivotFailed) {  // the fresh order's pivots failed in this pass
-    info[0] = 3;
-    info[1] = N - 1;
-    return;
-  }
   iw[kMagicAt] = kMagic;
   iw[kN] = N;
   iw[kNz] = NZ;
   iw[kHashLow] = int(hash & 0xffffffffu);
   iw[kHashHigh] = int(hash >> 32);
-  iw[kEntries] = clampToInt(result.neededEntries);
   iw[kValid] = 1;
   info[8] = clampToInt(doublesNeeded(N, NZ, result.neededEntries));
   info[9] = clampToInt(integersNeeded(N, result.neededEntries));

@@ -1,6 +1,5 @@
 #include "lightnav/ldl/sparse_ldl.h"
 
-#include <algorithm>
 #include <cstddef>
 
 namespace lightnav::ldl {
@@ -13,35 +12,28 @@ bool SparseLdl::analyse(int n, const std::vector<int>& rows, const std::vector<i
 
 bool SparseLdl::factorize(const std::vector<double>& tripletValues) {
   assemble(pattern_, tripletValues.data(), values_);
-  const int n = pattern_.n;
-  colStart_.resize(static_cast<size_t>(n) + 1);
-  d_.resize(static_cast<size_t>(n));
-  auto attempt = [&] {
-    FactorStorage storage{colStart_.data(), rowIndex_.data(), l_.data(), d_.data(),
-                          static_cast<std::int64_t>(l_.size())};
-    FactorResult r = factorInOrder(pattern_, values_, order_.perm.data(), threshold_ * kGrowthAllowance, storage);
-    if (r.status == FactorStatus::TooSmall) {
-      rowIndex_.resize(static_cast<size_t>(r.neededEntries));
-      l_.resize(static_cast<size_t>(r.neededEntries));
-      storage = {colStart_.data(), rowIndex_.data(), l_.data(), d_.data(), r.neededEntries};
-      r = factorInOrder(pattern_, values_, order_.perm.data(), threshold_ * kGrowthAllowance, storage);
-    }
-    negative_ = r.negativePivots;
-    return r.status == FactorStatus::Ok;
+  const std::size_t n = static_cast<std::size_t>(pattern_.n);
+  perm_.resize(n);
+  colStart_.resize(n + 1);
+  d_.resize(n);
+  const auto storage = [&] {
+    return FactorStorage{colStart_.data(), rowIndex_.data(), l_.data(), d_.data(), static_cast<std::int64_t>(l_.size())};
   };
-  if (haveOrder_ && attempt()) {
-    rank_ = n;
-    return true;
+  OrderedFactorResult r = factorReusingOrder(pattern_, values_, perm_.data(), haveOrder_, threshold_, storage());
+  if (r.factor.status == FactorStatus::TooSmall) {  // perm_ holds the order that needs the room
+    rowIndex_.resize(static_cast<std::size_t>(r.factor.neededEntries));
+    l_.resize(static_cast<std::size_t>(r.factor.neededEntries));
+    r = factorReusingOrder(pattern_, values_, perm_.data(), true, threshold_, storage());
   }
-  order_ = choosePivotOrder(pattern_, &values_, threshold_, threshold_);
-  rank_ = order_.rank;
-  haveOrder_ = order_.rank == n && attempt();
+  haveOrder_ = r.factor.status == FactorStatus::Ok;
+  rank_ = r.rank;
+  negative_ = r.factor.negativePivots;
   return haveOrder_;
 }
 
 void SparseLdl::solve(std::vector<double>& rhs) const {
   work_.resize(static_cast<size_t>(pattern_.n));
-  solveInPlace(pattern_.n, order_.perm.data(), colStart_.data(), rowIndex_.data(), l_.data(), d_.data(),
+  solveInPlace(pattern_.n, perm_.data(), colStart_.data(), rowIndex_.data(), l_.data(), d_.data(),
                rhs.data(), work_.data());
 }
 

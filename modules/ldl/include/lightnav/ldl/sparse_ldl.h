@@ -86,6 +86,16 @@ struct FactorResult {
 FactorResult factorInOrder(const SymmetricPattern& pattern, const SymmetricValues& values, const int* perm,
                            double threshold, const FactorStorage& out);
 
+/// The factorization policy of a solve's many factorizations of one pattern: in the stored order
+/// `perm` when `reuse` holds and its pivots pass (threshold * kGrowthAllowance, as above), else in a
+/// new order chosen with `threshold` (choosePivotOrder), written to `perm` (n ints).
+struct OrderedFactorResult {
+  FactorResult factor;  ///< Ok, TooSmall (grow the storage and call again with reuse), or PivotFailed
+  int rank = 0;         ///< n when factored or TooSmall; below n when the matrix is singular
+};
+OrderedFactorResult factorReusingOrder(const SymmetricPattern& pattern, const SymmetricValues& values, int* perm,
+                                       bool reuse, double threshold, const FactorStorage& out);
+
 /// Solves A x = b in place with a factor from factorInOrder; `work` holds n doubles.
 void solveInPlace(int n, const int* perm, const int* colStart, const int* rowIndex, const double* l,
                   const double* d, double* rhs, double* work);
@@ -108,9 +118,8 @@ class SparseLdl {
   double threshold_;
   SymmetricPattern pattern_;
   SymmetricValues values_;
-  PivotOrder order_;
   bool haveOrder_ = false;
-  std::vector<int> colStart_, rowIndex_;
+  std::vector<int> perm_, colStart_, rowIndex_;
   std::vector<double> l_, d_;
   mutable std::vector<double> work_;
   int negative_ = 0, rank_ = 0;
