@@ -32,12 +32,7 @@ std::vector<ExtractedObstacle> extractObstacles(const OccupancyGrid& grid, const
   for (int cy = 0; cy < grid.height; ++cy)
     for (int cx = 0; cx < grid.width; ++cx) {
       if (grid.state(cx, cy) != CellState::Occupied) continue;
-      if (room) {
-        const Vec2 c = grid.cellCenter(cx, cy);
-        if (c.x < room->min_x + o.wall_margin || c.x > room->max_x - o.wall_margin ||
-            c.y < room->min_y + o.wall_margin || c.y > room->max_y - o.wall_margin)
-          continue;
-      }
+      if (room && !room->containsWithMargin(grid.cellCenter(cx, cy), o.wall_margin)) continue;
       occupied.at<std::uint8_t>(cy, cx) = 255;
     }
 

@@ -15,31 +15,25 @@ struct Box {
   }
 };
 
-bool insideRect(const Vec2& p, const OrientedRect& r, double slack) {
-  const Vec2 d = p - r.center;
-  const double c = std::cos(r.yaw), s = std::sin(r.yaw);
-  return std::abs(c * d.x + s * d.y) <= r.length / 2 + slack && std::abs(-s * d.x + c * d.y) <= r.width / 2 + slack;
-}
-
 }  // namespace
 
 CellBlockCover coverOccupiedCells(const mapping::OccupancyGrid& grid, const OrientedRect& rect, double block,
                                   const mapping::MapExtent& room, double wall_margin) {
   const double res = grid.resolution, half = res / 2;
-  double lo_x = 1e300, lo_y = 1e300, hi_x = -1e300, hi_y = -1e300;
-  for (const Vec2& c : rect.corners())
-    lo_x = std::min(lo_x, c.x), lo_y = std::min(lo_y, c.y), hi_x = std::max(hi_x, c.x), hi_y = std::max(hi_y, c.y);
-  int cx0 = 0, cy0 = 0, cx1 = 0, cy1 = 0;
-  grid.cellOf({lo_x, lo_y}, cx0, cy0);
-  grid.cellOf({hi_x, hi_y}, cx1, cy1);
+  Box bounds;  // of the rectangle's corners: the cells to look at
+  for (const Vec2& c : rect.corners()) bounds.add(c.x, c.y, c.x, c.y);
+  // Cell columns and rows of that box, one more on each side, clamped to the grid (cellOf would
+  // refuse a corner just outside it, and a rotated rectangle's corner can be).
+  const auto column = [&](double x) { return int(std::floor((x - grid.origin_x) / res)); };
+  const auto row = [&](double y) { return int(std::floor((y - grid.origin_y) / res)); };
+  const int cx0 = std::max(0, column(bounds.min_x) - 1), cx1 = std::min(grid.width - 1, column(bounds.max_x) + 1);
+  const int cy0 = std::max(0, row(bounds.min_y) - 1), cy1 = std::min(grid.height - 1, row(bounds.max_y) + 1);
   std::map<std::pair<long, long>, Box> blocks;  // ordered: the same cells give the same shapes in the same order
-  for (int cy = std::max(0, cy0 - 1); cy <= std::min(grid.height - 1, cy1 + 1); ++cy)
-    for (int cx = std::max(0, cx0 - 1); cx <= std::min(grid.width - 1, cx1 + 1); ++cx) {
+  for (int cy = cy0; cy <= cy1; ++cy)
+    for (int cx = cx0; cx <= cx1; ++cx) {
       if (grid.state(cx, cy) != mapping::CellState::Occupied) continue;
       const Vec2 c = grid.cellCenter(cx, cy);
-      if (c.x < room.min_x + wall_margin || c.x > room.max_x - wall_margin || c.y < room.min_y + wall_margin ||
-          c.y > room.max_y - wall_margin || !insideRect(c, rect, half))
-        continue;
+      if (!room.containsWithMargin(c, wall_margin) || pointRectDistance(c, rect) > half) continue;
       const long bx = long(std::floor((c.x - grid.origin_x) / block)), by = long(std::floor((c.y - grid.origin_y) / block));
       blocks[{bx, by}].add(c.x - half, c.y - half, c.x + half, c.y + half);
     }

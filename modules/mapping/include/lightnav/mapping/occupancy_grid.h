@@ -17,6 +17,10 @@ enum class CellState : unsigned char { Free, Occupied, Unknown };
 // An axis-aligned area of the floor (m).
 struct MapExtent {
   double min_x = -5, max_x = 5, min_y = -5, max_y = 5;
+  // True when p lies at least `margin` (m) inside every side (a cell clear of the walls).
+  bool containsWithMargin(const Vec2& p, double margin) const {
+    return p.x >= min_x + margin && p.x <= max_x - margin && p.y >= min_y + margin && p.y <= max_y - margin;
+  }
 };
 
 struct OccupancyGrid {
