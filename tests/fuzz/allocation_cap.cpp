@@ -1,6 +1,6 @@
 // Linked into fuzz_rawlog: a memory budget, as on a small robot computer or under `ulimit -v`. An
 // allocation fails with std::bad_alloc when it alone exceeds 256 MiB or when it would take the bytes
-// live through operator new and mrpt::aligned_malloc past 1 GiB; under AddressSanitizer malloc also
+// live through operator new and mrpt::aligned_malloc past 1 GiB (or past 262,144 live blocks); under AddressSanitizer malloc also
 // returns null above 256 MiB (so OpenCV's cv::Mat::create throws cv::Exception). libFuzzer's memory
 // limit then never trips on what an input merely declares.
 //
@@ -25,22 +25,38 @@
 #include <cstddef>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <new>
 
 namespace {
 
 constexpr std::size_t kMaxAllocation = std::size_t(256) << 20;
 constexpr std::size_t kMaxLive = std::size_t(1) << 30;
-std::atomic<std::size_t> live{0};  // usable bytes of the blocks handed out below, not yet freed
+// A damaged count that MRPT allocates in many small blocks (CSensoryFrame's std::deque::resize: 512
+// bytes each) fails at this many live blocks (128 MiB of them, under a second) instead of after 1 GiB
+// (seconds of page faults). A real rawlog's observations live in a few thousand blocks.
+constexpr std::size_t kMaxLiveBlocks = std::size_t(1) << 18;
+std::atomic<std::size_t> live{0};        // usable bytes of the blocks handed out below, not yet freed
+std::atomic<std::size_t> liveBlocks{0};  // how many of them
+
+bool overBudget(std::size_t n) {
+  if (n > kMaxAllocation) return true;
+  // While an exception unwinds, destructors run, and some of MRPT's allocate (the range-image pool of
+  // ~CObservation3DRangeScan): a throw there would be std::terminate, a memory budget cannot mean that.
+  if (std::uncaught_exceptions() > 0) return false;
+  return live.load(std::memory_order_relaxed) + n > kMaxLive ||
+         liveBlocks.load(std::memory_order_relaxed) >= kMaxLiveBlocks;
+}
 
 void* allocate(std::size_t n, std::size_t align) {
-  if (n > kMaxAllocation || live.load(std::memory_order_relaxed) + n > kMaxLive) throw std::bad_alloc();
+  if (overBudget(n)) throw std::bad_alloc();
   if (n == 0) n = 1;
   void* p = nullptr;
   if (align <= alignof(std::max_align_t)) p = std::malloc(n);
   else if (::posix_memalign(&p, align, n) != 0) p = nullptr;
   if (!p) throw std::bad_alloc();
   live.fetch_add(::malloc_usable_size(p), std::memory_order_relaxed);
+  liveBlocks.fetch_add(1, std::memory_order_relaxed);
   return p;
 }
 void* allocateNoThrow(std::size_t n, std::size_t align) noexcept {
@@ -53,6 +69,7 @@ void* allocateNoThrow(std::size_t n, std::size_t align) noexcept {
 void release(void* p) noexcept {
   if (!p) return;
   live.fetch_sub(::malloc_usable_size(p), std::memory_order_relaxed);
+  liveBlocks.fetch_sub(1, std::memory_order_relaxed);
   std::free(p);
 }
 
