@@ -1,4 +1,4 @@
-lightnav_add_bench(bench_vslam SOURCES bench_tracker.cpp DEPS lightnav::vslam opencv_core)
+lightnav_add_bench(bench_vslam SOURCES bench_tracker.cpp DEPS lightnav::vslam opencv_core opencv_imgcodecs)
 
 if(TARGET lightnav_render)
   add_executable(vslam_synthetic_study vslam_synthetic_study.cpp)

@@ -1,12 +1,14 @@
 // Tracker throughput on real Kinect frames (TUM fr1_rpy, first 120 frames, 640x480, 1000 ORB
 // features): the whole tracker per frame, everything included (ORB over the grid, grid matching,
 // LK + RANSAC epipolar culling, motion-only BA twice, local map, keyframes, local BA), one thread.
-// Target (DESIGN.md): >= 60 frames/s. Frames are decoded before timing; decoding is measured apart.
+// Target (DESIGN.md): >= 60 frames/s. BM_TrackerFr1Rpy120FromFiles reads and decodes each frame's
+// PNGs in the timed loop (what `lightnav track --tum` does); the others decode before timing.
 //   taskset -c 0 bench_vslam --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // Skips (with a message) when ../shared/data is absent.
 #include <benchmark/benchmark.h>
 
 #include <opencv2/core/utility.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include <sys/stat.h>
 
@@ -35,29 +37,37 @@ const std::vector<RgbdInput>& frames() {
   return f;
 }
 
-void trackSequence(benchmark::State& state, bool culling) {
+// Where the timed loop takes its frames from: decoded beforehand, or read and decoded from the files.
+enum class Frames { Decoded, FromFiles };
+
+void trackSequence(benchmark::State& state, bool culling, Frames source) {
   if (!haveData()) {
     state.SkipWithError(("TUM data not found at " + kDir).c_str());
     return;
   }
   cv::setNumThreads(1);
-  const auto& f = frames();
+  const auto& decoded = frames();
+  const TumSequence seq = TumSequence::open(kDir);
+  const RgbdCamera camera = tumCamera("fr1");
   TrackerOptions o;
   o.epipolar_culling = culling;
   int lost = 0;
   for (auto _ : state) {
-    Tracker t(tumCamera("fr1"), o, 1);
+    Tracker t(camera, o, 1);
     lost = 0;
-    for (const auto& in : f) lost += t.track(in).state != TrackingState::Ok;
+    for (std::size_t i = 0; i < seq.size(); ++i)
+      lost += t.track(source == Frames::Decoded ? decoded[i] : seq.load(i, camera)).state != TrackingState::Ok;
   }
-  state.SetItemsProcessed(state.iterations() * std::int64_t(f.size()));  // items_per_second = frames/s
+  state.SetItemsProcessed(state.iterations() * std::int64_t(seq.size()));  // items_per_second = frames/s
   state.counters["lost"] = lost;
 }
 
-void BM_TrackerFr1Rpy120(benchmark::State& s) { trackSequence(s, true); }
-void BM_TrackerFr1Rpy120NoCulling(benchmark::State& s) { trackSequence(s, false); }
+void BM_TrackerFr1Rpy120(benchmark::State& s) { trackSequence(s, true, Frames::Decoded); }
+void BM_TrackerFr1Rpy120NoCulling(benchmark::State& s) { trackSequence(s, false, Frames::Decoded); }
+void BM_TrackerFr1Rpy120FromFiles(benchmark::State& s) { trackSequence(s, true, Frames::FromFiles); }
 BENCHMARK(BM_TrackerFr1Rpy120)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TrackerFr1Rpy120NoCulling)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TrackerFr1Rpy120FromFiles)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // ORB over the grid alone (one frame).
 void BM_FeatureExtraction(benchmark::State& state) {
@@ -72,17 +82,34 @@ void BM_FeatureExtraction(benchmark::State& state) {
 }
 BENCHMARK(BM_FeatureExtraction)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// Decoding one frame's two PNGs (not part of the tracker's figure above).
-void BM_DecodeTumFrame(benchmark::State& state) {
+// Reading and decoding one frame's two PNGs: with TumSequence::load, or through OpenCV (libpng +
+// zlib) as load() decoded them before its own PNG path (modules/vslam/src/png_decoder.h), the
+// reference for the first one's ratio.
+enum class Decoder { TumSequenceLoad, OpenCv };
+
+void decodeFrames(benchmark::State& state, Decoder decoder) {
   if (!haveData()) {
     state.SkipWithError("TUM data not found");
     return;
   }
   cv::setNumThreads(1);
   const TumSequence seq = TumSequence::open(kDir);
+  const RgbdCamera camera = tumCamera("fr1");
   std::size_t i = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(seq.load(i++ % seq.size(), tumCamera("fr1")));
+  for (auto _ : state) {
+    const std::size_t k = i++ % seq.size();
+    if (decoder == Decoder::TumSequenceLoad) {
+      benchmark::DoNotOptimize(seq.load(k, camera));
+    } else {
+      benchmark::DoNotOptimize(cv::imread(seq.frames()[k].rgb_path, cv::IMREAD_GRAYSCALE));
+      benchmark::DoNotOptimize(cv::imread(seq.frames()[k].depth_path, cv::IMREAD_UNCHANGED));
+    }
+  }
 }
+
+void BM_DecodeTumFrame(benchmark::State& s) { decodeFrames(s, Decoder::TumSequenceLoad); }
+void BM_DecodeTumFrameOpenCv(benchmark::State& s) { decodeFrames(s, Decoder::OpenCv); }
 BENCHMARK(BM_DecodeTumFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_DecodeTumFrameOpenCv)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -1,6 +1,8 @@
+find_package(ZLIB REQUIRED)  # test_png_decoding writes its own PNGs
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d)
 
 lightnav_add_test(test_vslam_tum_reader SOURCES test_tum_reader.cpp DEPS lightnav::vslam opencv_core opencv_imgcodecs)
+lightnav_add_test(test_vslam_png_decoding SOURCES test_png_decoding.cpp DEPS lightnav::vslam opencv_core opencv_imgcodecs ZLIB::ZLIB)
 lightnav_add_test(test_vslam_trajectory SOURCES test_trajectory_eval.cpp DEPS lightnav::vslam)
 lightnav_add_test(test_vslam_geometry SOURCES test_geometry.cpp DEPS lightnav::vslam)
 lightnav_add_test(test_vslam_pose_optimizer SOURCES test_pose_optimizer.cpp DEPS lightnav::vslam)

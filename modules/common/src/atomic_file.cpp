@@ -64,14 +64,27 @@ void removeTree(const std::string& path) {
   ::nftw(path.c_str(), removeEntry, 16, FTW_DEPTH | FTW_PHYS);
 }
 
-std::string readWholeFile(const std::string& path) {
+void readWholeFile(const std::string& path, std::string& content) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) throw Error(path + ": cannot open: no such file");
   if (!S_ISREG(st.st_mode)) throw Error(path + ": cannot open: not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open: permission denied or unreadable");
-  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // One read of the size stat gave, then whatever a growing file or one reporting size 0 still has.
+  content.resize(std::size_t(st.st_size));
+  in.read(content.data(), std::streamsize(content.size()));
+  content.resize(std::size_t(in.gcount()));
+  char rest[65536];
+  while (in) {
+    in.read(rest, sizeof rest);
+    content.append(rest, std::size_t(in.gcount()));
+  }
   if (in.bad()) throw Error(path + ": cannot read");
+}
+
+std::string readWholeFile(const std::string& path) {
+  std::string content;
+  readWholeFile(path, content);
   return content;
 }
 

@@ -4,7 +4,6 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <sys/stat.h>
-#include <zlib.h>
 
 #include <algorithm>
 #include <cmath>
@@ -14,6 +13,7 @@
 #include "lightnav/common/atomic_file.h"
 #include "lightnav/common/error.h"
 #include "lightnav/common/text.h"
+#include "png_decoder.h"
 
 namespace lightnav::vslam {
 namespace {
@@ -140,31 +140,11 @@ std::string describe(const cv::Mat& m) {
   return std::string(bits) + ", " + std::to_string(m.channels()) + (m.channels() == 1 ? " channel" : " channels");
 }
 
-// libpng and libjpeg print their complaints about damaged files straight to stderr, so damaged
+// libjpeg prints its complaints about damaged files straight to stderr, as libpng does, so damaged
 // files are recognised here first: a PNG must be a complete chain of chunks with correct CRCs from
-// IHDR to IEND, a JPEG must start with SOI and end with EOI. Returns "" or what is wrong.
+// IHDR to IEND (png_decoder.h), a JPEG must start with SOI and end with EOI. Returns "" or what is wrong.
 std::string structuralProblem(const std::string& b) {
-  static const char kPng[8] = {'\x89', 'P', 'N', 'G', '\r', '\n', '\x1a', '\n'};
-  if (b.size() >= 8 && std::memcmp(b.data(), kPng, 8) == 0) {
-    std::size_t pos = 8;
-    bool first = true;
-    while (true) {
-      if (pos + 12 > b.size()) return "truncated PNG (no IEND chunk)";
-      const auto u8 = [&](std::size_t i) { return std::uint32_t(static_cast<unsigned char>(b[i])); };
-      const std::uint32_t len = u8(pos) << 24 | u8(pos + 1) << 16 | u8(pos + 2) << 8 | u8(pos + 3);
-      if (len > b.size() - pos - 12) return "truncated PNG (a chunk runs past the end of the file)";
-      const std::string type = b.substr(pos + 4, 4);
-      if (first && type != "IHDR") return "damaged PNG (no IHDR chunk first)";
-      first = false;
-      const std::size_t crcAt = pos + 8 + len;
-      const std::uint32_t stored = u8(crcAt) << 24 | u8(crcAt + 1) << 16 | u8(crcAt + 2) << 8 | u8(crcAt + 3);
-      const std::uint32_t crc =
-          std::uint32_t(crc32(crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(b.data() + pos + 4), uInt(len + 4)));
-      if (crc != stored) return "damaged PNG (CRC error in chunk " + type + ")";
-      if (type == "IEND") return "";
-      pos = crcAt + 4;
-    }
-  }
+  if (isPng(b)) return pngStructureProblem(b);
   if (b.size() >= 2 && static_cast<unsigned char>(b[0]) == 0xFF && static_cast<unsigned char>(b[1]) == 0xD8) {
     std::size_t end = b.size();
     while (end > 2 && (b[end - 1] == 0 || b[end - 1] == '\n' || b[end - 1] == '\r')) --end;  // padding
@@ -175,10 +155,19 @@ std::string structuralProblem(const std::string& b) {
   return "not a PNG or JPEG file";
 }
 
-cv::Mat decode(const std::string& path, const std::string& origin, int flags) {
-  const std::string bytes = readWholeFile(path);
+// The image file's bytes, structurally checked, in a buffer of this thread reused from frame to
+// frame (`which`: 0 colour, 1 depth): fresh megabyte buffers per frame cost page faults and
+// zero-fills comparable to the decoding itself.
+const std::string& readImageFile(const std::string& path, const std::string& origin, int which) {
+  thread_local std::string buffers[2];
+  std::string& bytes = buffers[which];
+  readWholeFile(path, bytes);
   const std::string problem = structuralProblem(bytes);
   if (!problem.empty()) throw Error(path + " (" + origin + "): cannot decode the image: " + problem);
+  return bytes;
+}
+
+cv::Mat decodeWithOpenCv(const std::string& bytes, const std::string& path, const std::string& origin, int flags) {
   cv::Mat img;
   try {
     img = cv::imdecode(cv::Mat(1, int(bytes.size()), CV_8U, const_cast<char*>(bytes.data())), flags);
@@ -188,32 +177,52 @@ cv::Mat decode(const std::string& path, const std::string& origin, int flags) {
   if (img.empty()) throw Error(path + " (" + origin + "): cannot decode the image (expected a PNG or JPEG file)");
   return img;
 }
+
+// True when the fast PNG path decoded the image; false when OpenCV has to (not a variant it covers).
+bool fastPathDecoded(const PngDecodeResult& r, const std::string& path, const std::string& origin) {
+  if (r.status == PngDecodeResult::Status::Damaged) throw Error(path + " (" + origin + "): cannot decode the image: " + r.problem);
+  return r.status == PngDecodeResult::Status::Decoded;
+}
+
+std::string sizeText(int width, int height) { return std::to_string(width) + "x" + std::to_string(height); }
+
 }  // namespace
 
 RgbdInput TumSequence::load(std::size_t i, const RgbdCamera& camera) const {
   const TumFrameEntry& f = frames_.at(i);
-  const cv::Mat grey = decode(f.rgb_path, f.rgb_origin, cv::IMREAD_GRAYSCALE);
-  const cv::Mat depth = decode(f.depth_path, f.depth_origin, cv::IMREAD_UNCHANGED);
-  if (depth.type() != CV_16UC1)
-    throw Error(f.depth_path + " (" + f.depth_origin + "): not a 16-bit depth image (" + describe(depth) + ")");
-  const auto size = [](const cv::Mat& m) { return std::to_string(m.cols) + "x" + std::to_string(m.rows); };
-  if (grey.cols != camera.width || grey.rows != camera.height)
-    throw Error(f.rgb_path + " (" + f.rgb_origin + "): image is " + size(grey) + " (expected " + std::to_string(camera.width) +
-                "x" + std::to_string(camera.height) + " for camera '" + camera.name + "')");
-  if (depth.cols != grey.cols || depth.rows != grey.rows)
-    throw Error(f.depth_path + " (" + f.depth_origin + "): depth image is " + size(depth) + " (expected " + size(grey) +
-                " as its colour image)");
   RgbdInput in;
   in.timestamp = f.t_rgb;
   in.depth_time_offset = f.t_depth - f.t_rgb;
-  in.width = grey.cols;
-  in.height = grey.rows;
-  in.gray.resize(std::size_t(grey.cols) * grey.rows);
-  in.depth.resize(in.gray.size());
-  for (int r = 0; r < grey.rows; ++r) {
-    std::memcpy(in.gray.data() + std::size_t(r) * grey.cols, grey.ptr<std::uint8_t>(r), std::size_t(grey.cols));
-    std::memcpy(in.depth.data() + std::size_t(r) * grey.cols, depth.ptr<std::uint16_t>(r), std::size_t(grey.cols) * 2);
+  const std::string& rgbBytes = readImageFile(f.rgb_path, f.rgb_origin, 0);
+  if (!isPng(rgbBytes) ||
+      !fastPathDecoded(decodePngGrey8(rgbBytes, in.width, in.height, in.gray), f.rgb_path, f.rgb_origin)) {
+    const cv::Mat grey = decodeWithOpenCv(rgbBytes, f.rgb_path, f.rgb_origin, cv::IMREAD_GRAYSCALE);
+    in.width = grey.cols;
+    in.height = grey.rows;
+    in.gray.resize(std::size_t(grey.cols) * grey.rows);
+    for (int r = 0; r < grey.rows; ++r)
+      std::memcpy(in.gray.data() + std::size_t(r) * grey.cols, grey.ptr<std::uint8_t>(r), std::size_t(grey.cols));
   }
+  if (in.width != camera.width || in.height != camera.height)
+    throw Error(f.rgb_path + " (" + f.rgb_origin + "): image is " + sizeText(in.width, in.height) + " (expected " +
+                sizeText(camera.width, camera.height) + " for camera '" + camera.name + "')");
+
+  const std::string& depthBytes = readImageFile(f.depth_path, f.depth_origin, 1);
+  int depthWidth = 0, depthHeight = 0;
+  if (!isPng(depthBytes) ||
+      !fastPathDecoded(decodePngGrey16(depthBytes, depthWidth, depthHeight, in.depth), f.depth_path, f.depth_origin)) {
+    const cv::Mat depth = decodeWithOpenCv(depthBytes, f.depth_path, f.depth_origin, cv::IMREAD_UNCHANGED);
+    if (depth.type() != CV_16UC1)
+      throw Error(f.depth_path + " (" + f.depth_origin + "): not a 16-bit depth image (" + describe(depth) + ")");
+    depthWidth = depth.cols;
+    depthHeight = depth.rows;
+    in.depth.resize(std::size_t(depth.cols) * depth.rows);
+    for (int r = 0; r < depth.rows; ++r)
+      std::memcpy(in.depth.data() + std::size_t(r) * depth.cols, depth.ptr<std::uint16_t>(r), std::size_t(depth.cols) * 2);
+  }
+  if (depthWidth != in.width || depthHeight != in.height)
+    throw Error(f.depth_path + " (" + f.depth_origin + "): depth image is " + sizeText(depthWidth, depthHeight) +
+                " (expected " + sizeText(in.width, in.height) + " as its colour image)");
   return in;
 }
 

@@ -22,6 +22,8 @@ void removeTree(const std::string& path);
 
 // The whole content of a regular file. Throws Error "PATH: cannot open: why" otherwise.
 std::string readWholeFile(const std::string& path);
+// The same into `content`, reusing its capacity (per-frame reads: no fresh buffer each time).
+void readWholeFile(const std::string& path, std::string& content);
 
 // Joins two path parts with one '/'.
 std::string joinPath(const std::string& dir, const std::string& name);
