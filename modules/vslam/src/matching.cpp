@@ -1,5 +1,7 @@
 #include "lightnav/vslam/matching.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -32,11 +34,16 @@ std::vector<Match> matchByProjection(const std::vector<MatchSource>& sources, co
     if (stats) *stats = st;
     return out;
   }
-  const auto radiusFor = [&](int level) { return o.radius * std::pow(o.radius_scale, std::max(level, 0)); };
+  // The search radius per pyramid level, squared; computed once here, not per candidate.
+  std::array<double, 16> radiusSq{};
+  for (std::size_t l = 0; l < radiusSq.size(); ++l) {
+    const double r = o.radius * std::pow(o.radius_scale, int(l));
+    radiusSq[l] = r * r;
+  }
   const auto near = [&](const Eigen::Vector2d& a, double x, double y, int level) {
     if (o.radius <= 0) return true;
-    const double r = radiusFor(level);
-    return (a.x() - x) * (a.x() - x) + (a.y() - y) * (a.y() - y) <= r * r;
+    const std::size_t l = std::size_t(std::clamp(level, 0, int(radiusSq.size()) - 1));
+    return (a.x() - x) * (a.x() - x) + (a.y() - y) * (a.y() - y) <= radiusSq[l];
   };
 
   // Forward: every source's best feature.
