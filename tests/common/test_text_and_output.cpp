@@ -24,6 +24,15 @@ TEST(Text, ParseNumbersStrictly) {
   EXPECT_EQ(splitFields("1, 2\t3"), (std::vector<std::string>{"1", "2", "3"}));
 }
 
+TEST(Text, ContentLinesSkipBlanksAndCommentsAndKeepLineNumbers) {
+  std::vector<std::pair<int, std::string>> seen;
+  forEachContentLine("# header\r\n  a b \r\n\n\t\n  # indented comment\nlast", [&](int n, const std::string& line) {
+    seen.emplace_back(n, line);
+  });
+  const std::vector<std::pair<int, std::string>> expected{{2, "a b"}, {6, "last"}};
+  EXPECT_EQ(seen, expected);
+}
+
 TEST(Text, DidYouMeanOnlyForCloseWords) {
   EXPECT_EQ(closestMatch("plnner", {"planner", "seed"}), "planner");
   EXPECT_EQ(closestMatch("zzzzzz", {"planner", "seed"}), "");

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <sstream>
 
 namespace lightnav {
 
@@ -14,6 +15,17 @@ std::string trim(const std::string& s) {
   if (b == std::string::npos) return "";
   const auto e = s.find_last_not_of(ws);
   return s.substr(b, e - b + 1);
+}
+
+void forEachContentLine(const std::string& text, const std::function<void(int, const std::string&)>& visit) {
+  std::istringstream in(text);
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const std::string t = trim(line);
+    if (!t.empty() && t[0] != '#') visit(number, t);
+  }
 }
 
 std::vector<std::string> splitFields(const std::string& s) {

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <sstream>
 
 #include "lightnav/common/error.h"
 #include "lightnav/common/text.h"
@@ -14,13 +13,7 @@ namespace lightnav::vslam {
 
 std::vector<StampedPose> parseTumTrajectory(const std::string& text, const std::string& source) {
   std::vector<StampedPose> out;
-  std::istringstream in(text);
-  std::string line;
-  int n = 0;
-  while (std::getline(in, line)) {
-    ++n;
-    const std::string t = trim(line);
-    if (t.empty() || t[0] == '#') continue;
+  forEachContentLine(text, [&](int n, const std::string& t) {
     const auto f = splitFields(t);
     double v[8];
     bool ok = f.size() == 8;
@@ -41,7 +34,7 @@ std::vector<StampedPose> parseTumTrajectory(const std::string& text, const std::
     p.T_wc.linear() = q.normalized().toRotationMatrix();
     p.T_wc.translation() = Eigen::Vector3d(v[1], v[2], v[3]);
     out.push_back(p);
-  }
+  });
   return out;
 }
 

@@ -45,23 +45,15 @@ struct Listed {
 
 // "timestamp filename" lines of rgb.txt / depth.txt.
 std::vector<Listed> readList(const std::string& path) {
-  const std::string text = readWholeFile(path);
   std::vector<Listed> out;
-  std::istringstream in(text);
-  std::string line;
-  int n = 0;
-  while (std::getline(in, line)) {
-    ++n;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    const std::string t = trim(line);
-    if (t.empty() || t[0] == '#') continue;
+  forEachContentLine(readWholeFile(path), [&](int n, const std::string& t) {
     const auto f = whitespaceFields(t);
     const auto ts = f.size() == 2 ? parseDouble(f[0]) : std::nullopt;
     if (!ts) throw Error(path + ":" + std::to_string(n) + ": expected 'timestamp filename', got '" + shorten(t) + "'");
     if (!out.empty() && *ts < out.back().t)
       throw Error(path + ":" + std::to_string(n) + ": timestamp " + f[0] + " is earlier than the line before (expected increasing timestamps)");
     out.push_back({*ts, f[1], n});
-  }
+  });
   return out;
 }
 
@@ -75,14 +67,7 @@ TumSequence TumSequence::open(const std::string& dir, double maxDt) {
   const std::string rgbList = joinPath(dir, "rgb.txt"), depthList = joinPath(dir, "depth.txt");
   if (isRegularFile(assoc)) {
     s.association_ = "rgbd_assoc.txt";
-    std::istringstream in(readWholeFile(assoc));
-    std::string line;
-    int n = 0;
-    while (std::getline(in, line)) {
-      ++n;
-      if (!line.empty() && line.back() == '\r') line.pop_back();
-      const std::string t = trim(line);
-      if (t.empty() || t[0] == '#') continue;
+    forEachContentLine(readWholeFile(assoc), [&](int n, const std::string& t) {
       const auto f = whitespaceFields(t);
       const auto tr = f.size() == 4 ? parseDouble(f[0]) : std::nullopt;
       const auto td = f.size() == 4 ? parseDouble(f[2]) : std::nullopt;
@@ -92,7 +77,7 @@ TumSequence TumSequence::open(const std::string& dir, double maxDt) {
         throw Error(assoc + ":" + std::to_string(n) + ": timestamp " + f[0] + " is earlier than the line before (expected increasing timestamps)");
       const std::string where = "rgbd_assoc.txt line " + std::to_string(n);
       s.frames_.push_back({*tr, *td, joinPath(dir, f[1]), joinPath(dir, f[3]), where, where});
-    }
+    });
   } else {
     if (!isRegularFile(rgbList)) throw Error(dir + ": no rgbd_assoc.txt and no rgb.txt (expected a TUM RGB-D sequence folder)");
     if (!isRegularFile(depthList)) throw Error(dir + ": no rgbd_assoc.txt and no depth.txt (expected a TUM RGB-D sequence folder)");

@@ -1,5 +1,6 @@
 #pragma once
 // Small string helpers shared by the INI reader and the command line.
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -7,6 +8,10 @@
 namespace lightnav {
 
 std::string trim(const std::string& s);
+
+// Calls visit(lineNumber, line) for each line of `text` that is neither blank nor a '#' comment,
+// trimmed (so a CRLF file reads as LF); line numbers count every line from 1, for messages.
+void forEachContentLine(const std::string& text, const std::function<void(int, const std::string&)>& visit);
 
 // Splits on spaces, tabs and commas; empty fields are dropped.
 std::vector<std::string> splitFields(const std::string& s);
