@@ -14,20 +14,15 @@
 #include "lightnav/planning/rollout.h"
 #include "lightnav/planning/scenario_problem.h"
 #include "lightnav/world/scenario_loader.h"
+#include "baseline_test_support.h"
 
 using namespace lightnav;
 using namespace lightnav::planning;
+using namespace lightnav::testutil;
 
 namespace {
 
 constexpr double kCarHalfWidth = 0.10;  // the paper room's car is 0.30 x 0.20 m
-
-PlanningProblem emptyRoom() {
-  PlanningProblem p;
-  p.start = {-3, -2, 0};
-  p.goal = {3, 2};
-  return p;
-}
 
 // A 1 m box between start (-3, 0) and goal (3, 0), its centre `offset` off the straight line.
 PlanningProblem oneBoxRoom(double offset) {
@@ -38,27 +33,7 @@ PlanningProblem oneBoxRoom(double offset) {
   return p;
 }
 
-// Smallest distance from the car's centre to any footprint or wall along the trajectory.
-double minCentreClearance(const PlanningProblem& p, const PlanResult& r) {
-  double c = INFINITY;
-  for (const auto& s : r.trajectory) {
-    const Vec2 q = s.pose.position();
-    c = std::min({c, q.x - p.room.min_x, p.room.max_x - q.x, q.y - p.room.min_y, p.room.max_y - q.y});
-    for (const auto& o : p.obstacles) c = std::min(c, footprintDistance(o, q).distance);
-  }
-  return c;
-}
-
 PlanResult planApf(const PlanningProblem& p, const Config& cfg = Config()) { return makePlanner("apf", cfg)->plan(p); }
-
-void expectWithinLimits(const PlanningProblem& p, const PlanResult& r) {
-  for (const auto& s : r.trajectory) {
-    ASSERT_TRUE(std::isfinite(s.v) && std::isfinite(s.omega));
-    EXPECT_GE(s.v, 0.0);
-    EXPECT_LE(s.v, p.vehicle.v_max + 1e-12);
-    EXPECT_LE(std::abs(s.omega), p.vehicle.omega_max + 1e-12);
-  }
-}
 
 }  // namespace
 
@@ -172,13 +147,8 @@ TEST(ApfOptions, LoadsEveryKeyAndRejectsUnknownOnes) {
   EXPECT_EQ(o.k_heading, 3.0);
   EXPECT_EQ(o.goal_slowdown, 0.4);
   EXPECT_EQ(o.final_turn_gain, 1.0);
-  try {
-    ApfOptions::load(Config::fromText("[planner.apf]\nk_repp = 1\n", "typo.ini"));
-    FAIL() << "an unknown key was accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("k_repp"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("k_rep"), std::string::npos) << e.what();
-  }
+  expectUnknownKeyRejected([] { ApfOptions::load(Config::fromText("[planner.apf]\nk_repp = 1\n", "typo.ini")); }, "k_repp",
+                           "k_rep");
   EXPECT_THROW(ApfOptions::load(Config::fromText("[planner.apf]\ninfluence = 0.5\nmin_distance = 0.5\n", "x.ini")), Error);
   EXPECT_THROW(ApfOptions::load(Config::fromText("[planner.apf]\nk_att = 0\n", "x.ini")), Error);
   // The registry validates the section too, so a typo fails before any run.

@@ -13,38 +13,20 @@
 #include "lightnav/planning/voronoi/voronoi_options.h"
 #include "lightnav/planning/voronoi/voronoi_roadmap.h"
 #include "lightnav/world/scenario_loader.h"
+#include "baseline_test_support.h"
 
 using namespace lightnav;
 using namespace lightnav::planning;
+using namespace lightnav::testutil;
 
 namespace {
 
 constexpr double kCarHalfWidth = 0.10;  // the paper room's car is 0.30 x 0.20 m
 
-double centreClearance(const PlanningProblem& p, const Vec2& q) {
-  double c = std::min({q.x - p.room.min_x, p.room.max_x - q.x, q.y - p.room.min_y, p.room.max_y - q.y});
-  for (const auto& o : p.obstacles)
-    c = std::min(c, o.round ? std::max(0.0, (q - o.rect.center).norm() - o.rect.length / 2) : pointRectDistance(q, o.rect));
-  return c;
-}
-
-double minCentreClearance(const PlanningProblem& p, const PlanResult& r) {
-  double c = INFINITY;
-  for (const auto& s : r.trajectory) c = std::min(c, centreClearance(p, s.pose.position()));
-  return c;
-}
-
 double minPathClearance(const PlanningProblem& p, const RoadmapPath& path) {
   double c = INFINITY;
   for (const auto& q : path.points) c = std::min(c, centreClearance(p, q));
   return c;
-}
-
-PlanningProblem emptyRoom() {
-  PlanningProblem p;
-  p.start = {-3, -2, 0};
-  p.goal = {3, 2};
-  return p;
 }
 
 PlanningProblem boxDeadAhead() {
@@ -53,15 +35,6 @@ PlanningProblem boxDeadAhead() {
   p.goal = {3, 0};
   p.obstacles.push_back({OrientedRect{{0, 0}, 1.0, 1.0, 0.0}, false});
   return p;
-}
-
-void expectWithinLimits(const PlanningProblem& p, const PlanResult& r) {
-  for (const auto& s : r.trajectory) {
-    ASSERT_TRUE(std::isfinite(s.v) && std::isfinite(s.omega));
-    EXPECT_GE(s.v, 0.0);
-    EXPECT_LE(s.v, p.vehicle.v_max + 1e-12);
-    EXPECT_LE(std::abs(s.omega), p.vehicle.omega_max + 1e-12);
-  }
 }
 
 PlanResult planVoronoi(const PlanningProblem& p) { return makePlanner("voronoi", Config())->plan(p); }
@@ -82,13 +55,8 @@ TEST(VoronoiOptions, LoadsEveryKeyAndRejectsUnknownOnes) {
   EXPECT_EQ(o.goal_slowdown, 0.2);
   EXPECT_EQ(o.final_turn_gain, 1.0);
   EXPECT_EQ(VoronoiOptions::load(Config()).resolution, 0.05);
-  try {
-    VoronoiOptions::load(Config::fromText("[planner.voronoi]\nresolutoin = 0.1\n", "typo.ini"));
-    FAIL() << "an unknown key was accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("resolutoin"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("resolution"), std::string::npos) << e.what();
-  }
+  expectUnknownKeyRejected([] { VoronoiOptions::load(Config::fromText("[planner.voronoi]\nresolutoin = 0.1\n", "typo.ini")); },
+                           "resolutoin", "resolution");
   EXPECT_THROW(VoronoiOptions::load(Config::fromText("[planner.voronoi]\nresolution = 0\n", "x.ini")), Error);
   EXPECT_THROW(VoronoiOptions::load(Config::fromText("[planner.voronoi]\nlookahead = -1\n", "x.ini")), Error);
   EXPECT_THROW(validatePlannerSections(Config::fromText("[planner.voronoi]\nlook_ahead = 1\n", "x.ini")), Error);
