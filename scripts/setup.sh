@@ -9,7 +9,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   libmrpt-dev mrpt-apps mrpt-common            # MRPT 2.5 libraries, rawlog-edit, sample data
   libeigen3-dev libopencv-dev libbox2d-dev
-  libdeflate-dev                               # vslam: fast PNG inflate for TUM frames
+  libdeflate-dev zlib1g-dev                    # vslam: PNG inflate for TUM frames; CRC-32 of atlas files
   coinor-libipopt-dev                          # Ipopt 3.11 (MUMPS)
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev llvm libjpeg-dev    # scripts/fuzz.sh: clang 14, libFuzzer + sanitizer runtimes
