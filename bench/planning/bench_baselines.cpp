@@ -4,34 +4,17 @@
 #include <benchmark/benchmark.h>
 
 #include "lightnav/planning/planner_registry.h"
-#include "lightnav/planning/scenario_problem.h"
 #include "lightnav/planning/voronoi/voronoi_roadmap.h"
-#include "lightnav/world/scenario_loader.h"
+#include "paper_room_plans.h"
 
 using namespace lightnav;
+using namespace lightnav::benchutil;
 
 namespace {
 
-const world::Scenario& paperRoom() {
-  static const world::Scenario s = world::loadScenario(std::string(LIGHTNAV_SOURCE_DIR) + "/scenarios/paper_room.ini");
-  return s;
-}
-
-planning::PlanningProblem paperProblem(const std::string& target) {
-  return planning::problemFromScenario(paperRoom(), *paperRoom().findTarget(target));
-}
-
 void BM_BaselinePlan(benchmark::State& state, const std::string& planner_name, const std::string& target) {
   auto planner = planning::makePlanner(planner_name, paperRoom().config);
-  const auto problem = paperProblem(target);
-  std::size_t steps = 0;
-  for (auto _ : state) {
-    const auto r = planner->plan(problem);
-    if (!r.reached()) state.SkipWithError("plan did not reach the target");
-    steps = r.trajectory.size();
-    benchmark::DoNotOptimize(r.trajectory.data());
-  }
-  state.counters["rollout_steps"] = double(steps);
+  timePlans(state, *planner, paperProblem(target), "rollout_steps");
 }
 
 void BM_VoronoiDiagram(benchmark::State& state) {

@@ -6,37 +6,24 @@
 #include "lightnav/planning/planner_registry.h"
 #include "lightnav/planning/qp/active_set_solver.h"
 #include "lightnav/planning/qp/ipopt_solver.h"
-#include "lightnav/planning/scenario_problem.h"
-#include "lightnav/world/scenario_loader.h"
+#include "paper_room_plans.h"
 
 using namespace lightnav;
+using namespace lightnav::benchutil;
 
 namespace {
-
-const world::Scenario& paperRoom() {
-  static const world::Scenario s = world::loadScenario(std::string(LIGHTNAV_SOURCE_DIR) + "/scenarios/paper_room.ini");
-  return s;
-}
 
 void BM_CbfPlan(benchmark::State& state, const std::string& solver, const std::string& target) {
   Config cfg = paperRoom().config;
   cfg.set("planner.cbf", "solver", solver);
   auto planner = planning::makePlanner("cbf", cfg);
-  const auto problem = planning::problemFromScenario(paperRoom(), *paperRoom().findTarget(target));
-  std::size_t steps = 0;
-  for (auto _ : state) {
-    const auto r = planner->plan(problem);
-    if (!r.reached()) state.SkipWithError("plan did not reach the target");
-    steps = r.trajectory.size();
-    benchmark::DoNotOptimize(r.trajectory.data());
-  }
-  state.counters["qp_steps"] = double(steps);
+  timePlans(state, *planner, paperProblem(target), "qp_steps");
 }
 
 // One QP of the paper room's plan, as the controller builds it (a state next to a table).
 void BM_ClfCbfQpSolve(benchmark::State& state, const std::string& solver) {
   planning::CbfOptions o;
-  const auto problem = planning::problemFromScenario(paperRoom(), *paperRoom().findTarget("t1"));
+  const auto problem = paperProblem("t1");
   const Pose2 s{-3.6, -2.2, 1.0};
   std::vector<planning::LieTerm> barriers;
   for (const auto& c : planning::srpCircles(problem.obstacles, 0.25)) barriers.push_back(planning::circleBarrier(c, s, o.lookahead));
