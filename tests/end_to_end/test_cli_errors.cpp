@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <dirent.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <fstream>
@@ -112,6 +113,24 @@ TEST(CliErrors, HelpAndVersion) {
 // Rawlogs MRPT 2.5's deserialiser crashes on (a null pointer read, an impossible allocation written
 // through, libjpeg's exit(); docs/RELIABILITY.md "Bugs found" 2): the test read in a child process
 // (render::probeRawlog) makes each one line and exit 2, with nothing written, for track and export-tum.
+// A sensory frame declaring billions of observations: MRPT allocates them before reading (25 s and
+// 3 GB before the short read showed). The test read's address-space cap (render/rawlog_probe.h)
+// makes the allocation fail within 1 GiB more than the process had. Not under AddressSanitizer,
+// where the cap is not set.
+TEST(CliErrors, ARawlogDeclaringAHugeCountIsRejectedWithinTheTestReadsMemoryCap) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "the test read sets no address-space cap under AddressSanitizer";
+#endif
+  const std::string dir = scratchDir("huge-count");
+  const std::string out = dir + "/out";
+  const std::string f = kSource + "/tests/fuzz/known_mrpt_crashes/sensory_frame_huge_count.rawlog";
+  const CliResult r = runLightnav("track --rawlog '" + f + "' --out '" + out + "'");
+  expectCleanFailure(r, "the object declares an impossible size", out, "track --rawlog " + f);
+  rusage usage{};
+  ASSERT_EQ(::getrusage(RUSAGE_CHILDREN, &usage), 0);
+  EXPECT_LT(usage.ru_maxrss, 1600L * 1024) << "peak resident KB of the lightnav processes";  // 3 GB without the cap
+}
+
 TEST(CliErrors, RawlogsThatCrashMrptAreOneLineErrors) {
   const std::string dir = scratchDir("mrpt-crashes");
   const std::string out = dir + "/out";

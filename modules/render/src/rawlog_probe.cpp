@@ -1,12 +1,14 @@
 #include "lightnav/render/rawlog_probe.h"
 
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <csignal>
 #include <cstring>
+#include <fstream>
 #include <mrpt/obs/CObservation3DRangeScan.h>
 
 #include "lightnav/common/error.h"
@@ -19,8 +21,41 @@ namespace {
 
 constexpr int kRejected = 2;  // the child's exit code for a clean lightnav::Error (message on the pipe)
 
+// How much more address space the test read may take than the process already has: reading goes
+// one object at a time, and one observation of a camera frame needs a few MB (1 GiB: hundreds of
+// frames at once).
+constexpr std::size_t kReadHeadroom = std::size_t(1) << 30;
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
+// Caps the child's address space at its present size plus kReadHeadroom. Why: MRPT sizes containers
+// from the counts a file declares before reading them (a damaged sensory frame: gigabytes of deque
+// nodes, 25 s and 3 GB before the short read showed); under the cap that allocation fails at once
+// and the file is rejected as damaged. Not under AddressSanitizer, whose reserved shadow memory
+// already exceeds any such cap.
+void capAddressSpace() {
+  if (kAddressSanitizer) return;
+  std::ifstream statm("/proc/self/statm");
+  std::size_t pages = 0;
+  if (!(statm >> pages)) return;
+  const std::size_t present = pages * std::size_t(::sysconf(_SC_PAGESIZE));
+  const rlimit cap{present + kReadHeadroom, present + kReadHeadroom};
+  ::setrlimit(RLIMIT_AS, &cap);
+}
+
 // The child: the whole read, then _exit (no atexit handlers, no flushing of the parent's buffers).
 [[noreturn]] void readInChild(const std::string& path, int messageFd) {
+  capAddressSpace();
   const int devNull = ::open("/dev/null", O_WRONLY);
   if (devNull >= 0) {
     ::dup2(devNull, STDOUT_FILENO);

@@ -10,6 +10,9 @@
 // caller then reads it in its own process. The child's output (MRPT's and libjpeg's messages, a
 // sanitizer's report) goes to /dev/null: the user sees one line.
 //
+// The child's address space is capped at its size at the fork + 1 GiB (not under AddressSanitizer),
+// so that a size the file declares fails at once instead of costing gigabytes for seconds.
+//
 // The child is a fork(): call this before the process starts threads. If the child is stopped by
 // an interrupt (Ctrl-C reaches the whole process group), Interrupted is thrown.
 #include <string>
