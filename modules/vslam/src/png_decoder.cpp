@@ -142,6 +142,21 @@ PngDecodeResult unpack(const PngLayout& l, std::size_t bpp, EmitRow emit) {
   return {PngDecodeResult::Status::Decoded, ""};
 }
 
+// Checks the declared size, sizes `out` to width * height pixels, unpacks the rows and has
+// `convert(outRow, unfilteredRow)` write each; width and height are set once the image is decoded.
+template <typename Pixel, typename ConvertRow>
+PngDecodeResult decodeInto(const PngLayout& l, std::size_t bpp, std::vector<Pixel>& out, int& width, int& height,
+                           ConvertRow convert) {
+  if (const std::string problem = declaredSizeProblem(l, bpp); !problem.empty()) return damaged(problem);
+  out.resize(std::size_t(l.width) * l.height);
+  const PngDecodeResult result =
+      unpack(l, bpp, [&](std::uint32_t r, const std::uint8_t* row) { convert(out.data() + std::size_t(r) * l.width, row); });
+  if (result.status != PngDecodeResult::Status::Decoded) return result;
+  width = int(l.width);
+  height = int(l.height);
+  return result;
+}
+
 bool plainNonInterlaced(const PngLayout& l) { return l.only_plain_chunks && l.interlace == 0; }
 
 }  // namespace
@@ -171,11 +186,7 @@ PngDecodeResult decodePngGrey8(const std::string& bytes, int& width, int& height
   const PngLayout l = layoutOf(bytes);
   const bool rgb = l.colour_type == 2;
   if (!plainNonInterlaced(l) || l.bit_depth != 8 || (l.colour_type != 0 && !rgb)) return {};
-  const std::size_t bpp = rgb ? 3 : 1;
-  if (const std::string problem = declaredSizeProblem(l, bpp); !problem.empty()) return damaged(problem);
-  grey.resize(std::size_t(l.width) * l.height);
-  const PngDecodeResult result = unpack(l, bpp, [&](std::uint32_t r, const std::uint8_t* row) {
-    std::uint8_t* out = grey.data() + std::size_t(r) * l.width;
+  return decodeInto(l, rgb ? 3 : 1, grey, width, height, [&](std::uint8_t* out, const std::uint8_t* row) {
     if (!rgb) {
       std::memcpy(out, row, l.width);
       return;
@@ -188,25 +199,14 @@ PngDecodeResult decodePngGrey8(const std::string& bytes, int& width, int& height
       out[x] = red == green && red == blue ? std::uint8_t(red) : std::uint8_t((kRed * red + kGreen * green + kBlue * blue) >> 15);
     }
   });
-  if (result.status != PngDecodeResult::Status::Decoded) return result;
-  width = int(l.width);
-  height = int(l.height);
-  return result;
 }
 
 PngDecodeResult decodePngGrey16(const std::string& bytes, int& width, int& height, std::vector<std::uint16_t>& values) {
   const PngLayout l = layoutOf(bytes);
   if (!plainNonInterlaced(l) || l.bit_depth != 16 || l.colour_type != 0) return {};
-  if (const std::string problem = declaredSizeProblem(l, 2); !problem.empty()) return damaged(problem);
-  values.resize(std::size_t(l.width) * l.height);
-  const PngDecodeResult result = unpack(l, 2, [&](std::uint32_t r, const std::uint8_t* row) {
-    std::uint16_t* out = values.data() + std::size_t(r) * l.width;
+  return decodeInto(l, 2, values, width, height, [&](std::uint16_t* out, const std::uint8_t* row) {
     for (std::uint32_t x = 0; x < l.width; ++x) out[x] = std::uint16_t(row[2 * x] << 8 | row[2 * x + 1]);  // PNG is big-endian
   });
-  if (result.status != PngDecodeResult::Status::Decoded) return result;
-  width = int(l.width);
-  height = int(l.height);
-  return result;
 }
 
 }  // namespace lightnav::vslam
