@@ -73,14 +73,12 @@ std::uint8_t paeth(std::uint8_t a, std::uint8_t b, std::uint8_t c) {
   return pb <= pc ? b : c;
 }
 
-// Reverses one row's filter in place (PNG spec section 9): `row` holds rowBytes bytes, `prior` the
-// unfiltered row above (zeros for the first). Returns false for an unknown filter type.
+// Reverses one row's filter in place (PNG spec section 9), Sub (1) excepted: unpack() undoes that
+// one as it converts the row. `row` holds rowBytes bytes, `prior` the unfiltered row above (zeros for
+// the first). Returns false for a filter type the format does not have.
 bool unfilterRow(int filter, std::uint8_t* row, const std::uint8_t* prior, std::size_t rowBytes, std::size_t bpp) {
   switch (filter) {
     case 0:
-      return true;
-    case 1:
-      for (std::size_t i = bpp; i < rowBytes; ++i) row[i] = std::uint8_t(row[i] + row[i - bpp]);
       return true;
     case 2:
       for (std::size_t i = 0; i < rowBytes; ++i) row[i] = std::uint8_t(row[i] + prior[i]);
@@ -117,11 +115,13 @@ std::string declaredSizeProblem(const PngLayout& l, std::size_t bpp) {
   return "";
 }
 
-// Inflates and unfilters the image data of `l` (bpp bytes per pixel; the size checked by
-// declaredSizeProblem) and hands each unfiltered row to `emit(rowIndex, bytes)`.
-template <typename EmitRow>
-PngDecodeResult unpack(const PngLayout& l, std::size_t bpp, EmitRow emit) {
-  const std::size_t rowBytes = std::size_t(l.width) * bpp, stride = rowBytes + 1;
+// Inflates and unfilters the image data of `l` (Bpp bytes per pixel; the size checked by
+// declaredSizeProblem) into `out`, row-major, pixel x of a row being pixelOf(its Bpp unfiltered bytes).
+// Sub rows (all of a Kinect colour or depth PNG) are unfiltered and converted in one pass with the
+// running sums in registers: the byte-wise row[i] += row[i - Bpp] waits on its own store at every byte.
+template <std::size_t Bpp, typename Pixel, typename PixelOf>
+PngDecodeResult unpack(const PngLayout& l, Pixel* out, PixelOf pixelOf) {
+  const std::size_t rowBytes = std::size_t(l.width) * Bpp, stride = rowBytes + 1;
   std::vector<std::uint8_t>& raw = scratch().raw;
   raw.resize(stride * l.height);
   std::unique_ptr<libdeflate_decompressor, DecompressorDeleter> inflater(libdeflate_alloc_decompressor());
@@ -133,24 +133,31 @@ PngDecodeResult unpack(const PngLayout& l, std::size_t bpp, EmitRow emit) {
   std::vector<std::uint8_t>& zeros = scratch().zeros;
   zeros.assign(rowBytes, 0);
   const std::uint8_t* prior = zeros.data();
-  for (std::uint32_t r = 0; r < l.height; ++r) {
+  for (std::uint32_t r = 0; r < l.height; ++r, out += l.width) {
     std::uint8_t* row = raw.data() + std::size_t(r) * stride;
-    if (!unfilterRow(row[0], row + 1, prior, rowBytes, bpp)) return damaged("unknown row filter " + std::to_string(row[0]));
-    emit(r, row + 1);
-    prior = row + 1;
+    const int filter = *row++;
+    if (filter == 1) {
+      std::uint8_t sum[Bpp] = {};
+      for (std::uint32_t x = 0; x < l.width; ++x) {
+        for (std::size_t c = 0; c < Bpp; ++c) row[x * Bpp + c] = sum[c] = std::uint8_t(sum[c] + row[x * Bpp + c]);
+        out[x] = pixelOf(sum);
+      }
+    } else {
+      if (!unfilterRow(filter, row, prior, rowBytes, Bpp)) return damaged("unknown row filter " + std::to_string(filter));
+      for (std::uint32_t x = 0; x < l.width; ++x) out[x] = pixelOf(row + x * Bpp);
+    }
+    prior = row;
   }
   return {PngDecodeResult::Status::Decoded, ""};
 }
 
-// Checks the declared size, sizes `out` to width * height pixels, unpacks the rows and has
-// `convert(outRow, unfilteredRow)` write each; width and height are set once the image is decoded.
-template <typename Pixel, typename ConvertRow>
-PngDecodeResult decodeInto(const PngLayout& l, std::size_t bpp, std::vector<Pixel>& out, int& width, int& height,
-                           ConvertRow convert) {
-  if (const std::string problem = declaredSizeProblem(l, bpp); !problem.empty()) return damaged(problem);
+// Checks the declared size, sizes `out` to width * height pixels and unpacks the image into it;
+// width and height are set once the image is decoded.
+template <std::size_t Bpp, typename Pixel, typename PixelOf>
+PngDecodeResult decodeInto(const PngLayout& l, std::vector<Pixel>& out, int& width, int& height, PixelOf pixelOf) {
+  if (const std::string problem = declaredSizeProblem(l, Bpp); !problem.empty()) return damaged(problem);
   out.resize(std::size_t(l.width) * l.height);
-  const PngDecodeResult result =
-      unpack(l, bpp, [&](std::uint32_t r, const std::uint8_t* row) { convert(out.data() + std::size_t(r) * l.width, row); });
+  const PngDecodeResult result = unpack<Bpp>(l, out.data(), pixelOf);
   if (result.status != PngDecodeResult::Status::Decoded) return result;
   width = int(l.width);
   height = int(l.height);
@@ -184,29 +191,22 @@ std::string pngStructureProblem(const std::string& b) {
 
 PngDecodeResult decodePngGrey8(const std::string& bytes, int& width, int& height, std::vector<std::uint8_t>& grey) {
   const PngLayout l = layoutOf(bytes);
-  const bool rgb = l.colour_type == 2;
-  if (!plainNonInterlaced(l) || l.bit_depth != 8 || (l.colour_type != 0 && !rgb)) return {};
-  return decodeInto(l, rgb ? 3 : 1, grey, width, height, [&](std::uint8_t* out, const std::uint8_t* row) {
-    if (!rgb) {
-      std::memcpy(out, row, l.width);
-      return;
-    }
+  if (!plainNonInterlaced(l) || l.bit_depth != 8 || (l.colour_type != 0 && l.colour_type != 2)) return {};
+  if (l.colour_type == 0) return decodeInto<1>(l, grey, width, height, [](const std::uint8_t* p) { return p[0]; });
+  return decodeInto<3>(l, grey, width, height, [](const std::uint8_t* p) {
     // libpng's png_set_rgb_to_gray(png, 1, 0.299, 0.587), as OpenCV's IMREAD_GRAYSCALE asks for it: the
-    // weights in 1/32768 (red 0.299 and green 0.587 truncated, blue the rest); grey pixels unchanged.
+    // weights in 1/32768 (red 0.299 and green 0.587 truncated, blue the rest). They sum to 32768, so a
+    // grey pixel keeps its value (libpng's special case) without a branch.
     constexpr std::uint32_t kRed = 9797, kGreen = 19234, kBlue = 32768 - kRed - kGreen;
-    for (std::uint32_t x = 0; x < l.width; ++x, row += 3) {
-      const std::uint32_t red = row[0], green = row[1], blue = row[2];
-      out[x] = red == green && red == blue ? std::uint8_t(red) : std::uint8_t((kRed * red + kGreen * green + kBlue * blue) >> 15);
-    }
+    return std::uint8_t((kRed * p[0] + kGreen * p[1] + kBlue * p[2]) >> 15);
   });
 }
 
 PngDecodeResult decodePngGrey16(const std::string& bytes, int& width, int& height, std::vector<std::uint16_t>& values) {
   const PngLayout l = layoutOf(bytes);
   if (!plainNonInterlaced(l) || l.bit_depth != 16 || l.colour_type != 0) return {};
-  return decodeInto(l, 2, values, width, height, [&](std::uint16_t* out, const std::uint8_t* row) {
-    for (std::uint32_t x = 0; x < l.width; ++x) out[x] = std::uint16_t(row[2 * x] << 8 | row[2 * x + 1]);  // PNG is big-endian
-  });
+  return decodeInto<2>(l, values, width, height,
+                       [](const std::uint8_t* p) { return std::uint16_t(p[0] << 8 | p[1]); });  // PNG is big-endian
 }
 
 }  // namespace lightnav::vslam
