@@ -147,14 +147,14 @@ int trackCommand(const std::vector<std::string>& argv) {
   std::vector<vslam::FrameResult> results;
   std::vector<double> trackMs, loadMs;
   ProgressBar bar(total);
+  vslam::RgbdInput frame;  // one for the whole run: TUM frames decode into its buffers
   for (std::size_t i = 0;; ++i) {
     throwIfInterrupted();
     if (maxFrames > 0 && long(i) >= maxFrames) break;
     if (tum && i >= total) break;
     const auto t0 = std::chrono::steady_clock::now();
-    vslam::RgbdInput frame;
     if (tum) {
-      frame = seq->load(i, *camera);
+      seq->loadInto(i, *camera, frame);
     } else {
       vslam::RgbdCamera c;
       if (!rawlog->next(frame, c)) break;

@@ -52,11 +52,14 @@ void trackSequence(benchmark::State& state, bool culling, Frames source) {
   TrackerOptions o;
   o.epipolar_culling = culling;
   int lost = 0;
+  RgbdInput loaded;  // as `lightnav track --tum`: one frame whose buffers each load reuses
   for (auto _ : state) {
     Tracker t(camera, o, 1);
     lost = 0;
-    for (std::size_t i = 0; i < seq.size(); ++i)
-      lost += t.track(source == Frames::Decoded ? decoded[i] : seq.load(i, camera)).state != TrackingState::Ok;
+    for (std::size_t i = 0; i < seq.size(); ++i) {
+      if (source == Frames::FromFiles) seq.loadInto(i, camera, loaded);
+      lost += t.track(source == Frames::Decoded ? decoded[i] : loaded).state != TrackingState::Ok;
+    }
   }
   state.SetItemsProcessed(state.iterations() * std::int64_t(seq.size()));  // items_per_second = frames/s
   state.counters["lost"] = lost;
@@ -96,10 +99,12 @@ void decodeFrames(benchmark::State& state, Decoder decoder) {
   const TumSequence seq = TumSequence::open(kDir);
   const RgbdCamera camera = tumCamera("fr1");
   std::size_t i = 0;
+  RgbdInput loaded;
   for (auto _ : state) {
     const std::size_t k = i++ % seq.size();
     if (decoder == Decoder::TumSequenceLoad) {
-      benchmark::DoNotOptimize(seq.load(k, camera));
+      seq.loadInto(k, camera, loaded);
+      benchmark::DoNotOptimize(loaded.gray.data());
     } else {
       benchmark::DoNotOptimize(cv::imread(seq.frames()[k].rgb_path, cv::IMREAD_GRAYSCALE));
       benchmark::DoNotOptimize(cv::imread(seq.frames()[k].depth_path, cv::IMREAD_UNCHANGED));

@@ -151,6 +151,40 @@ TEST(TumReader, MissingAndUnreadableImages) {
             d + "/rgb/1.png (rgb.txt line 3): image is 320x240 (expected 640x480 for camera 'fr1')");
 }
 
+// `lightnav track` decodes every frame into one RgbdInput; reusing its buffers must not let a frame
+// keep pixels of the one before, also after a frame that failed to load.
+TEST(TumReader, LoadIntoAReusedFrameEqualsAFreshLoad) {
+  const std::string d = validFolder("reuse");
+  cv::RNG rng(7);
+  for (const char* n : {"1", "2", "3"}) {
+    cv::Mat rgb(480, 640, CV_8UC3), depth(480, 640, CV_16UC1);
+    rng.fill(rgb, cv::RNG::UNIFORM, 0, 256);
+    rng.fill(depth, cv::RNG::UNIFORM, 0, 65536);
+    cv::imwrite(d + "/rgb/" + n + ".png", rgb);
+    cv::imwrite(d + "/depth/" + n + ".png", depth);
+  }
+  write(d + "/depth.txt", "1.001 depth/1.png\n2.015 depth/2.png\n3.010 depth/3.png\n");  // all three associate
+  write(d + "/rgb/2.png", "\x89PNG\r\n\x1a\n garbage");
+  const TumSequence s = TumSequence::open(d);
+  ASSERT_EQ(s.size(), 3u);
+  const RgbdCamera cam = tumCamera("fr1");
+  RgbdInput reused;
+  for (std::size_t i : {0u, 2u, 1u, 0u, 2u}) {
+    if (i == 1) {
+      EXPECT_NE(errorOf([&] { s.loadInto(i, cam, reused); }), "");
+      continue;
+    }
+    s.loadInto(i, cam, reused);
+    const RgbdInput fresh = s.load(i, cam);
+    EXPECT_EQ(reused.timestamp, fresh.timestamp) << "frame " << i;
+    EXPECT_EQ(reused.depth_time_offset, fresh.depth_time_offset) << "frame " << i;
+    EXPECT_EQ(reused.width, fresh.width);
+    EXPECT_EQ(reused.height, fresh.height);
+    EXPECT_TRUE(reused.gray == fresh.gray) << "frame " << i;
+    EXPECT_TRUE(reused.depth == fresh.depth) << "frame " << i;
+  }
+}
+
 TEST(TumReader, CameraPresetsAndFiles) {
   const RgbdCamera fr1 = tumCamera("fr1");
   EXPECT_DOUBLE_EQ(fr1.fx, 517.3);

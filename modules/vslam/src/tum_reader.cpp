@@ -174,8 +174,14 @@ std::string sizeText(int width, int height) { return std::to_string(width) + "x"
 }  // namespace
 
 RgbdInput TumSequence::load(std::size_t i, const RgbdCamera& camera) const {
-  const TumFrameEntry& f = frames_.at(i);
   RgbdInput in;
+  loadInto(i, camera, in);
+  return in;
+}
+
+void TumSequence::loadInto(std::size_t i, const RgbdCamera& camera, RgbdInput& in) const {
+  const TumFrameEntry& f = frames_.at(i);
+  in.width = in.height = 0;
   in.timestamp = f.t_rgb;
   in.depth_time_offset = f.t_depth - f.t_rgb;
   const std::string& rgbBytes = readImageFile(f.rgb_path, f.rgb_origin, 0);
@@ -208,7 +214,6 @@ RgbdInput TumSequence::load(std::size_t i, const RgbdCamera& camera) const {
   if (depthWidth != in.width || depthHeight != in.height)
     throw Error(f.depth_path + " (" + f.depth_origin + "): depth image is " + sizeText(depthWidth, depthHeight) +
                 " (expected " + sizeText(in.width, in.height) + " as its colour image)");
-  return in;
 }
 
 }  // namespace lightnav::vslam

@@ -44,6 +44,11 @@ class TumSequence {
   // from each other or from the camera's.
   RgbdInput load(std::size_t i, const RgbdCamera& camera) const;
 
+  // As load(), into `frame`, reusing its image buffers: a frame loop that keeps one RgbdInput saves
+  // the page faults and zero-fills of two fresh megabyte-sized buffers per frame (about 1 ms). On a
+  // throw `frame` is left partly written.
+  void loadInto(std::size_t i, const RgbdCamera& camera, RgbdInput& frame) const;
+
  private:
   std::string dir_, association_;
   std::vector<TumFrameEntry> frames_;
