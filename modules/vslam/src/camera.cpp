@@ -25,14 +25,19 @@ Eigen::Vector2d RgbdCamera::undistort(const Eigen::Vector2d& px) const {
   // Fixed-point iteration as OpenCV's undistortPoints (converges for the moderate TUM distortion),
   // followed by Gauss-Newton steps on distort(x) = px for sub-millipixel accuracy.
   const double xd = (px.x() - cx) / fx, yd = (px.y() - cy) / fy;
+  // The iteration stops once a step moves the point by under 1e-7 px (1e-10 in normalised
+  // coordinates): the Gauss-Newton steps below polish what is left, and ORB's 1500 candidates per
+  // frame go through here.
   double x = xd, y = yd;
   for (int it = 0; it < 20; ++it) {
     const double r2 = x * x + y * y;
     const double icdist = 1.0 / (1 + r2 * (k1 + r2 * (k2 + r2 * k3)));
     const double dx = 2 * p1 * x * y + p2 * (r2 + 2 * x * x);
     const double dy = p1 * (r2 + 2 * y * y) + 2 * p2 * x * y;
-    x = (xd - dx) * icdist;
-    y = (yd - dy) * icdist;
+    const double nx = (xd - dx) * icdist, ny = (yd - dy) * icdist;
+    const double step2 = (nx - x) * (nx - x) + (ny - y) * (ny - y);
+    x = nx, y = ny;
+    if (step2 < 1e-20) break;
   }
   Eigen::Vector2d u(fx * x + cx, fy * y + cy);
   for (int it = 0; it < 3; ++it) {

@@ -65,7 +65,7 @@ void FlowEpipolarEstimator::pushFrame(const RgbdInput& frame) {
   std::swap(im.prevImg, im.curImg);
   const cv::Mat view(frame.height, frame.width, CV_8U, const_cast<std::uint8_t*>(frame.gray.data()));
   view.copyTo(im.curImg);
-  im.curPyr.clear();
+  // Built over the previous-but-one frame's pyramid: same sizes, so its levels are reused, not reallocated.
   cv::buildOpticalFlowPyramid(im.curImg, im.curPyr, cv::Size(im.opt.window, im.opt.window), im.opt.levels, true);
 }
 
