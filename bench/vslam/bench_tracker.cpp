@@ -3,7 +3,9 @@
 // LK + RANSAC epipolar culling, motion-only BA twice, local map, keyframes, local BA), one thread.
 // Target (DESIGN.md): >= 60 frames/s. BM_TrackerFr1Rpy120FromFiles reads and decodes each frame's
 // PNGs in the timed loop (what `lightnav track --tum` does); the others decode before timing.
-//   taskset -c 0 bench_vslam --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   taskset -c 0 bench_vslam --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true
+//     --benchmark_report_aggregates_only=true
+// (interleaved, so a slow spell of a shared host does not fall on one benchmark only).
 // Skips (with a message) when ../shared/data is absent.
 #include <benchmark/benchmark.h>
 
