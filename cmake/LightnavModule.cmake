@@ -119,6 +119,7 @@ function(lightnav_add_test NAME)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${NAME} ${ARG_SOURCES})
   target_link_libraries(${NAME} PRIVATE ${ARG_DEPS} GTest::gtest_main)
+  target_include_directories(${NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # shared test helpers
   target_compile_definitions(${NAME} PRIVATE
     LIGHTNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LIGHTNAV_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

@@ -1,25 +1,12 @@
 // The strict INI reader: syntax errors with line numbers, unknown keys with hints, typed values.
 #include <gtest/gtest.h>
 
+#include "error_message.h"
 #include "lightnav/common/config.h"
-#include "lightnav/common/error.h"
 
 using lightnav::Config;
-using lightnav::Error;
 using lightnav::NumberRule;
-
-namespace {
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
-
-}  // namespace
+using lightnav::test::errorMessageOf;
 
 TEST(Config, ReadsSectionsKeysAndStripsComments) {
   const Config c = Config::fromText("; top\n[room]\nsize = 10 8 ; comment\n# other\n[car]\nv_max=0.4\n", "x.ini");
@@ -33,18 +20,18 @@ TEST(Config, ReadsSectionsKeysAndStripsComments) {
 }
 
 TEST(Config, SyntaxErrorsNameFileAndLine) {
-  EXPECT_NE(errorOf([] { Config::fromText("[room]\nthis is not ini\n", "a.ini"); }).find("a.ini:2:"), std::string::npos);
-  EXPECT_NE(errorOf([] { Config::fromText("size = 1\n", "a.ini"); }).find("before any [section]"), std::string::npos);
-  EXPECT_NE(errorOf([] { Config::fromText("[room]\nsize=1\nsize=2\n", "a.ini"); }).find("set twice"), std::string::npos);
-  EXPECT_NE(errorOf([] { Config::fromText("[Room]\n", "a.ini"); }).find("bad section name"), std::string::npos);
-  EXPECT_NE(errorOf([] { Config::fromText(std::string("[room]\0\x01\x02", 9), "a.ini"); }).find("binary"), std::string::npos);
+  EXPECT_NE(errorMessageOf([] { Config::fromText("[room]\nthis is not ini\n", "a.ini"); }).find("a.ini:2:"), std::string::npos);
+  EXPECT_NE(errorMessageOf([] { Config::fromText("size = 1\n", "a.ini"); }).find("before any [section]"), std::string::npos);
+  EXPECT_NE(errorMessageOf([] { Config::fromText("[room]\nsize=1\nsize=2\n", "a.ini"); }).find("set twice"), std::string::npos);
+  EXPECT_NE(errorMessageOf([] { Config::fromText("[Room]\n", "a.ini"); }).find("bad section name"), std::string::npos);
+  EXPECT_NE(errorMessageOf([] { Config::fromText(std::string("[room]\0\x01\x02", 9), "a.ini"); }).find("binary"), std::string::npos);
 }
 
 TEST(Config, UnknownKeySuggestsTheClosestKnownOne) {
   const Config c = Config::fromText("[car]\nv_mx = 0.3\n", "c.ini");
   auto car = c.section("car");
   car.number("v_max", 0.5);
-  const std::string msg = errorOf([&] { car.rejectUnreadKeys(); });
+  const std::string msg = errorMessageOf([&] { car.rejectUnreadKeys(); });
   EXPECT_NE(msg.find("c.ini: [car] v_mx: unknown key (did you mean 'v_max'?)"), std::string::npos) << msg;
   EXPECT_NE(msg.find("line 2"), std::string::npos) << msg;
 }
@@ -52,12 +39,12 @@ TEST(Config, UnknownKeySuggestsTheClosestKnownOne) {
 TEST(Config, TypedReadersRejectBadValues) {
   const Config c = Config::fromText("[s]\na = abc\nb = 1 2 3\nc = -1\nd = maybe\ne = fast\nf = 1.5\n", "s.ini");
   auto s = c.section("s");
-  EXPECT_NE(errorOf([&] { s.number("a", 0); }).find("'abc' is not a number"), std::string::npos);
-  EXPECT_NE(errorOf([&] { s.numbers("b", {}, 2, 2, "x y"); }).find("expected 2 numbers: x y"), std::string::npos);
-  EXPECT_NE(errorOf([&] { s.number("c", 0, NumberRule::positiveValue()); }).find("expected a value > 0"), std::string::npos);
-  EXPECT_NE(errorOf([&] { s.flag("d", false); }).find("expected true or false"), std::string::npos);
-  EXPECT_NE(errorOf([&] { s.choice("e", "cbf", {"cbf", "apf"}); }).find("expected cbf | apf"), std::string::npos);
-  EXPECT_NE(errorOf([&] { s.integer("f", 0, 0, 10); }).find("not an integer"), std::string::npos);
+  EXPECT_NE(errorMessageOf([&] { s.number("a", 0); }).find("'abc' is not a number"), std::string::npos);
+  EXPECT_NE(errorMessageOf([&] { s.numbers("b", {}, 2, 2, "x y"); }).find("expected 2 numbers: x y"), std::string::npos);
+  EXPECT_NE(errorMessageOf([&] { s.number("c", 0, NumberRule::positiveValue()); }).find("expected a value > 0"), std::string::npos);
+  EXPECT_NE(errorMessageOf([&] { s.flag("d", false); }).find("expected true or false"), std::string::npos);
+  EXPECT_NE(errorMessageOf([&] { s.choice("e", "cbf", {"cbf", "apf"}); }).find("expected cbf | apf"), std::string::npos);
+  EXPECT_NE(errorMessageOf([&] { s.integer("f", 0, 0, 10); }).find("not an integer"), std::string::npos);
   EXPECT_DOUBLE_EQ(s.number("missing", 4.5), 4.5);
 }
 
@@ -72,11 +59,11 @@ TEST(Config, SetOverridesAndAddsKeys) {
 
 TEST(Config, UnknownSectionSuggestsPrefixedName) {
   const Config c = Config::fromText("[obstacel.a]\ncenter = 1 1\n", "r.ini");
-  const std::string msg = errorOf([&] { c.rejectUnknownSections({"room"}, {"obstacle."}); });
+  const std::string msg = errorMessageOf([&] { c.rejectUnknownSections({"room"}, {"obstacle."}); });
   EXPECT_NE(msg.find("did you mean 'obstacle.a'?"), std::string::npos) << msg;
 }
 
 TEST(Config, MissingFileIsAnError) {
-  EXPECT_NE(errorOf([] { Config::fromFile("/nonexistent/x.ini"); }).find("no such file"), std::string::npos);
-  EXPECT_NE(errorOf([] { Config::fromFile("/tmp"); }).find("not a regular file"), std::string::npos);
+  EXPECT_NE(errorMessageOf([] { Config::fromFile("/nonexistent/x.ini"); }).find("no such file"), std::string::npos);
+  EXPECT_NE(errorMessageOf([] { Config::fromFile("/tmp"); }).find("not a regular file"), std::string::npos);
 }

@@ -1,7 +1,7 @@
 // [teb] options: the defaults load from an empty config, every bad value is an Error naming [teb] KEY.
 #include <gtest/gtest.h>
 
-#include "lightnav/common/error.h"
+#include "error_message.h"
 #include "lightnav/local/teb_options.h"
 
 using namespace lightnav;
@@ -12,12 +12,7 @@ namespace {
 // The message of the Error that loading [teb] KEY = VALUE raises ("" if none).
 std::string loadError(const std::string& key, const std::string& value) {
   Config c = Config::fromText("[teb]\n" + key + " = " + value + "\n", "test.ini");
-  try {
-    TebOptions::load(c);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return test::errorMessageOf([&] { TebOptions::load(c); });
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 // unknown key is an Error naming [SECTION] KEY, and a value given is the value used.
 #include <gtest/gtest.h>
 
-#include "lightnav/common/error.h"
+#include "error_message.h"
 #include "lightnav/nav/local_obstacle_layer.h"
 #include "lightnav/nav/teb_controller.h"
 
@@ -12,12 +12,7 @@ namespace {
 
 template <typename Load>
 std::string loadError(const std::string& section, const std::string& key, const std::string& value, Load load) {
-  try {
-    load(Config::fromText("[" + section + "]\n" + key + " = " + value + "\n", "test.ini"));
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return test::errorMessageOf([&] { load(Config::fromText("[" + section + "]\n" + key + " = " + value + "\n", "test.ini")); });
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <string>
 #include <unistd.h>
 
+#include "error_message.h"
 #include "lightnav/common/atomic_file.h"
 #include "lightnav/common/error.h"
 #include "lightnav/vslam/camera.h"
@@ -16,6 +17,7 @@
 
 using namespace lightnav;
 using namespace lightnav::vslam;
+using lightnav::test::errorMessageOf;
 
 namespace {
 
@@ -40,15 +42,6 @@ std::string validFolder(const std::string& name) {
   write(d + "/depth.txt", "# depth maps\n1.001 depth/1.png\n2.015 depth/2.png\n3.030 depth/3.png\n");
   for (const char* n : {"1", "2", "3"}) writePngs(d, std::string("rgb/") + n + ".png", std::string("depth/") + n + ".png");
   return d;
-}
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
 }
 
 }  // namespace
@@ -85,49 +78,49 @@ TEST(TumReader, PrefersRgbdAssocAndReadsGroundTruth) {
 
 TEST(TumReader, MissingListsNameTheFolder) {
   const std::string d = freshDir("empty");
-  EXPECT_EQ(errorOf([&] { TumSequence::open(d); }), d + ": no rgbd_assoc.txt and no rgb.txt (expected a TUM RGB-D sequence folder)");
+  EXPECT_EQ(errorMessageOf([&] { TumSequence::open(d); }), d + ": no rgbd_assoc.txt and no rgb.txt (expected a TUM RGB-D sequence folder)");
   write(d + "/rgb.txt", "1.0 rgb/1.png\n");
-  EXPECT_EQ(errorOf([&] { TumSequence::open(d); }), d + ": no rgbd_assoc.txt and no depth.txt (expected a TUM RGB-D sequence folder)");
-  EXPECT_EQ(errorOf([&] { TumSequence::open(d + "/nope"); }), d + "/nope: not a directory (expected a TUM RGB-D sequence folder)");
+  EXPECT_EQ(errorMessageOf([&] { TumSequence::open(d); }), d + ": no rgbd_assoc.txt and no depth.txt (expected a TUM RGB-D sequence folder)");
+  EXPECT_EQ(errorMessageOf([&] { TumSequence::open(d + "/nope"); }), d + "/nope: not a directory (expected a TUM RGB-D sequence folder)");
 }
 
 TEST(TumReader, BadLinesNameFileAndLine) {
   const std::string d = validFolder("badline");
   write(d + "/depth.txt", "# depth\n1.001 depth/1.png\nabc depth/2.png\n");
-  EXPECT_EQ(errorOf([&] { TumSequence::open(d); }), d + "/depth.txt:3: expected 'timestamp filename', got 'abc depth/2.png'");
+  EXPECT_EQ(errorMessageOf([&] { TumSequence::open(d); }), d + "/depth.txt:3: expected 'timestamp filename', got 'abc depth/2.png'");
   write(d + "/depth.txt", "1.001 depth/1.png extra\n");
-  EXPECT_EQ(errorOf([&] { TumSequence::open(d); }), d + "/depth.txt:1: expected 'timestamp filename', got '1.001 depth/1.png extra'");
+  EXPECT_EQ(errorMessageOf([&] { TumSequence::open(d); }), d + "/depth.txt:1: expected 'timestamp filename', got '1.001 depth/1.png extra'");
   write(d + "/depth.txt", "2.0 depth/2.png\n1.0 depth/1.png\n");
-  EXPECT_NE(errorOf([&] { TumSequence::open(d); }).find("/depth.txt:2: timestamp 1.0 is earlier"), std::string::npos);
+  EXPECT_NE(errorMessageOf([&] { TumSequence::open(d); }).find("/depth.txt:2: timestamp 1.0 is earlier"), std::string::npos);
   write(d + "/depth.txt", "1.001 depth/1.png\n");
   write(d + "/rgbd_assoc.txt", "1.0 rgb/1.png 1.001\n");
-  EXPECT_EQ(errorOf([&] { TumSequence::open(d); }),
+  EXPECT_EQ(errorMessageOf([&] { TumSequence::open(d); }),
             d + "/rgbd_assoc.txt:1: expected 't_rgb rgb_file t_depth depth_file', got '1.0 rgb/1.png 1.001'");
   std::remove((d + "/rgbd_assoc.txt").c_str());
   write(d + "/groundtruth.txt", "1.0 1 2 3 0 0 0\n");
-  EXPECT_EQ(errorOf([&] { TumSequence::open(d); }), d + "/groundtruth.txt:1: expected 'timestamp tx ty tz qx qy qz qw', got '1.0 1 2 3 0 0 0'");
+  EXPECT_EQ(errorMessageOf([&] { TumSequence::open(d); }), d + "/groundtruth.txt:1: expected 'timestamp tx ty tz qx qy qz qw', got '1.0 1 2 3 0 0 0'");
   write(d + "/groundtruth.txt", "1.0 1 2 3 0 0 0 0\n");
-  EXPECT_EQ(errorOf([&] { TumSequence::open(d); }), d + "/groundtruth.txt:1: quaternion of norm 0 (expected a unit quaternion)");
+  EXPECT_EQ(errorMessageOf([&] { TumSequence::open(d); }), d + "/groundtruth.txt:1: quaternion of norm 0 (expected a unit quaternion)");
 }
 
 TEST(TumReader, NoAssociationIsAnError) {
   const std::string d = validFolder("noassoc");
   write(d + "/depth.txt", "5.0 depth/1.png\n");
-  EXPECT_EQ(errorOf([&] { TumSequence::open(d); }),
+  EXPECT_EQ(errorMessageOf([&] { TumSequence::open(d); }),
             d + ": no colour image has a depth image within 20 ms (expected a TUM RGB-D sequence)");
 }
 
 TEST(TumReader, MissingAndUnreadableImages) {
   const std::string d = validFolder("images");
   std::remove((d + "/depth/2.png").c_str());
-  EXPECT_EQ(errorOf([&] { TumSequence::open(d); }), d + "/depth/2.png (depth.txt line 3): no such image file");
+  EXPECT_EQ(errorMessageOf([&] { TumSequence::open(d); }), d + "/depth/2.png (depth.txt line 3): no such image file");
   writePngs(d, "rgb/2.png", "depth/2.png");
   write(d + "/rgb/2.png", "\x89PNG\r\n\x1a\n garbage");
   const TumSequence s = TumSequence::open(d);
-  EXPECT_EQ(errorOf([&] { s.load(1, tumCamera("fr1")); }),
+  EXPECT_EQ(errorMessageOf([&] { s.load(1, tumCamera("fr1")); }),
             d + "/rgb/2.png (rgb.txt line 4): cannot decode the image: truncated PNG (no IEND chunk)");
   write(d + "/rgb/2.png", "GIF89a not an image");
-  EXPECT_EQ(errorOf([&] { s.load(1, tumCamera("fr1")); }),
+  EXPECT_EQ(errorMessageOf([&] { s.load(1, tumCamera("fr1")); }),
             d + "/rgb/2.png (rgb.txt line 4): cannot decode the image: not a PNG or JPEG file");
   // A PNG with one flipped byte inside its image data: the chunk's CRC no longer matches.
   writePngs(d, "rgb/2.png", "depth/2.png");
@@ -136,18 +129,18 @@ TEST(TumReader, MissingAndUnreadableImages) {
     png[png.size() / 2] ^= 0x55;
     write(d + "/rgb/2.png", png);
   }
-  EXPECT_EQ(errorOf([&] { s.load(1, tumCamera("fr1")); }),
+  EXPECT_EQ(errorMessageOf([&] { s.load(1, tumCamera("fr1")); }),
             d + "/rgb/2.png (rgb.txt line 4): cannot decode the image: damaged PNG (CRC error in chunk IDAT)");
   // An 8-bit "depth" image.
   cv::imwrite(d + "/depth/1.png", cv::Mat(480, 640, CV_8UC3, cv::Scalar(1, 2, 3)));
-  EXPECT_EQ(errorOf([&] { s.load(0, tumCamera("fr1")); }),
+  EXPECT_EQ(errorMessageOf([&] { s.load(0, tumCamera("fr1")); }),
             d + "/depth/1.png (depth.txt line 2): not a 16-bit depth image (8-bit, 3 channels)");
   // Sizes: depth differs from colour; colour differs from the camera.
   cv::imwrite(d + "/depth/1.png", cv::Mat(240, 320, CV_16UC1, cv::Scalar(1)));
-  EXPECT_EQ(errorOf([&] { s.load(0, tumCamera("fr1")); }),
+  EXPECT_EQ(errorMessageOf([&] { s.load(0, tumCamera("fr1")); }),
             d + "/depth/1.png (depth.txt line 2): depth image is 320x240 (expected 640x480 as its colour image)");
   writePngs(d, "rgb/1.png", "depth/1.png", 320, 240);
-  EXPECT_EQ(errorOf([&] { s.load(0, tumCamera("fr1")); }),
+  EXPECT_EQ(errorMessageOf([&] { s.load(0, tumCamera("fr1")); }),
             d + "/rgb/1.png (rgb.txt line 3): image is 320x240 (expected 640x480 for camera 'fr1')");
 }
 
@@ -171,7 +164,7 @@ TEST(TumReader, LoadIntoAReusedFrameEqualsAFreshLoad) {
   RgbdInput reused;
   for (std::size_t i : {0u, 2u, 1u, 0u, 2u}) {
     if (i == 1) {
-      EXPECT_NE(errorOf([&] { s.loadInto(i, cam, reused); }), "");
+      EXPECT_NE(errorMessageOf([&] { s.loadInto(i, cam, reused); }), "");
       continue;
     }
     s.loadInto(i, cam, reused);
@@ -195,7 +188,7 @@ TEST(TumReader, CameraPresetsAndFiles) {
   EXPECT_DOUBLE_EQ(tumCamera("fr2").fx, 520.9);
   EXPECT_DOUBLE_EQ(tumCamera("fr3").fy, 539.2);
   EXPECT_FALSE(tumCamera("fr3").hasDistortion());
-  EXPECT_EQ(errorOf([] { cameraFromArgument("fr4"); }), "--camera fr4: unknown camera (expected fr1, fr2, fr3 or FILE.ini)");
+  EXPECT_EQ(errorMessageOf([] { cameraFromArgument("fr4"); }), "--camera fr4: unknown camera (expected fr1, fr2, fr3 or FILE.ini)");
   const std::string d = freshDir("camera");
   write(d + "/cam.ini", "[intrinsics]\nfx = 500\nfy = 501\ncx = 320\ncy = 240\ndepth_factor = 1000\n");
   const RgbdCamera c = cameraFromArgument(d + "/cam.ini");
@@ -203,7 +196,7 @@ TEST(TumReader, CameraPresetsAndFiles) {
   EXPECT_DOUBLE_EQ(c.depth_factor, 1000);
   EXPECT_EQ(c.width, 640);
   write(d + "/bad.ini", "[intrinsics]\nfx = 500\nfy = 501\ncx = 320\n");
-  EXPECT_NE(errorOf([&] { cameraFromArgument(d + "/bad.ini"); }).find("[intrinsics] cy"), std::string::npos);
+  EXPECT_NE(errorMessageOf([&] { cameraFromArgument(d + "/bad.ini"); }).find("[intrinsics] cy"), std::string::npos);
   write(d + "/typo.ini", "[intrinsics]\nfx = 500\nfy = 501\ncx = 320\ncy = 240\nk4 = 1\n");
-  EXPECT_NE(errorOf([&] { cameraFromArgument(d + "/typo.ini"); }).find("k4"), std::string::npos);
+  EXPECT_NE(errorMessageOf([&] { cameraFromArgument(d + "/typo.ini"); }).find("k4"), std::string::npos);
 }

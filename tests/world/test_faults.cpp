@@ -2,7 +2,7 @@
 // obstacle are Errors naming [faults] KEY at scenario load.
 #include <gtest/gtest.h>
 
-#include "lightnav/common/error.h"
+#include "error_message.h"
 #include "lightnav/world/faults.h"
 #include "lightnav/world/scenario_loader.h"
 
@@ -18,12 +18,7 @@ world::FaultSpec faultsOf(const std::string& faults) {
 }
 
 std::string loadError(const std::string& faults) {
-  try {
-    world::scenarioFromConfig(Config::fromText(kRoom + "[faults]\n" + faults, "t.ini"));
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return test::errorMessageOf([&] { world::scenarioFromConfig(Config::fromText(kRoom + "[faults]\n" + faults, "t.ini")); });
 }
 }  // namespace
 

@@ -1,6 +1,7 @@
 // Scenario loading: the paper room as DESIGN.md describes it, defaults, overrides and the checks.
 #include <gtest/gtest.h>
 
+#include "error_message.h"
 #include "lightnav/common/error.h"
 #include "lightnav/world/scenario_loader.h"
 #include "lightnav/world/scenario_writer.h"
@@ -11,12 +12,7 @@ namespace {
 const std::string kPaperRoom = std::string(LIGHTNAV_SOURCE_DIR) + "/scenarios/paper_room.ini";
 
 std::string loadError(const std::string& text) {
-  try {
-    world::scenarioFromConfig(Config::fromText(text, "t.ini"));
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return test::errorMessageOf([&] { world::scenarioFromConfig(Config::fromText(text, "t.ini")); });
 }
 const std::string kMinimal = "[room]\nsize = 6 4\n[car]\nstart = 0 0 0\n[target.a]\npose = 2 1\n";
 }  // namespace
