@@ -145,8 +145,8 @@ TEST(Atlas, DamagedFilesAreOneLineErrors) {
   magic[0] = 'X';
   expectLoadError(variant("magic", magic), "wrong magic");
   std::string version = good;
-  version[8] = 2;
-  expectLoadError(variant("version", version), "format version 2");
+  version[8] = 3;
+  expectLoadError(variant("version", version), "format version 3");
   // A bit flipped anywhere in the payload: the CRC.
   for (std::size_t at : {std::size_t(24), std::size_t(100), good.size() / 3, good.size() - 1}) {
     std::string flip = good;

@@ -57,9 +57,10 @@ TEST(Projection, PiDJacobianMatchesFiniteDifferences) {
 }
 
 TEST(Projection, PoseResidualJacobianMatchesFiniteDifferences) {
-  const RgbdCamera c = camera();
+  RgbdCamera c = camera();
   Random rng(5);
-  for (int trial = 0; trial < 100; ++trial) {
+  for (int trial = 0; trial < 200; ++trial) {
+    c.disparity_sigma = trial < 100 ? 0.0 : 0.08;  // u_R (ORB-SLAM's) and the disparity residual
     const Eigen::Isometry3d T = expSE3(randomTwist(rng, 0.5, 0.5));
     PoseObservation o;
     o.X_w = T.inverse() * Eigen::Vector3d(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(1, 4));
@@ -89,6 +90,26 @@ TEST(Projection, PoseResidualJacobianMatchesFiniteDifferences) {
   Eigen::Vector3d r;
   Eigen::Matrix<double, 3, 6> J;
   EXPECT_FALSE(poseResidual(c, o, Eigen::Isometry3d::Identity(), r, J));
+}
+
+// With disparity_sigma the depth row compares the disparity only: a keypoint found a little off (its
+// u and u_R shifted together, the depth unchanged) moves the image rows, never the depth row, which
+// weighs a depth error by 1 / disparity_sigma. Without it the depth row is u_R - p_R as before.
+TEST(Projection, DisparityResidualIsDecoupledFromTheKeypointPosition) {
+  RgbdCamera c = camera();
+  const Eigen::Vector3d X(0.4, -0.2, 2.0);
+  const Eigen::Vector3d p = projectRgbd(c, X);
+  const double uRight = p.x() - c.bf / 2.01;  // observed depth 2.01 m
+  EXPECT_NEAR(depthResidual(c, p.x(), uRight, p), uRight - p.z(), 1e-12);
+  EXPECT_NEAR(depthResidual(c, p.x() + 0.5, uRight + 0.5, p), uRight + 0.5 - p.z(), 1e-12);
+  c.disparity_sigma = 0.08;
+  const double r = depthResidual(c, p.x(), uRight, p);
+  EXPECT_NEAR(r, (c.bf / 2.01 - c.bf / 2.0) / 0.08, 1e-9);
+  EXPECT_NEAR(depthResidual(c, p.x() + 0.5, uRight + 0.5, p), r, 1e-9);
+  // Its Jacobian row is d(bf / Z) / dX_c over sigma; the image rows are projectRgbdJacobian's.
+  const Eigen::Matrix3d J = depthResidualJacobian(c, X), Jp = projectRgbdJacobian(c, X);
+  EXPECT_LT((J.topRows<2>() - Jp.topRows<2>()).norm(), 1e-12);
+  EXPECT_LT((J.row(2) - Eigen::RowVector3d(0, 0, -c.bf / (2.0 * 2.0) / 0.08)).norm(), 1e-9);
 }
 
 TEST(Se3, ExpLogRoundTrip) {

@@ -94,10 +94,11 @@ TEST(LoopClosing, ClosedDriveIsDetectedAndCorrected) {
               anchoredRms, offAnchoredRms);
   EXPECT_LT(anchoredRms, 0.7 * onlineRms);
   EXPECT_LT(anchoredRms, 0.7 * offAnchoredRms);
-  // The correction: measured RMS 0.064 -> 0.028 m, max 0.132 -> 0.047 m.
+  // The correction: measured RMS 0.035 -> 0.018 m, max 0.056 -> 0.032 m (with the rendered camera's
+  // disparity residual; with u_R the drive drifted more: RMS 0.064 -> 0.028 m, max 0.132 -> 0.047 m).
   EXPECT_LT(onRms, 0.6 * offRms);
-  EXPECT_LT(onMax, 0.5 * offMax);
-  EXPECT_LT(onMax, 0.07);
+  EXPECT_LT(onMax, 0.7 * offMax);
+  EXPECT_LT(onMax, 0.045);
 }
 
 TEST(LoopClosing, OptionsAreReadAndValidated) {

@@ -195,6 +195,11 @@ TEST(TumReader, CameraPresetsAndFiles) {
   EXPECT_DOUBLE_EQ(c.fy, 501);
   EXPECT_DOUBLE_EQ(c.depth_factor, 1000);
   EXPECT_EQ(c.width, 640);
+  EXPECT_DOUBLE_EQ(c.disparity_sigma, 0);  // the u_R residual unless asked
+  write(d + "/stereo.ini", "[intrinsics]\nfx = 500\nfy = 501\ncx = 320\ncy = 240\ndisparity_sigma = 0.08\n");
+  EXPECT_DOUBLE_EQ(cameraFromArgument(d + "/stereo.ini").disparity_sigma, 0.08);
+  write(d + "/negative.ini", "[intrinsics]\nfx = 500\nfy = 501\ncx = 320\ncy = 240\ndisparity_sigma = -1\n");
+  EXPECT_NE(errorMessageOf([&] { cameraFromArgument(d + "/negative.ini"); }).find("disparity_sigma"), std::string::npos);
   write(d + "/bad.ini", "[intrinsics]\nfx = 500\nfy = 501\ncx = 320\n");
   EXPECT_NE(errorMessageOf([&] { cameraFromArgument(d + "/bad.ini"); }).find("[intrinsics] cy"), std::string::npos);
   write(d + "/typo.ini", "[intrinsics]\nfx = 500\nfy = 501\ncx = 320\ncy = 240\nk4 = 1\n");

@@ -119,7 +119,8 @@ std::string encodeAtlas(const AtlasData& d) {
   const RgbdCamera& c = d.camera;
   w.str(c.name);
   w.i32(c.width), w.i32(c.height);
-  for (double v : {c.fx, c.fy, c.cx, c.cy, c.k1, c.k2, c.p1, c.p2, c.k3, c.depth_factor, c.bf, c.readout}) w.f64(v);
+  for (double v : {c.fx, c.fy, c.cx, c.cy, c.k1, c.k2, c.p1, c.p2, c.k3, c.depth_factor, c.bf, c.readout, c.disparity_sigma})
+    w.f64(v);
   w.i32(d.levels);
   w.f64(d.scale);
   const Map& m = d.map;
@@ -187,9 +188,11 @@ AtlasData decodeAtlas(const std::string& b, const std::string& path) {
   c.name = r.str("camera name");
   c.width = r.i32("camera width");
   c.height = r.i32("camera height");
-  for (double* v : {&c.fx, &c.fy, &c.cx, &c.cy, &c.k1, &c.k2, &c.p1, &c.p2, &c.k3, &c.depth_factor, &c.bf, &c.readout})
+  for (double* v : {&c.fx, &c.fy, &c.cx, &c.cy, &c.k1, &c.k2, &c.p1, &c.p2, &c.k3, &c.depth_factor, &c.bf, &c.readout,
+                    &c.disparity_sigma})
     *v = r.f64("camera");
-  if (c.width < 1 || c.height < 1 || c.width > 100000 || c.height > 100000 || !(c.fx > 0) || !(c.fy > 0) || !(c.depth_factor > 0))
+  if (c.width < 1 || c.height < 1 || c.width > 100000 || c.height > 100000 || !(c.fx > 0) || !(c.fy > 0) ||
+      !(c.depth_factor > 0) || !(c.disparity_sigma >= 0))
     fail("invalid camera");
   d.levels = r.i32("pyramid levels");
   d.scale = r.f64("pyramid scale");

@@ -104,6 +104,7 @@ RgbdCamera loadCameraFile(const std::string& path) {
   c.depth_factor = s.number("depth_factor", c.depth_factor, pos);
   c.bf = s.number("bf", c.bf, pos);
   c.readout = s.number("readout", c.readout, NumberRule::between(0, 0.1));
+  c.disparity_sigma = s.number("disparity_sigma", c.disparity_sigma, NumberRule::between(0, 100));
   s.rejectUnreadKeys();
   return c;
 }
@@ -118,6 +119,17 @@ Eigen::Vector3d projectRgbd(const RgbdCamera& cam, const Eigen::Vector3d& X) {
   const double iz = 1.0 / X.z();
   const double u = cam.fx * X.x() * iz + cam.cx;
   return {u, cam.fy * X.y() * iz + cam.cy, u - cam.bf * iz};
+}
+
+double depthResidual(const RgbdCamera& cam, double u, double uRight, const Eigen::Vector3d& p) {
+  if (cam.disparity_sigma <= 0) return uRight - p.z();
+  return ((u - uRight) - (p.x() - p.z())) / cam.disparity_sigma;
+}
+
+Eigen::Matrix3d depthResidualJacobian(const RgbdCamera& cam, const Eigen::Vector3d& X) {
+  Eigen::Matrix3d J = projectRgbdJacobian(cam, X);
+  if (cam.disparity_sigma > 0) J.row(2) = (J.row(0) - J.row(2)) / cam.disparity_sigma;
+  return J;
 }
 
 Eigen::Matrix3d projectRgbdJacobian(const RgbdCamera& cam, const Eigen::Vector3d& X) {

@@ -51,7 +51,7 @@ double reprojectionCost(const Map& map, const RgbdCamera& cam, const std::vector
         continue;
       }
       const Eigen::Vector3d p = projectRgbd(cam, Xc);
-      const double ru = kp.ux - p.x(), rv = kp.uy - p.y(), rr = kp.u_right >= 0 ? kp.u_right - p.z() : 0.0;
+      const double ru = kp.ux - p.x(), rv = kp.uy - p.y(), rr = kp.u_right >= 0 ? depthResidual(cam, kp.ux, kp.u_right, p) : 0.0;
       const double chi2 = (ru * ru + rv * rv + rr * rr) * invSigma2[std::size_t(kp.level)];
       const double d2 = kp.u_right >= 0 ? opt.chi2_stereo : opt.chi2_mono;
       c += chi2 <= d2 ? chi2 : 2 * std::sqrt(chi2 * d2) - d2;

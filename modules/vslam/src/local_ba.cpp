@@ -45,9 +45,9 @@ bool residual(const RgbdCamera& cam, const Eigen::Isometry3d& T, const Eigen::Ve
   const Eigen::Vector3d Xc = T * X;
   if (!(Xc.z() > 1e-6)) return false;
   const Eigen::Vector3d p = projectRgbd(cam, Xc);
-  r = Eigen::Vector3d(o.uv.x() - p.x(), o.uv.y() - p.y(), o.ur >= 0 ? o.ur - p.z() : 0.0);
+  r = Eigen::Vector3d(o.uv.x() - p.x(), o.uv.y() - p.y(), o.ur >= 0 ? depthResidual(cam, o.uv.x(), o.ur, p) : 0.0);
   if (Jp || Jx) {
-    Eigen::Matrix3d Jproj = projectRgbdJacobian(cam, Xc);
+    Eigen::Matrix3d Jproj = depthResidualJacobian(cam, Xc);
     if (o.ur < 0) Jproj.row(2).setZero();
     if (Jp) {
       Jp->leftCols<3>() = -Jproj;

@@ -11,7 +11,7 @@ bool poseResidual(const RgbdCamera& cam, const PoseObservation& o, const Eigen::
   const Eigen::Vector3d Xc = T * o.X_w;
   if (!(Xc.z() > 1e-6)) return false;
   const Eigen::Vector3d p = projectRgbd(cam, Xc);
-  const Eigen::Matrix3d Jp = projectRgbdJacobian(cam, Xc);
+  const Eigen::Matrix3d Jp = depthResidualJacobian(cam, Xc);
   Eigen::Matrix<double, 3, 6> dX;
   dX.leftCols<3>().setIdentity();
   dX.rightCols<3>() = -skew(Xc);
@@ -20,7 +20,7 @@ bool poseResidual(const RgbdCamera& cam, const PoseObservation& o, const Eigen::
   r.x() = o.uv.x() - p.x();
   r.y() = o.uv.y() - p.y();
   if (o.u_right >= 0) {
-    r.z() = o.u_right - p.z();
+    r.z() = depthResidual(cam, o.uv.x(), o.u_right, p);
   } else {
     r.z() = 0;
     J.row(2).setZero();
@@ -47,15 +47,11 @@ PoseOptimizationResult optimizePose(const RgbdCamera& cam, const std::vector<Pos
     double c = 0;
     for (std::size_t i = 0; i < obs.size(); ++i) {
       if (!res.inlier[i]) continue;
-      const Eigen::Vector3d Xc = P * obs[i].X_w;
-      if (!(Xc.z() > 1e-6)) {
+      if (!poseResidual(cam, obs[i], P, r, J)) {
         c += 2 * bound(obs[i]) * 10;
         continue;
       }
-      const Eigen::Vector3d p = projectRgbd(cam, Xc);
-      double e2 = (obs[i].uv - p.head<2>()).squaredNorm();
-      if (obs[i].u_right >= 0) e2 += (obs[i].u_right - p.z()) * (obs[i].u_right - p.z());
-      const double chi2 = e2 * obs[i].inv_sigma2, d2 = bound(obs[i]);
+      const double chi2 = r.squaredNorm() * obs[i].inv_sigma2, d2 = bound(obs[i]);
       c += (!opt.huber || chi2 <= d2) ? chi2 : 2 * std::sqrt(chi2 * d2) - d2;
     }
     return c;

@@ -186,7 +186,7 @@ RelocResult Relocalizer::verify(const Map& map, const FeatureSet& query, int kf,
       bool in = false;
       if (Xc.z() > 0.05) {
         const Eigen::Vector3d p = projectRgbd(cam_, Xc);
-        const double du = k.ux - p.x(), dv = k.uy - p.y(), dr = k.u_right >= 0 ? k.u_right - p.z() : 0.0;
+        const double du = k.ux - p.x(), dv = k.uy - p.y(), dr = k.u_right >= 0 ? depthResidual(cam_, k.ux, k.u_right, p) : 0.0;
         const double chi2 = (du * du + dv * dv + dr * dr) * invSigma2_[std::size_t(k.level)];
         in = chi2 < (k.u_right >= 0 ? opt_.pose.chi2_stereo : opt_.pose.chi2_mono);
       }

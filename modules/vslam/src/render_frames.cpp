@@ -13,6 +13,7 @@ RgbdCamera cameraFor(const render::PinholeIntrinsics& k) {
   c.fx = k.fx, c.fy = k.fy, c.cx = k.cx, c.cy = k.cy;
   c.depth_factor = 1000;
   c.bf = k.fx * 0.05;
+  c.disparity_sigma = kRenderedDisparitySigma;
   return c;
 }
 

@@ -54,7 +54,7 @@ class Atlas {
   Atlas& operator=(Atlas&&) noexcept;
 
   static constexpr const char* kFileName = "atlas.bin";
-  static constexpr std::uint32_t kFormatVersion = 1;
+  static constexpr std::uint32_t kFormatVersion = 2;
 
   std::size_t keyframeCount() const;
   std::size_t pointCount() const;

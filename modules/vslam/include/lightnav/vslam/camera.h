@@ -12,6 +12,9 @@
 //   u_R = u - bf / Z          (the "virtual right" coordinate; bf = fx * baseline)
 // The paper writes the third component as Z itself; u_R carries the same information (a function of
 // Z) in pixel units, so one isotropic pixel covariance per scale level serves all three rows.
+// A camera whose depth is far more precise than a keypoint's position (a stereo sensor with subpixel
+// disparity) sets disparity_sigma: the residuals then compare the disparity bf / Z on its own, see
+// depthResidual.
 #include <Eigen/Core>
 #include <string>
 
@@ -25,6 +28,13 @@ struct RgbdCamera {
   double k1 = 0, k2 = 0, p1 = 0, p2 = 0, k3 = 0;  // lens distortion (OpenCV model); all 0 = none
   double depth_factor = 5000;      // depth image value per metre (TUM 5000, lightnav renders 1000)
   double bf = 40.0;                // virtual baseline times fx (px m); ORB-SLAM's TUM value
+  // Standard deviation of the virtual disparity bf / Z at the finest ORB level (px; it grows with the
+  // level like the keypoint's own). 0: the residual's third row is the virtual right coordinate u_R,
+  // with the keypoint's sigma (ORB-SLAM's convention; right for the TUM Kinects, whose depth carries
+  // registration and timing errors). > 0: it is the disparity u - u_R, decoupled from the keypoint's
+  // position: a keypoint's position error (coarse ORB levels place corners slightly off, which
+  // u_R inherits) then no longer moves the depth, and the depth pins the scale of the motion.
+  double disparity_sigma = 0;
   // Rolling shutter: the rows are exposed one after the other over `readout` seconds, top row first,
   // the frame's timestamp being the middle row's time. 0: a global shutter.
   double readout = 0;
@@ -51,7 +61,8 @@ inline constexpr double kKinectReadout = 0.02;  // (s)
 RgbdCamera tumCamera(const std::string& name, bool undistort = true);
 
 // A camera INI file, section [intrinsics]: fx fy cx cy (required), width height (default 640 480),
-// k1 k2 p1 p2 k3 (default 0), depth_factor (default 5000), bf (default 40), readout (s, default 0).
+// k1 k2 p1 p2 k3 (default 0), depth_factor (default 5000), bf (default 40), readout (s, default 0),
+// disparity_sigma (px, default 0).
 // Unknown keys or sections are errors ("FILE: [intrinsics] key: ...").
 RgbdCamera loadCameraFile(const std::string& path);
 
@@ -62,6 +73,13 @@ RgbdCamera cameraFromArgument(const std::string& nameOrPath);
 Eigen::Vector3d projectRgbd(const RgbdCamera& cam, const Eigen::Vector3d& Xc);
 // d pi_d / d X_c (3x3).
 Eigen::Matrix3d projectRgbdJacobian(const RgbdCamera& cam, const Eigen::Vector3d& Xc);
+// The third residual of an RGB-D observation with keypoint column u and virtual right coordinate
+// uRight, against p = projectRgbd(X_c), in units where the keypoint level's sigma applies:
+// uRight - p_R (disparity_sigma = 0), else ((u - uRight) - (p_u - p_R)) / disparity_sigma.
+double depthResidual(const RgbdCamera& cam, double u, double uRight, const Eigen::Vector3d& p);
+// projectRgbdJacobian with its third row for depthResidual's predicted part: residual (u, v,
+// depthResidual) = observed - predicted has the Jacobian -depthResidualJacobian wrt X_c.
+Eigen::Matrix3d depthResidualJacobian(const RgbdCamera& cam, const Eigen::Vector3d& Xc);
 // The monocular part (u, v).
 Eigen::Vector2d projectPinhole(const RgbdCamera& cam, const Eigen::Vector3d& Xc);
 

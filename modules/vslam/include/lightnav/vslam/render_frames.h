@@ -15,7 +15,12 @@
 namespace lightnav::vslam {
 
 // The camera of rendered frames: their pinhole intrinsics, no distortion, depth in millimetres
-// (depth_factor 1000), bf = fx * 0.05 m (the D435i's 50 mm stereo baseline).
+// (depth_factor 1000), bf = fx * 0.05 m (the D435i's 50 mm stereo baseline) and disparity_sigma
+// kRenderedDisparitySigma: a stereo depth camera's disparity is precise to a fraction of a pixel
+// (the renderer's depth model, sigma_z = 0.0015 z^2, is 0.035 px of disparity, docs/rendering.md;
+// 0.08 px trusts it about half as much, room for real sensors' worse days). docs/tracker.md
+// "Depth residual".
+inline constexpr double kRenderedDisparitySigma = 0.08;  // (px)
 RgbdCamera cameraFor(const render::PinholeIntrinsics& intrinsics);
 
 // Grey (ITU-R BT.601 luma of the RGB image, as OpenCV's RGB2GRAY) and depth of a frame; timestamp
