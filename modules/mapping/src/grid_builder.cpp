@@ -195,4 +195,26 @@ OccupancyGrid GridBuilder::grid() const {
   return g;
 }
 
+render::RgbdFrame subsampleDepth(const render::RgbdFrame& frame, int s) {
+  const render::PinholeIntrinsics& k = frame.intrinsics;
+  if (s < 1) throw std::invalid_argument("subsampleDepth: the stride must be >= 1");
+  if (frame.depth_mm.size() != std::size_t(k.width) * std::size_t(k.height))
+    throw std::invalid_argument("subsampleDepth: the frame's depth image does not match its intrinsics");
+  render::RgbdFrame out;
+  out.timestamp = frame.timestamp;
+  out.index = frame.index;
+  out.car_pose = frame.car_pose;
+  out.sensor_on_car = frame.sensor_on_car;
+  out.sensor_in_world = frame.sensor_in_world;
+  out.intrinsics = k;
+  out.intrinsics.width = (k.width + s - 1) / s;
+  out.intrinsics.height = (k.height + s - 1) / s;
+  out.intrinsics.fx = k.fx / s, out.intrinsics.fy = k.fy / s;
+  out.intrinsics.cx = k.cx / s, out.intrinsics.cy = k.cy / s;
+  out.depth_mm.reserve(std::size_t(out.intrinsics.width) * std::size_t(out.intrinsics.height));
+  for (int r = 0; r < k.height; r += s)
+    for (int c = 0; c < k.width; c += s) out.depth_mm.push_back(frame.depth_mm[std::size_t(r) * std::size_t(k.width) + std::size_t(c)]);
+  return out;
+}
+
 }  // namespace lightnav::mapping

@@ -8,6 +8,7 @@
 #include "lightnav/nav/navigator.h"
 #include "lightnav/planning/planner_registry.h"
 #include "lightnav/planning/scenario_problem.h"
+#include "lightnav/render/camera_model.h"
 #include "lightnav/vslam/atlas.h"
 #include "simulated_rig.h"
 
@@ -18,19 +19,27 @@ mapping::MapExtent roomExtent(const world::Scenario& s, double margin) {
   return {s.room.minX() - margin, -s.room.minX() + margin, -s.room.size_y / 2 - margin, s.room.size_y / 2 + margin};
 }
 
+// The scenario as the mapping drive's tracker sees it: loop closing on unless [vslam] sets it.
+world::Scenario withMappingDefaults(world::Scenario s) {
+  if (!s.config.has("vslam", "loop_closing")) s.config.set("vslam", "loop_closing", "true");
+  return s;
+}
+
 }  // namespace
 
-MappingDriveResult runMappingDrive(const world::Scenario& s, const mapping::MappingOptions& options,
+MappingDriveResult runMappingDrive(const world::Scenario& scenario, const mapping::MappingOptions& options,
                                    const std::vector<Vec2>& route) {
+  const world::Scenario s = withMappingDefaults(scenario);
   MappingDriveResult r;
   r.route = route;
   detail::SimulatedRig rig(s, true, true);
   sim::Simulator& simulator = rig.simulator();
-  mapping::GridBuilder grid(roomExtent(s, 0.2), options.grid);
+  // Every tracked frame's depth (the pixels the grid reads) and its estimate's index: the grid is
+  // built after the drive, each frame at where the finished map puts it (below).
+  std::vector<std::pair<render::RgbdFrame, std::size_t>> kept;
   rig.localized()->setTrackedFrameObserver([&](const render::RgbdFrame& frame, const CameraPoseEstimate& e) {
     if (!e.ok) return;
-    grid.insert(frame, e.camera);
-    ++r.frames_mapped;
+    kept.emplace_back(mapping::subsampleDepth(frame, options.grid.pixel_stride), rig.localizer()->estimates().size() - 1);
   });
   RobotInterface& robot = rig.robot();
   auto planner = planning::makePlanner(s.run.planner, s.config);
@@ -76,9 +85,23 @@ MappingDriveResult runMappingDrive(const world::Scenario& s, const mapping::Mapp
   r.lost_frames = rig.localizer()->lostFrames();
   r.ate_rmse_m = rig.trackerAteRmse();
   r.path_length_m = drivenPathLength(r.trajectory);
-  r.grid = grid.grid();
   auto atlas = std::make_shared<vslam::Atlas>(rig.localizer()->atlas());
   const vslam::GlobalBaReport ba = atlas->globalBundleAdjustment();
+  // The grid: each kept frame at its keyframe anchor in the refined atlas (loop corrections and the
+  // full BA move the keyframes, and the frames with them; online poses would leave the frames mapped
+  // before a loop where the drift had put them), as the tracker's planar car pose with the camera's
+  // known mount, not its full camera pose: the car drives on the floor, and the tracker's small
+  // pitch, roll and height errors would lift the floor at 2-3 m range into the height band (1 degree:
+  // 4-5 cm), a grid occupied wall to wall (as the local obstacle layer, scenario_run.cpp).
+  const std::vector<CameraPoseEstimate> anchored = rig.localizer()->reanchored(*atlas);
+  mapping::GridBuilderOptions gridOptions = options.grid;
+  gridOptions.pixel_stride = 1;  // the kept frames hold every pixel_stride-th pixel only
+  mapping::GridBuilder grid(roomExtent(s, 0.2), gridOptions);
+  for (const auto& [frame, estimate] : kept) {
+    grid.insert(frame, render::composeOnCar(anchored[estimate].car, frame.sensor_on_car));
+    ++r.frames_mapped;
+  }
+  r.grid = grid.grid();
   r.atlas_keyframes = atlas->keyframeCount();
   r.atlas_points = atlas->pointCount();
   r.ba_cost_before = ba.cost_before;

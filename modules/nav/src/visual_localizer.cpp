@@ -26,6 +26,19 @@ struct VisualLocalizer::Impl {
   vslam::RgbdInput input;
   std::size_t lost = 0;
   std::vector<vslam::StampedPose> tracked;  // T_wc of the ok frames, recording time stamps
+  std::vector<int> anchorKeyframe;           // per estimate: its reference keyframe, -1 when lost
+  std::vector<Eigen::Isometry3d> anchorPose; // per estimate: T_kc, its pose relative to that keyframe
+
+  // The camera's and the car's pose for a tracked camera pose T_wc.
+  void setPoses(const Eigen::Isometry3d& T_wc, CameraPoseEstimate& e) const {
+    e.camera = vslam::sensorPoseOfOptical(T_wc);
+    // The car turns only about z, so the camera's heading is the car's (plus the mount's yaw) and the
+    // mount's planar offset is undone in that heading.
+    const double theta = wrapToPi(e.camera.yaw - sensorOnCar.yaw);
+    const double c = std::cos(theta), s = std::sin(theta);
+    e.car = {e.camera.x - (c * sensorOnCar.x - s * sensorOnCar.y), e.camera.y - (s * sensorOnCar.x + c * sensorOnCar.y),
+             theta};
+  }
 };
 
 VisualLocalizer::VisualLocalizer(const world::Scenario& scenario, const render::PinholeIntrinsics& intrinsics,
@@ -47,13 +60,9 @@ const CameraPoseEstimate& VisualLocalizer::addFrame(const render::RgbdFrame& fra
   e.t = frame.timestamp;
   map_restarted_ = map_restarted_ || (r.initialized_map && !estimates_.empty());
   e.ok = r.state == vslam::TrackingState::Ok && !map_restarted_;
-  e.camera = vslam::sensorPoseOfOptical(r.T_wc);
-  // The car turns only about z, so the camera's heading is the car's (plus the mount's yaw) and the
-  // mount's planar offset is undone in that heading.
-  const double theta = wrapToPi(e.camera.yaw - im.sensorOnCar.yaw);
-  const double c = std::cos(theta), s = std::sin(theta);
-  e.car = {e.camera.x - (c * im.sensorOnCar.x - s * im.sensorOnCar.y),
-           e.camera.y - (s * im.sensorOnCar.x + c * im.sensorOnCar.y), theta};
+  im.setPoses(r.T_wc, e);
+  im.anchorKeyframe.push_back(e.ok ? r.reference_keyframe : -1);
+  im.anchorPose.push_back(r.T_kc);
   // Position covariance: the rho block of the right perturbation, rotated into the world.
   const Eigen::Matrix3d Pw = r.T_wc.linear() * r.covariance.topLeftCorner<3, 3>() * r.T_wc.linear().transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(Pw.topLeftCorner<2, 2>());
@@ -76,6 +85,16 @@ const CameraPoseEstimate& VisualLocalizer::addFrame(const render::RgbdFrame& fra
 }
 
 std::size_t VisualLocalizer::lostFrames() const { return impl_->lost; }
+
+std::vector<CameraPoseEstimate> VisualLocalizer::reanchored(const vslam::Atlas& atlas) const {
+  const std::vector<vslam::StampedPose> keyframes = atlas.keyframePoses();
+  std::vector<CameraPoseEstimate> out = estimates_;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const int k = impl_->anchorKeyframe[i];
+    if (k >= 0 && std::size_t(k) < keyframes.size()) impl_->setPoses(keyframes[std::size_t(k)].T_wc * impl_->anchorPose[i], out[i]);
+  }
+  return out;
+}
 
 double VisualLocalizer::longestLoss() const {
   return lost_since_ < 0 ? longest_loss_ : std::max(longest_loss_, estimates_.back().t - lost_since_);

@@ -66,4 +66,11 @@ class GridBuilder {
   std::unique_ptr<Impl> impl_;
 };
 
+// What insert() reads of a frame with pixel_stride s, as a small frame of its own: every s-th depth
+// pixel in both directions (rows and columns 0, s, 2s, ...), the intrinsics scaled by 1/s, no colour.
+// Inserting it with pixel_stride 1 hits the same cells; the bearing bins may end up to one bin
+// narrower at the image's edge. For keeping many frames to insert again later (16x less memory at
+// s = 4). Throws std::invalid_argument if s < 1 or the depth image does not match the intrinsics.
+render::RgbdFrame subsampleDepth(const render::RgbdFrame& frame, int s);
+
 }  // namespace lightnav::mapping

@@ -1,7 +1,9 @@
 #pragma once
 // `lightnav map`: the mapping drive. The car visits the route's waypoints in turn (mapping_route.h)
 // on the camera tracker's pose, as in `run --localization vslam`; each tracked frame's depth goes into
-// the occupancy grid at the camera pose the tracker estimated (never the true one). Between
+// the occupancy grid at the pose the tracker estimated (never the true one): its planar car pose with
+// the camera's known mount. The tracker closes loops here unless the scenario's [vslam] loop_closing
+// says otherwise (a mapping route revisits places; `run` and `track` keep it off). Between
 // waypoints the scenario's planner plans on the scenario's obstacles: the route stands for an
 // operator who knows the room and steers the car through it, as in the paper's mapping run; what the
 // map contains comes only from the camera.

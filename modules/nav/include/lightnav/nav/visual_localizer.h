@@ -56,6 +56,10 @@ class VisualLocalizer {
   long firstRelocalizedFrame() const { return first_relocalized_; }
   // The tracker's map so far as an atlas.
   vslam::Atlas atlas() const;
+  // estimates() with each tracked frame's poses re-derived from its keyframe anchor in `atlas` (this
+  // tracker's map, e.g. after loop corrections and a full BA): T_wc = the keyframe's pose there times
+  // the frame's pose relative to it when it was tracked. Lost frames stay as they were.
+  std::vector<CameraPoseEstimate> reanchored(const vslam::Atlas& atlas) const;
   // The tracker's camera poses (T_wc) of the tracked frames as TUM text, stamped like a recording
   // (kSimulationEpoch + t): what `lightnav track --rawlog --known-start` writes for its recording.
   std::string trackedTrajectoryTum() const;
