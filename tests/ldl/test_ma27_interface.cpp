@@ -153,3 +153,35 @@ TEST(Ma27Interface, WorkArraysTooSmallForTheFactorsFrameAreRefusedBeforeAnyWrite
   EXPECT_DOUBLE_EQ(x[1], -1.0);
   EXPECT_DOUBLE_EQ(x[2], 1.0);
 }
+
+// Two solvers of the same size and count but different patterns, factored in turn (the pattern
+// cached from the last call must never stand in for another one, also when the second pattern is
+// written into the first one's arrays), each against its dense matrix.
+TEST(Ma27Interface, InterleavedPatternsOfTheSameSizeEachSolveTheirOwnSystem) {
+  Ma27Caller first = smallKkt();
+  // [[3, 1, 0, 1], [1, 2, 0, 0], [0, 0, -1, 1], [1, 0, 1, 0]]: the same n and nz, other entries.
+  Ma27Caller second(4, {1, 2, 2, 3, 4, 4, 4}, {1, 1, 2, 3, 1, 3, 4});
+  const std::vector<double> secondValues = {3.0, 1.0, 2.0, -1.0, 1.0, 1.0, 0.0};
+  Eigen::Matrix4d secondDense;
+  secondDense << 3, 1, 0, 1, 1, 2, 0, 0, 0, 0, -1, 1, 1, 0, 1, 0;
+  ASSERT_EQ(first.analyse(), 0);
+  ASSERT_EQ(second.analyse(), 0);
+  const Eigen::Vector4d rhs(1, -2, 3, 0.5);
+  auto residual = [&](Ma27Caller& m, const Eigen::Matrix4d& dense) {
+    const std::vector<double> x = m.solve({rhs(0), rhs(1), rhs(2), rhs(3)});
+    return (dense * Eigen::Vector4d(x[0], x[1], x[2], x[3]) - rhs).norm();
+  };
+  for (int round = 0; round < 3; ++round) {
+    ASSERT_EQ(first.factor(kSmallValues), 0);
+    EXPECT_LT(residual(first, smallDense()), 1e-12) << "round " << round;
+    ASSERT_EQ(second.factor(secondValues), 0);
+    EXPECT_LT(residual(second, secondDense), 1e-12) << "round " << round;
+    EXPECT_EQ(second.info[14], int((secondDense.eigenvalues().real().array() < 0).count()));
+  }
+  // The second pattern written over the first's index arrays (same addresses, new contents).
+  first.irn = second.irn;
+  first.icn = second.icn;
+  ASSERT_EQ(first.analyse(), 0);
+  ASSERT_EQ(first.factor(secondValues), 0);
+  EXPECT_LT(residual(first, secondDense), 1e-12);
+}

@@ -9,6 +9,8 @@
 // number of negative eigenvalues. MA27CD reports nothing (Ipopt 3.11 gives it no INFO array).
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
+#include <vector>
 
 #include "lightnav/ldl/ipopt_linear_solver.h"
 #include "lightnav/ldl/sparse_ldl.h"
@@ -39,6 +41,38 @@ std::int64_t doublesNeeded(int n, int nz, std::int64_t entries) { return std::in
 
 int clampToInt(std::int64_t v) { return static_cast<int>(std::min<std::int64_t>(v, 2147483647)); }
 
+// The last pattern MA27BD built, with its triplets and hash: Ipopt factorizes the same KKT pattern
+// several times per iteration (inertia corrections) and every iteration of a solve, so comparing
+// the triplets (memcmp) replaces rebuilding the pattern and hashing it byte by byte (together about
+// a fifth of a TEB cycle, docs/ldl.md). Per thread, as Ipopt calls from the solving thread.
+struct PatternCache {
+  int n = -1, nz = -1;
+  std::vector<int> irn, icn;
+  lightnav::ldl::SymmetricPattern pattern;
+  std::uint64_t hash = 0;
+  bool valid = false;
+
+  // The pattern of these triplets (built unless they are the cached ones); false if an index is out
+  // of range. `hashOut`: patternHash of the triplets.
+  const lightnav::ldl::SymmetricPattern* get(int N, int NZ, const int* rows, const int* cols, std::uint64_t& hashOut) {
+    const std::size_t bytes = std::size_t(std::max(NZ, 0)) * sizeof(int);
+    const bool same = valid && N == n && NZ == nz && (bytes == 0 || (std::memcmp(rows, irn.data(), bytes) == 0 &&
+                                                                     std::memcmp(cols, icn.data(), bytes) == 0));
+    if (!same) {
+      valid = false;
+      if (!lightnav::ldl::buildPattern(N, NZ, rows, cols, 1, pattern)) return nullptr;
+      n = N, nz = NZ;
+      irn.assign(rows, rows + std::max(NZ, 0));
+      icn.assign(cols, cols + std::max(NZ, 0));
+      hash = patternHash(N, NZ, rows, cols);
+      valid = true;
+    }
+    hashOut = hash;
+    return &pattern;
+  }
+};
+thread_local PatternCache patternCache;
+
 }  // namespace
 
 namespace lightnav::ldl {
@@ -59,14 +93,15 @@ void ma27ad_(const int* n, const int* nz, const int* irn, const int* icn, int* /
   std::fill(info, info + 20, 0);
   *ops = 0.0;
   *nsteps = 1;
-  lightnav::ldl::SymmetricPattern pattern;
-  if (!lightnav::ldl::buildPattern(*n, *nz, irn, icn, 1, pattern)) {
+  std::uint64_t hash = 0;
+  const lightnav::ldl::SymmetricPattern* pattern = patternCache.get(*n, *nz, irn, icn, hash);
+  if (!pattern) {
     info[0] = *iflag = 1;
     return;
   }
   std::fill(ikeep, ikeep + 3 * std::int64_t(*n), 0);
   // Sizes from a minimum-degree order on the pattern; the numeric order may need more (then -3/-4).
-  const std::int64_t entries = lightnav::ldl::choosePivotOrder(pattern, nullptr, 0.0, 0.0).factorEntries;
+  const std::int64_t entries = lightnav::ldl::choosePivotOrder(*pattern, nullptr, 0.0, 0.0).factorEntries;
   info[4] = clampToInt(doublesNeeded(*n, *nz, entries));
   info[5] = clampToInt(integersNeeded(*n, entries));
   *iflag = 0;
@@ -78,11 +113,13 @@ void ma27bd_(const int* n, const int* nz, const int* irn, const int* icn, double
   std::fill(info, info + 20, 0);
   const int N = *n, NZ = *nz;
   *maxfrt = std::max(N, 1);  // MA27CD's W: the solve's work vector
-  lightnav::ldl::SymmetricPattern pattern;
-  if (!lightnav::ldl::buildPattern(N, NZ, irn, icn, 1, pattern)) {
+  std::uint64_t hash = 0;
+  const lightnav::ldl::SymmetricPattern* cached = patternCache.get(N, NZ, irn, icn, hash);
+  if (!cached) {
     info[0] = 1;
     return;
   }
+  const lightnav::ldl::SymmetricPattern& pattern = *cached;
   // Room for the header, the order and L's column starts in IW, for D in A, before any write.
   if (std::int64_t(*liw) < integersNeeded(N, 0)) {
     info[0] = -3;
@@ -97,7 +134,6 @@ void ma27bd_(const int* n, const int* nz, const int* irn, const int* icn, double
   lightnav::ldl::SymmetricValues values;
   lightnav::ldl::assemble(pattern, a, values);
   const double threshold = std::clamp(cntl[0], 1e-12, 0.5);
-  const std::uint64_t hash = patternHash(N, NZ, irn, icn);
   const bool sameOrder = iw[kMagicAt] == kMagic && iw[kN] == N && iw[kNz] == NZ && iw[kValid] == 1 &&
                          iw[kHashLow] == int(hash & 0xffffffffu) && iw[kHashHigh] == int(hash >> 32);
   iw[kValid] = 0;
