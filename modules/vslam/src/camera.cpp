@@ -121,11 +121,6 @@ Eigen::Vector3d projectRgbd(const RgbdCamera& cam, const Eigen::Vector3d& X) {
   return {u, cam.fy * X.y() * iz + cam.cy, u - cam.bf * iz};
 }
 
-double depthResidual(const RgbdCamera& cam, double u, double uRight, const Eigen::Vector3d& p) {
-  if (cam.disparity_sigma <= 0) return uRight - p.z();
-  return ((u - uRight) - (p.x() - p.z())) / cam.disparity_sigma;
-}
-
 Eigen::Matrix3d depthResidualJacobian(const RgbdCamera& cam, const Eigen::Vector3d& X) {
   Eigen::Matrix3d J = projectRgbdJacobian(cam, X);
   if (cam.disparity_sigma > 0) J.row(2) = (J.row(0) - J.row(2)) / cam.disparity_sigma;

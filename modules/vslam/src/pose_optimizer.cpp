@@ -5,26 +5,29 @@
 #include <cmath>
 
 namespace lightnav::vslam {
+namespace {
 
-bool poseResidual(const RgbdCamera& cam, const PoseObservation& o, const Eigen::Isometry3d& T, Eigen::Vector3d& r,
-                  Eigen::Matrix<double, 3, 6>& J) {
+// poseResidual's residual without its Jacobian: a trial step's cost and the inlier test need none.
+bool residualAt(const RgbdCamera& cam, const PoseObservation& o, const Eigen::Isometry3d& T, Eigen::Vector3d& r) {
   const Eigen::Vector3d Xc = T * o.X_w;
   if (!(Xc.z() > 1e-6)) return false;
   const Eigen::Vector3d p = projectRgbd(cam, Xc);
-  const Eigen::Matrix3d Jp = depthResidualJacobian(cam, Xc);
+  r = {o.uv.x() - p.x(), o.uv.y() - p.y(), o.u_right >= 0 ? depthResidual(cam, o.uv.x(), o.u_right, p) : 0.0};
+  return true;
+}
+
+}  // namespace
+
+bool poseResidual(const RgbdCamera& cam, const PoseObservation& o, const Eigen::Isometry3d& T, Eigen::Vector3d& r,
+                  Eigen::Matrix<double, 3, 6>& J) {
+  if (!residualAt(cam, o, T, r)) return false;
+  const Eigen::Vector3d Xc = T * o.X_w;
   Eigen::Matrix<double, 3, 6> dX;
   dX.leftCols<3>().setIdentity();
   dX.rightCols<3>() = -skew(Xc);
   // r = x - pi(X_c): d r / d xi = -Jp dX.
-  J = -Jp * dX;
-  r.x() = o.uv.x() - p.x();
-  r.y() = o.uv.y() - p.y();
-  if (o.u_right >= 0) {
-    r.z() = depthResidual(cam, o.uv.x(), o.u_right, p);
-  } else {
-    r.z() = 0;
-    J.row(2).setZero();
-  }
+  J = -depthResidualJacobian(cam, Xc) * dX;
+  if (o.u_right < 0) J.row(2).setZero();
   return true;
 }
 
@@ -47,7 +50,7 @@ PoseOptimizationResult optimizePose(const RgbdCamera& cam, const std::vector<Pos
     double c = 0;
     for (std::size_t i = 0; i < obs.size(); ++i) {
       if (!res.inlier[i]) continue;
-      if (!poseResidual(cam, obs[i], P, r, J)) {
+      if (!residualAt(cam, obs[i], P, r)) {
         c += 2 * bound(obs[i]) * 10;
         continue;
       }
@@ -99,7 +102,7 @@ PoseOptimizationResult optimizePose(const RgbdCamera& cam, const std::vector<Pos
     // Re-classify every observation (outliers may come back).
     res.inliers = 0;
     for (std::size_t i = 0; i < obs.size(); ++i) {
-      bool in = poseResidual(cam, obs[i], T, r, J);
+      bool in = residualAt(cam, obs[i], T, r);
       if (in) in = r.squaredNorm() * obs[i].inv_sigma2 <= bound(obs[i]);
       res.inlier[i] = in;
       res.inliers += in;

@@ -76,7 +76,10 @@ Eigen::Matrix3d projectRgbdJacobian(const RgbdCamera& cam, const Eigen::Vector3d
 // The third residual of an RGB-D observation with keypoint column u and virtual right coordinate
 // uRight, against p = projectRgbd(X_c), in units where the keypoint level's sigma applies:
 // uRight - p_R (disparity_sigma = 0), else ((u - uRight) - (p_u - p_R)) / disparity_sigma.
-double depthResidual(const RgbdCamera& cam, double u, double uRight, const Eigen::Vector3d& p);
+// (Inline: it runs for every observation of every BA step.)
+inline double depthResidual(const RgbdCamera& cam, double u, double uRight, const Eigen::Vector3d& p) {
+  return cam.disparity_sigma <= 0 ? uRight - p.z() : ((u - uRight) - (p.x() - p.z())) / cam.disparity_sigma;
+}
 // projectRgbdJacobian with its third row for depthResidual's predicted part: residual (u, v,
 // depthResidual) = observed - predicted has the Jacobian -depthResidualJacobian wrt X_c.
 Eigen::Matrix3d depthResidualJacobian(const RgbdCamera& cam, const Eigen::Vector3d& Xc);
