@@ -2,8 +2,9 @@
 // rendered frames (tests/vslam/paper_room_atlas.h: true poses rendered, the tracker estimating its own
 // from the known first pose): a closed drive around the centre table is detected as a loop and its
 // correction brings the keyframes nearer the truth than the same drive without loop closing; along
-// the part of the drive that never comes back no loop is detected; the [vslam] loop keys are read
-// and validated.
+// the part of the drive that never comes back no loop is detected; the revisit pass after the drive
+// closes the same loop on the map tracked without loop closing and leaves an open drive alone; the
+// [vslam] loop keys are read and validated.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -101,6 +102,43 @@ TEST(LoopClosing, ClosedDriveIsDetectedAndCorrected) {
   EXPECT_LT(onMax, 0.045);
 }
 
+// The revisit pass after the drive (Atlas::closeRevisits) closes the same loop on the map tracked
+// without loop closing: the keyframes come nearer the truth, and points are fused.
+TEST(LoopClosing, RevisitPassClosesTheLoopAfterTheDrive) {
+  const Shared& s = shared();
+  paper_room::MappingRun run = s.off;
+  const auto [beforeRms, beforeMax] = keyframeErrors(run);
+  const RevisitReport r = run.atlas.closeRevisits(loopOptions(false));
+  run.atlas.globalBundleAdjustment();
+  const auto [afterRms, afterMax] = keyframeErrors(run);
+  std::printf("revisit pass: %d keyframes checked, %d detections, %d confirmed, %d points fused, graph cost %.2f -> %.2f, %.0f ms\n",
+              r.keyframes_checked, r.detections, r.confirmed, r.fused, r.graph_cost_before, r.graph_cost_after, r.ms);
+  std::printf("keyframe position error: before RMS %.4f max %.4f m, after RMS %.4f max %.4f m\n", beforeRms, beforeMax, afterRms,
+              afterMax);
+  EXPECT_EQ(r.keyframes_checked, int(s.off.atlas.keyframeCount()));
+  EXPECT_GE(r.confirmed, 2);
+  EXPECT_GT(r.fused, 0);
+  EXPECT_TRUE(r.corrected);
+  EXPECT_LT(afterRms, 0.7 * beforeRms);
+  EXPECT_LT(afterMax, 0.7 * beforeMax);
+}
+
+// Along the part of the drive that never comes back the pass finds nothing to close and leaves the
+// map as it was.
+TEST(LoopClosing, RevisitPassLeavesAnOpenDriveAlone) {
+  Shared& s = shared();
+  std::vector<Pose2> open = closedDrive();
+  open.resize(300);  // to the second corner
+  paper_room::MappingRun run = paper_room::mapRoom(s.renderer, open, 1, false, loopOptions(false));
+  const auto before = run.atlas.keyframePoses();
+  const RevisitReport r = run.atlas.closeRevisits(loopOptions(false));
+  EXPECT_EQ(r.confirmed, 0);
+  EXPECT_FALSE(r.corrected);
+  const auto after = run.atlas.keyframePoses();
+  ASSERT_EQ(after.size(), before.size());
+  for (std::size_t k = 0; k < after.size(); ++k) EXPECT_TRUE(after[k].T_wc.isApprox(before[k].T_wc, 1e-12)) << k;
+}
+
 TEST(LoopClosing, OptionsAreReadAndValidated) {
   Config ok;
   ok.set("vslam", "loop_closing", "true");
@@ -108,18 +146,21 @@ TEST(LoopClosing, OptionsAreReadAndValidated) {
   ok.set("vslam", "loop_min_inliers", "80");
   ok.set("vslam", "loop_consistency_distance", "0.1");
   ok.set("vslam", "loop_full_ba", "false");
+  ok.set("vslam", "loop_revisit_pass", "true");
   const TrackerOptions o = TrackerOptions::load(ok);
   EXPECT_TRUE(o.loop.enabled);
   EXPECT_EQ(o.loop.min_gap, 12);
   EXPECT_EQ(o.loop.min_inliers, 80);
   EXPECT_EQ(o.loop.consistency_distance, 0.1);
   EXPECT_FALSE(o.loop.full_ba);
+  EXPECT_TRUE(o.loop.revisit_pass);
+  EXPECT_FALSE(TrackerOptions::load(Config()).loop.revisit_pass);
   EXPECT_FALSE(TrackerOptions::load(Config()).loop.enabled);
   for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
            {"loop_closing", "maybe"}, {"loop_min_gap", "0"}, {"loop_candidates", "0"}, {"loop_min_inliers", "3"},
            {"loop_consistency_window", "0"}, {"loop_consistency_distance", "-1"}, {"loop_consistency_angle_deg", "200"},
            {"loop_edge_min_shared", "0"}, {"loop_edge_weight", "0"}, {"loop_pose_graph_iterations", "x"},
-           {"loop_full_ba", "2"}}) {
+           {"loop_full_ba", "2"}, {"loop_revisit_pass", "often"}}) {
     Config bad;
     bad.set("vslam", key, value);
     try {

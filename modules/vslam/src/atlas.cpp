@@ -7,6 +7,9 @@
 #include "atlas_data.h"
 #include "atlas_file.h"
 #include "full_ba.h"
+#include "lightnav/vslam/tracker_options.h"
+#include "loop_closing.h"
+#include "relocalizer.h"
 #include "lightnav/common/atomic_file.h"
 #include "lightnav/common/error.h"
 
@@ -102,6 +105,22 @@ double Atlas::pyramidScale() const { return impl_->data.scale; }
 
 double Atlas::reprojectionCost(const GlobalBaOptions& o) const {
   return detail::reprojectionCost(impl_->data.map, impl_->data.camera, invSigma2Of(impl_->data), baOptions(o));
+}
+
+RevisitReport Atlas::closeRevisits(const TrackerOptions& options, std::uint64_t seed) {
+  const auto t0 = std::chrono::steady_clock::now();
+  detail::AtlasData& d = impl_->data;
+  TrackerOptions o = options;
+  o.extractor.levels = d.levels;  // the atlas's pyramid, not the caller's
+  o.extractor.scale = d.scale;
+  const std::vector<double> invSigma2 = invSigma2Of(d);
+  detail::Relocalizer database(d.camera, o, invSigma2);
+  database.build(d.map);
+  RevisitReport rep = detail::LoopCloser(d.camera, o, invSigma2).closeRevisits(d.map, database, seed);
+  d.map = detail::compactMap(d.map);
+  d.reloc_index.reset();
+  rep.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return rep;
 }
 
 GlobalBaReport Atlas::globalBundleAdjustment(const GlobalBaOptions& o) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <tuple>
 
 #include "lightnav/common/random.h"
 #include "lightnav/vslam/pose_graph.h"
@@ -15,8 +16,11 @@ namespace {
 constexpr double kDegPerRad = 57.29577951308232;
 // Below these a correction is within the geometric check's noise: fuse, do not move the map.
 constexpr double kNegligibleMetres = 0.01, kNegligibleDeg = 0.3;
+// The revisit pass's candidates: cameras this near and looking this much alike (m, rad).
+constexpr double kRevisitMaxDistance = 2.0, kRevisitMaxAngle = 0.7;
 
 double angleDeg(const Eigen::Isometry3d& T) { return Eigen::AngleAxisd(T.linear()).angle() * kDegPerRad; }
+bool negligible(const Eigen::Isometry3d& G) { return G.translation().norm() < kNegligibleMetres && angleDeg(G) < kNegligibleDeg; }
 
 }  // namespace
 
@@ -38,14 +42,33 @@ std::optional<LoopCloser::Detection> LoopCloser::detect(const Map& map, int kf, 
     if (c > newestOld || map.keyframes[std::size_t(c)].bad || K.covisibility.count(c)) continue;
     ++tried;
     RelocResult r = database.verify(map, K.features, c, newestOld, lo.min_inliers, rng);
-    if (!r.ok) continue;
-    Detection d;
-    d.keyframe = kf;
-    d.correction = r.T_cw.inverse() * K.T_cw;
-    d.loop = std::move(r);
-    return d;
+    if (r.ok) return detection(K, std::move(r));
   }
   return std::nullopt;
+}
+
+LoopCloser::Detection LoopCloser::detection(const KeyFrame& K, RelocResult loop) {
+  Detection d;
+  d.keyframe = K.id;
+  d.correction = loop.T_cw.inverse() * K.T_cw;
+  d.loop = std::move(loop);
+  return d;
+}
+
+std::vector<int> LoopCloser::revisitCandidates(const Map& map, const KeyFrame& K) const {
+  const Eigen::Isometry3d Kwc = K.T_cw.inverse();
+  std::vector<std::pair<double, int>> near;
+  for (const KeyFrame& c : map.keyframes) {
+    if (c.bad || c.id > K.id - opt_.loop.min_gap || K.covisibility.count(c.id)) continue;
+    const Eigen::Isometry3d Cwc = c.T_cw.inverse();
+    const double d = (Cwc.translation() - Kwc.translation()).norm();
+    const double cosAngle = Cwc.linear().col(2).dot(Kwc.linear().col(2));
+    if (d < kRevisitMaxDistance && cosAngle > std::cos(kRevisitMaxAngle)) near.emplace_back(d + (1 - cosAngle), c.id);
+  }
+  std::sort(near.begin(), near.end());
+  std::vector<int> out;
+  for (std::size_t i = 0; i < near.size() && int(i) < opt_.loop.candidates; ++i) out.push_back(near[i].second);
+  return out;
 }
 
 bool LoopCloser::agree(const Detection& a, const Detection& b) const {
@@ -122,6 +145,48 @@ int LoopCloser::fuse(Map& map, const Detection& d) const {
   return fused;
 }
 
+int LoopCloser::fuseAll(Map& map, const std::vector<Detection>& loops) const {
+  int fused = 0;
+  for (const Detection& d : loops) fused += fuse(map, d);
+  for (const KeyFrame& k : map.keyframes)
+    if (!k.bad) map.updateCovisibility(k.id);
+  return fused;
+}
+
+RevisitReport LoopCloser::closeRevisits(Map& map, const Relocalizer& database, std::uint64_t seed) const {
+  RevisitReport rep;
+  std::vector<Detection> found;
+  const LoopClosingOptions& lo = opt_.loop;
+  for (const KeyFrame& K : map.keyframes) {
+    if (K.bad) continue;
+    ++rep.keyframes_checked;
+    Random rng(seed + std::uint64_t(K.id));
+    for (int c : revisitCandidates(map, K)) {
+      RelocResult r = database.verify(map, K.features, c, K.id - lo.min_gap, lo.min_inliers, rng);
+      if (!r.ok) continue;
+      found.push_back(detection(K, std::move(r)));
+      break;
+    }
+  }
+  rep.detections = int(found.size());
+  // A false match rarely repeats with the same correction at the next keyframes (as in process()).
+  std::vector<Detection> confirmed;
+  for (std::size_t i = 0; i < found.size(); ++i)
+    for (std::size_t j = 0; j < found.size(); ++j)
+      if (j != i && std::abs(found[i].keyframe - found[j].keyframe) <= opt_.loop.consistency_window && agree(found[i], found[j])) {
+        confirmed.push_back(found[i]);
+        break;
+      }
+  rep.confirmed = int(confirmed.size());
+  if (confirmed.empty()) return rep;
+  if (!std::all_of(confirmed.begin(), confirmed.end(), [](const Detection& d) { return negligible(d.correction); })) {
+    std::tie(rep.graph_cost_before, rep.graph_cost_after) = correct(map, confirmed);
+    rep.corrected = true;
+  }
+  rep.fused = fuseAll(map, confirmed);
+  return rep;
+}
+
 LoopReport LoopCloser::process(Map& map, int kf, const Relocalizer& database, std::uint64_t seed) {
   LoopReport rep;
   rep.keyframe = kf;
@@ -139,15 +204,11 @@ LoopReport LoopCloser::process(Map& map, int kf, const Relocalizer& database, st
   }
   std::vector<Detection> loops = {*previous_, *d};
   previous_.reset();
-  if (rep.correction_m >= kNegligibleMetres || rep.correction_deg >= kNegligibleDeg) {
-    const auto [before, after] = correct(map, loops);
-    rep.graph_cost_before = before;
-    rep.graph_cost_after = after;
+  if (!negligible(loops.back().correction)) {
+    std::tie(rep.graph_cost_before, rep.graph_cost_after) = correct(map, loops);
     rep.closed = true;
   }
-  for (const Detection& l : loops) rep.fused += fuse(map, l);
-  for (const KeyFrame& k : map.keyframes)
-    if (!k.bad) map.updateCovisibility(k.id);
+  rep.fused = fuseAll(map, loops);
   if (rep.closed && opt_.loop.full_ba) {
     LocalBaOptions bo;
     bo.iterations = opt_.local_ba_iterations;

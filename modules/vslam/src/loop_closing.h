@@ -20,6 +20,7 @@
 #include <optional>
 #include <vector>
 
+#include "lightnav/vslam/atlas.h"
 #include "lightnav/vslam/camera.h"
 #include "lightnav/vslam/tracker_options.h"
 #include "map.h"
@@ -44,6 +45,13 @@ class LoopCloser {
   // The loop step for the new keyframe `kf`; `database` indexes the map's keyframes up to kf.
   LoopReport process(Map& map, int kf, const Relocalizer& database, std::uint64_t seed);
   void reset() { previous_.reset(); }  // a new map: earlier detections are void
+  // The revisit pass after a drive (Atlas::closeRevisits): every keyframe K is checked against the
+  // `candidates` nearest keyframes (camera within 2 m, optical axes within 40 degrees: the map is off
+  // by centimetres, and retrieval misses views the vocabulary ranks low) that are older by min_gap
+  // and share no point with K, by Relocalizer::verify; the detections confirmed by a neighbour
+  // (another one at most consistency_window keyframes away whose correction agrees) all go into one
+  // pose-graph correction, then each is fused.
+  RevisitReport closeRevisits(Map& map, const Relocalizer& database, std::uint64_t seed) const;
 
  private:
   struct Detection {
@@ -52,11 +60,16 @@ class LoopCloser {
     Eigen::Isometry3d correction = Eigen::Isometry3d::Identity();  // G = T_loop^-1 T_K
   };
   std::optional<Detection> detect(const Map& map, int kf, const Relocalizer& database, std::uint64_t seed) const;
+  static Detection detection(const KeyFrame& K, RelocResult loop);  // K's verified match
+  // The revisit pass's candidates for K, nearest first (see closeRevisits).
+  std::vector<int> revisitCandidates(const Map& map, const KeyFrame& K) const;
   bool agree(const Detection& a, const Detection& b) const;
   // Pose graph and point correction; returns the graph's cost before and after.
   std::pair<double, double> correct(Map& map, const std::vector<Detection>& loops) const;
   // Merges the detection keyframe's points into the old points it matched; returns how many.
   int fuse(Map& map, const Detection& d) const;
+  // fuse() for each, then every keyframe's covisibility recounted; returns the points merged.
+  int fuseAll(Map& map, const std::vector<Detection>& loops) const;
 
   RgbdCamera cam_;
   TrackerOptions opt_;

@@ -110,6 +110,7 @@ TrackerOptions TrackerOptions::loadFrom(ConfigSection& s) {
   c.loop_edge_weight = s.number("loop_edge_weight", c.loop_edge_weight, pos);
   c.pose_graph_iterations = int(s.integer("loop_pose_graph_iterations", c.pose_graph_iterations, 1, 1000));
   c.full_ba = s.flag("loop_full_ba", c.full_ba);
+  c.revisit_pass = s.flag("loop_revisit_pass", c.revisit_pass);
   s.rejectUnreadKeys();
   return o;
 }

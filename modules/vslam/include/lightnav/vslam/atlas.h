@@ -22,6 +22,7 @@
 namespace lightnav::vslam {
 
 class Tracker;
+struct TrackerOptions;
 namespace detail {
 struct AtlasAccess;
 }
@@ -29,6 +30,17 @@ struct AtlasAccess;
 struct GlobalBaOptions {
   int iterations = 10;              // Levenberg-Marquardt steps before and again after dropping outliers
   double chi2_mono = 5.991, chi2_stereo = 7.815;  // outlier bounds and Huber thresholds
+};
+
+// What Atlas::closeRevisits did.
+struct RevisitReport {
+  int keyframes_checked = 0;
+  int detections = 0;   // keyframes with a verified match among the older, non-covisible ones
+  int confirmed = 0;    // of those, agreeing with a neighbour's: the loop edges of the correction
+  int fused = 0;        // duplicated points merged into the old ones
+  bool corrected = false;  // the keyframes were moved (a correction above the check's noise)
+  double graph_cost_before = 0, graph_cost_after = 0;
+  double ms = 0;
 };
 
 struct GlobalBaReport {
@@ -68,6 +80,12 @@ class Atlas {
 
   // The robust reprojection cost of all observations (what the full BA minimises).
   double reprojectionCost(const GlobalBaOptions& options = {}) const;
+  // The revisit pass, before the full BA of a mapping drive: every keyframe is checked against the
+  // nearest older keyframes that look the same way and share no point with it, by the loop closer's
+  // check (matching, 3D-3D RANSAC, BA: `options.loop`, `options.reloc`); the matches confirmed by a neighbouring
+  // keyframe's agreeing one correct the keyframes in one pose graph, and their points are fused with
+  // the old ones, so the full BA then ties the passes over a place together (docs/tracker.md).
+  RevisitReport closeRevisits(const TrackerOptions& options, std::uint64_t seed = 1);
   // Full BA over all keyframes and points, the origin (first) keyframe fixed.
   GlobalBaReport globalBundleAdjustment(const GlobalBaOptions& options = {});
 

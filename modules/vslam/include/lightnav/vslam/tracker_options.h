@@ -37,6 +37,9 @@ struct LoopClosingOptions {
   double loop_edge_weight = 1000;
   int pose_graph_iterations = 20;
   bool full_ba = true;           // a full BA right after each correction
+  // `lightnav map`: the revisit pass over the whole map after the drive (Atlas::closeRevisits). Off:
+  // on the paper room's default route it finds 2 revisits and changes the map by noise (docs/tracker.md).
+  bool revisit_pass = false;
 };
 
 struct TrackerOptions {
