@@ -50,6 +50,9 @@ TEST(MapCommand, ShortDriveMapsTheTablesItPasses) {
   EXPECT_EQ(m["lost_frames"], "0");
   EXPECT_EQ(m["frames_mapped"], m["frames"]);
   EXPECT_LT(std::stod(m["ate_rmse_m"]), 0.03);
+  // The grid's poses (the frames at their keyframe anchors after the full BA) are as good.
+  EXPECT_LT(std::stod(m["map_ate_rmse_m"]), 0.03);
+  EXPECT_EQ(m["revisit_loops"], "0");  // the pass is off by default
   for (const char* f : {"grid.pgm", "grid.yaml", "grid.gridmap", "costmap.png", "obstacles.csv", "route.csv",
                         "trajectory.csv", "map.png"})
     EXPECT_TRUE(pathExists(dir + "/" + f)) << f;

@@ -10,6 +10,7 @@
 #include "lightnav/planning/scenario_problem.h"
 #include "lightnav/render/camera_model.h"
 #include "lightnav/vslam/atlas.h"
+#include "lightnav/vslam/tracker_options.h"
 #include "simulated_rig.h"
 
 namespace lightnav::nav {
@@ -85,7 +86,14 @@ MappingDriveResult runMappingDrive(const world::Scenario& scenario, const mappin
   r.lost_frames = rig.localizer()->lostFrames();
   r.ate_rmse_m = rig.trackerAteRmse();
   r.path_length_m = drivenPathLength(r.trajectory);
+  r.loops_detected = rig.localizer()->loopDetections();
+  r.loop_closures = rig.localizer()->loopClosures();
   auto atlas = std::make_shared<vslam::Atlas>(rig.localizer()->atlas());
+  const vslam::TrackerOptions trackerOptions = vslam::TrackerOptions::load(s.config);
+  if (trackerOptions.loop.revisit_pass) {
+    const vslam::RevisitReport rv = atlas->closeRevisits(trackerOptions, s.seed);
+    r.revisit_detections = rv.detections, r.revisit_loops = rv.confirmed, r.revisit_points_fused = rv.fused;
+  }
   const vslam::GlobalBaReport ba = atlas->globalBundleAdjustment();
   // The grid: each kept frame at its keyframe anchor in the refined atlas (loop corrections and the
   // full BA move the keyframes, and the frames with them; online poses would leave the frames mapped
@@ -94,6 +102,7 @@ MappingDriveResult runMappingDrive(const world::Scenario& scenario, const mappin
   // pitch, roll and height errors would lift the floor at 2-3 m range into the height band (1 degree:
   // 4-5 cm), a grid occupied wall to wall (as the local obstacle layer, scenario_run.cpp).
   const std::vector<CameraPoseEstimate> anchored = rig.localizer()->reanchored(*atlas);
+  r.map_ate_rmse_m = rig.ateRmseOf(anchored);
   mapping::GridBuilderOptions gridOptions = options.grid;
   gridOptions.pixel_stride = 1;  // the kept frames hold every pixel_stride-th pixel only
   mapping::GridBuilder grid(roomExtent(s, 0.2), gridOptions);

@@ -38,9 +38,12 @@ SimulatedRig::SimulatedRig(const world::Scenario& s, bool camera, bool localize,
 }
 
 double SimulatedRig::trackerAteRmse() const {
-  if (!localizer_) return std::numeric_limits<double>::quiet_NaN();
+  return localizer_ ? ateRmseOf(localizer_->estimates()) : std::numeric_limits<double>::quiet_NaN();
+}
+
+double SimulatedRig::ateRmseOf(const std::vector<CameraPoseEstimate>& estimates) const {
   std::vector<vslam::StampedPose> estimate;
-  for (const CameraPoseEstimate& e : localizer_->estimates())
+  for (const CameraPoseEstimate& e : estimates)
     if (e.ok) estimate.push_back({e.t, vslam::opticalPoseInWorld(e.camera)});
   return estimate.size() >= 3 ? vslam::evaluateTrajectory(estimate, camera_truth_).ate_rmse_m
                               : std::numeric_limits<double>::quiet_NaN();

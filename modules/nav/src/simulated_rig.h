@@ -41,6 +41,8 @@ class SimulatedRig {
   // The tracker's camera poses of the tracked (ok) frames against the true ones of the same frames
   // (TUM ATE, NaN with fewer than 3).
   double trackerAteRmse() const;
+  // The same for other poses of the tracked frames (one per frame, as the localizer's estimates).
+  double ateRmseOf(const std::vector<CameraPoseEstimate>& estimates) const;
   // Error of the first pose relocalised in the atlas: position (m) and rotation angle (deg); NaN if
   // none was. `time_s`: when (simulated time).
   void relocalizationError(double& position_m, double& angle_deg, double& time_s) const;

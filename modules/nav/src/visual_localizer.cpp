@@ -52,6 +52,8 @@ VisualLocalizer::VisualLocalizer(const world::Scenario& scenario, const render::
 VisualLocalizer::~VisualLocalizer() = default;
 
 vslam::Atlas VisualLocalizer::atlas() const { return impl_->tracker.atlas(); }
+std::size_t VisualLocalizer::loopDetections() const { return impl_->tracker.stats().loops_detected; }
+std::size_t VisualLocalizer::loopClosures() const { return impl_->tracker.stats().loop_closures; }
 
 const CameraPoseEstimate& VisualLocalizer::addFrame(const render::RgbdFrame& frame) {
   Impl& im = *impl_;

@@ -31,9 +31,14 @@ struct MappingDriveResult {
   double min_clearance_m = 0;
   std::size_t frames = 0, lost_frames = 0, frames_mapped = 0;
   double ate_rmse_m = 0;        // the tracker over the drive (TUM ATE of the camera positions)
+  double map_ate_rmse_m = 0;    // the same at the frames' keyframe anchors in the final atlas (the grid's poses)
   double max_pose_error_m = 0;  // largest planar error of the pose the car drove on
   double sim_time_s = 0, wall_time_s = 0, real_time_factor = 0;
   double path_length_m = 0;
+  std::size_t loops_detected = 0, loop_closures = 0;  // the tracker's (docs/tracker.md "Loop closing")
+  // The revisit pass over the atlas before the full BA (vslam::Atlas::closeRevisits): matched
+  // keyframes, those confirmed (the loop edges), points fused.
+  int revisit_detections = 0, revisit_loops = 0, revisit_points_fused = 0;
   mapping::OccupancyGrid grid;
   // The tracker's map after the drive, refined by a full BA (origin keyframe fixed): `run --atlas`
   // relocalises in it.

@@ -54,6 +54,9 @@ class VisualLocalizer {
   double longestLoss() const;
   // Index in estimates() of the first frame relocalised in the atlas, or -1.
   long firstRelocalizedFrame() const { return first_relocalized_; }
+  // The tracker's loop closing so far: keyframes with a verified loop candidate, map corrections.
+  std::size_t loopDetections() const;
+  std::size_t loopClosures() const;
   // The tracker's map so far as an atlas.
   vslam::Atlas atlas() const;
   // estimates() with each tracked frame's poses re-derived from its keyframe anchor in `atlas` (this
