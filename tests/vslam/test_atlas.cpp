@@ -268,19 +268,56 @@ TEST(Relocalization, AtlasOfAnotherCameraIsAnError) {
 
 namespace {
 
+// Views dominated by the tiled floor (the camera pitched down at route poses): the floor's identical
+// tiles match at many poses a whole tile apart, and without reloc_min_spread some of these views
+// relocalise at such a wrong pose, held up by floor points alone; with it every accepted pose is
+// right (errors in the atlas's frame, as NearTheRouteInTheAtlasFrame).
+TEST(Relocalization, PoseOnOnePlaneAloneIsRefused) {
+  Shared& s = shared();
+  const RgbdCamera cam = cameraFor(s.renderer.intrinsics());
+  TrackerOptions noCheck;
+  noCheck.reloc.min_spread = 0;
+  int views = 0, acceptedWith = 0, wrongWith = 0, acceptedWithout = 0, wrongWithout = 0;
+  render::RgbdFrame f;
+  const auto wrong = [](const FrameResult& r, const Eigen::Isometry3d& T) {
+    return (r.T_wc.translation() - T.translation()).norm() > 0.2 || angleDeg(r.T_wc.linear().transpose() * T.linear()) > 3.0;
+  };
+  for (std::size_t k = 0; k < s.run.truth.size(); k += 15) {
+    render::Pose3 p = sensorPoseOfOptical(s.run.truth[k].T_wc);
+    p.pitch = 0.45;  // 26 degrees down: the upper edge of the view 1.4 degrees below the horizon
+    s.renderer.renderFromPose(p, 0, 300000 + k, f);
+    const RgbdInput in = inputFromFrame(f);
+    // The view's pose in the atlas's frame: carried by the mapping estimate at route frame k.
+    const Eigen::Isometry3d T = s.run.estimate[k].T_wc * s.run.truth[k].T_wc.inverse() * opticalPoseInWorld(p);
+    Tracker with(cam, TrackerOptions(), s.refined, 1), without(cam, noCheck, s.refined, 1);
+    const FrameResult a = with.track(in), b = without.track(in);
+    ++views;
+    acceptedWith += a.relocalized, wrongWith += a.relocalized && wrong(a, T);
+    acceptedWithout += b.relocalized, wrongWithout += b.relocalized && wrong(b, T);
+  }
+  std::printf("floor views: %d; with the spread check %d relocalised, %d wrong; without it %d, %d wrong\n", views, acceptedWith,
+              wrongWith, acceptedWithout, wrongWithout);
+  // Measured: 91 views; with the check 47 relocalised, none wrong; without it 51, 3 wrong.
+  EXPECT_EQ(wrongWith, 0);
+  EXPECT_GE(wrongWithout, 2);
+  EXPECT_GT(acceptedWith, 30);
+}
+
 TEST(Relocalization, OptionsAreReadAndValidated) {
   using namespace lightnav;
   Config ok;
   ok.set("vslam", "reloc_candidates", "3");
   ok.set("vslam", "reloc_min_inliers", "40");
   ok.set("vslam", "reloc_ratio", "0.7");
+  ok.set("vslam", "reloc_min_spread", "0.05");
   const vslam::TrackerOptions o = vslam::TrackerOptions::load(ok);
   EXPECT_EQ(o.reloc.candidates, 3);
   EXPECT_EQ(o.reloc.min_inliers, 40);
   EXPECT_EQ(o.reloc.ratio, 0.7);
+  EXPECT_EQ(o.reloc.min_spread, 0.05);
   for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
            {"reloc_candidates", "0"}, {"reloc_min_inliers", "2"}, {"reloc_ratio", "1.5"}, {"reloc_vocabulary", "x"},
-           {"reloc_max_distance", "300"}, {"reloc_ransac_iterations", "0"}, {"reloc_covisible", "-1"}}) {
+           {"reloc_max_distance", "300"}, {"reloc_ransac_iterations", "0"}, {"reloc_covisible", "-1"}, {"reloc_min_spread", "-0.1"}}) {
     Config bad;
     bad.set("vslam", key, value);
     try {

@@ -15,6 +15,18 @@ namespace lightnav::vslam::detail {
 namespace {
 
 // Bitwise majority of descriptors (ties: 0).
+// RMS distance of the points from their least-squares plane (the smallest principal axis's spread).
+double planeSpread(const std::vector<Eigen::Vector3d>& points) {
+  if (points.size() < 3) return 0.0;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : points) mean += p;
+  mean /= double(points.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const Eigen::Vector3d& p : points) cov += (p - mean) * (p - mean).transpose();
+  cov /= double(points.size());
+  return std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov, Eigen::EigenvaluesOnly).eigenvalues()(0)));
+}
+
 Descriptor majority(const std::vector<const Descriptor*>& ds) {
   Descriptor out{};
   int counts[256] = {};
@@ -266,6 +278,10 @@ RelocResult Relocalizer::verify(const Map& map, const FeatureSet& query, int kf,
     if (pointOfKp[i] >= 0) obs.push_back(observation(int(i), map.points[std::size_t(pointOfKp[i])].X)), obsKp.push_back(int(i));
   po = optimizePose(cam_, obs, po.T_cw, opt_.pose);
   if (po.inliers < minInliers) return best;
+  std::vector<Eigen::Vector3d> inlierPoints;
+  for (std::size_t j = 0; j < obs.size(); ++j)
+    if (po.inlier[j]) inlierPoints.push_back(obs[j].X_w);
+  if (planeSpread(inlierPoints) < ro.min_spread) return best;
   best.ok = true;
   best.T_cw = po.T_cw;
   best.keyframe = kf;

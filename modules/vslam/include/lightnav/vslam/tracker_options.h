@@ -18,6 +18,10 @@ struct RelocalizationOptions {
   double ratio = 0.8;            // best < ratio * second best
   int ransac_iterations = 200;   // 3D-3D RANSAC hypotheses (fewer when the inlier ratio allows)
   int min_inliers = 30;          // inliers of the final motion-only BA needed to accept the pose
+  // (m) the inliers' map points must be spread this far off their best plane (RMS): a repeated
+  // texture on one plane (a tiled floor) matches at many poses shifted by its period, so a pose
+  // held up by one plane alone is refused (the next view, e.g. turned, decides). 0: no check.
+  double min_spread = 0.02;
 };
 
 // Loop closing on keyframe insertion (docs/tracker.md "Loop closing").
