@@ -5,7 +5,9 @@
 // tracker (ORB extraction, retrieval, matching, RANSAC, BA); the tracker's construction (copying
 // the atlas, building the vocabulary) is outside the timing. Counters: success rate and the
 // share within 5 cm and 2 degrees. The atlas is built on first use (a few minutes) and cached in
-// $LIGHTNAV_ATLAS_CACHE (default build dir/bench_atlas).
+// $LIGHTNAV_ATLAS_CACHE (default build dir/bench_atlas; a `lightnav map` output directory works too:
+// its atlas.bin is read). The quality pass also runs each query with the bounded turn search of
+// `run --atlas` (views 10 degrees apart, at most a full turn) and reports that success rate.
 //   taskset -c 0 bench_reloc --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -77,6 +79,24 @@ struct Data {
       std::sort(v.begin(), v.end());
       return v[std::min(v.size() - 1, std::size_t(p * double(v.size())))];
     };
+    // With the bounded turn search of `run --atlas` (views every 10 degrees, at most a full turn).
+    int turnOk = 0, turnGood = 0;
+    std::vector<double> turned;
+    for (std::size_t q = 0; q < poses.size(); ++q) {
+      Tracker t(cam, TrackerOptions(), atlas, 1);
+      render::Pose3 at;
+      double deg = 0;
+      const FrameResult r = paper_room::relocalizeTurning(t, renderer, poses[q], 10.0, 200000 + 1000 * q, at, deg);
+      if (!r.relocalized) continue;
+      const Eigen::Isometry3d T = opticalPoseInWorld(at);
+      const double e = (r.T_wc.translation() - T.translation()).norm();
+      const double a = Eigen::AngleAxisd(r.T_wc.linear().transpose() * T.linear()).angle() * 180 / kPi;
+      ++turnOk, turnGood += e <= 0.05 && a <= 2.0, turned.push_back(deg);
+      if (e > 0.2 || a > 3.0)
+        std::fprintf(stderr, "query %zu turned %.0f deg: wrong pose, error %.3f m %.2f deg, %d inliers\n", q, deg, e, a, r.inliers);
+    }
+    std::fprintf(stderr, "with the turn search: relocalised %d/%zu, within 5 cm and 2 deg %d; median turn %.0f deg\n", turnOk,
+                 poses.size(), turnGood, quantile(turned, 0.5));
     std::fprintf(stderr,
                  "relocalised %d/%zu, within 5 cm and 2 deg %d; position error median %.1f mm, 90%% %.1f mm, max %.1f mm; "
                  "angle median %.2f deg, 90%% %.2f, max %.2f; track() median %.1f ms, max %.1f ms\n",

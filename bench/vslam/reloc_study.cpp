@@ -4,7 +4,9 @@
 // keyframes near the true pose looking the same way: is it retrieval or matching that fails?).
 // build=1: first map the room along the aisle crossings with a full turn at each (spin_all=0: at the
 // row ends only; spin_w rad/s), loop closing on, and save the atlas to ATLAS_DIR.
-//   reloc_study ATLAS_DIR [build=1] [queries=100] [seed=7] [KEY=VALUE ...]   ([vslam] options)
+// turn_step=D: a miss turns in place by D degrees at a time (at most a full turn), as `run` does,
+// the same tracker on each view.
+//   reloc_study ATLAS_DIR [build=1] [turn_step=D] [queries=100] [seed=7] [KEY=VALUE ...]   ([vslam] options)
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -26,7 +28,7 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 7;
   Config cfg;
   bool build = false, spinAll = true;
-  double spinW = 0.8;
+  double spinW = 0.8, turnStep = 0;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     const auto eq = a.find('=');
@@ -35,6 +37,7 @@ int main(int argc, char** argv) {
     else if (k == "build") build = val != "0";
     else if (k == "spin_all") spinAll = val != "0";
     else if (k == "spin_w") spinW = std::atof(val.c_str());
+    else if (k == "turn_step") turnStep = std::atof(val.c_str());
     else if (k == "seed") seed = std::strtoull(val.c_str(), nullptr, 10);
     else cfg.set("vslam", k, val);
   }
@@ -66,14 +69,30 @@ int main(int argc, char** argv) {
   const auto kfs = atlas.keyframePoses();
   const auto poses = paper_room::randomFreePoses(s, n, seed);
   render::RgbdFrame f;
-  int ok = 0, good = 0;
-  std::vector<double> ms;
+  int ok = 0, good = 0, turnOk = 0, turnGood = 0;
+  std::vector<double> ms, turns;
   for (std::size_t q = 0; q < poses.size(); ++q) {
     renderer.renderFromPose(poses[q], 0, 100000 + q, f);
     const Eigen::Isometry3d T = vslam::opticalPoseInWorld(poses[q]);
     vslam::Tracker t(cam, opt, atlas, 1);
     const vslam::FrameResult r = t.track(vslam::inputFromFrame(f));
     ms.push_back(r.ms);
+    if (turnStep > 0) {
+      vslam::Tracker tt(cam, opt, atlas, 1);
+      render::Pose3 at;
+      double turned = 0;
+      const vslam::FrameResult rt = paper_room::relocalizeTurning(tt, renderer, poses[q], turnStep, 200000 + q * 1000, at, turned);
+      if (rt.relocalized) {
+        const Eigen::Isometry3d Tt = vslam::opticalPoseInWorld(at);
+        const double e = (rt.T_wc.translation() - Tt.translation()).norm();
+        const double a = Eigen::AngleAxisd(rt.T_wc.linear().transpose() * Tt.linear()).angle() * 180 / kPi;
+        ++turnOk, turnGood += e <= 0.05 && a <= 2.0, turns.push_back(turned);
+        std::printf("query %zu: with the turn search relocalised after %.0f deg: error %.3f m %.2f deg, %d inliers, keyframe %d, %d candidates\n",
+                    q, turned, e, a, rt.inliers, rt.reference_keyframe, rt.reloc_candidates);
+      } else {
+        std::printf("query %zu: with the turn search not relocalised in a full turn\n", q);
+      }
+    }
     // Nearest keyframe whose optical axis is within 30 degrees of the query's.
     double nearest = 1e9;
     for (const auto& k : kfs) {
@@ -112,6 +131,10 @@ int main(int argc, char** argv) {
                 poses[q].x, poses[q].y, poses[q].yaw * 180 / kPi, e, a, r.inliers, r.ms, nearest);
   }
   std::sort(ms.begin(), ms.end());
+  std::sort(turns.begin(), turns.end());
+  if (turnStep > 0)
+    std::printf("with the turn search (%.0f deg steps): relocalised %d/%zu, within 5 cm and 2 deg %d; median turn %.0f deg\n", turnStep,
+                turnOk, poses.size(), turnGood, turns.empty() ? 0.0 : turns[turns.size() / 2]);
   std::printf("relocalised %d/%zu, within 5 cm and 2 deg %d; track() median %.1f ms\n", ok, poses.size(), good,
               ms.empty() ? 0.0 : ms[ms.size() / 2]);
 }

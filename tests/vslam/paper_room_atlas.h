@@ -130,4 +130,23 @@ inline std::vector<render::Pose3> randomFreePoses(const world::Scenario& s, int 
   return out;
 }
 
+// The bounded search of `run --atlas` (nav::Navigator): from `start`, the view turned counter-
+// clockwise by `stepDeg` at a time, at most a full turn, each view given to the same relocalising
+// tracker until one relocalises. `at`: the pose of the last view; `turnedDeg`: how far it turned.
+inline vslam::FrameResult relocalizeTurning(vslam::Tracker& tracker, render::Renderer& renderer, const render::Pose3& start,
+                                            double stepDeg, std::uint64_t frameIndex, render::Pose3& at, double& turnedDeg) {
+  render::RgbdFrame f;
+  at = start;
+  turnedDeg = 0;
+  renderer.renderFromPose(at, 0, frameIndex, f);
+  vslam::FrameResult r = tracker.track(vslam::inputFromFrame(f));
+  while (!r.relocalized && turnedDeg + stepDeg <= 360) {
+    turnedDeg += stepDeg;
+    at.yaw = start.yaw + turnedDeg * kPi / 180;
+    renderer.renderFromPose(at, 0, frameIndex + std::uint64_t(std::lround(turnedDeg)), f);
+    r = tracker.track(vslam::inputFromFrame(f));
+  }
+  return r;
+}
+
 }  // namespace paper_room
