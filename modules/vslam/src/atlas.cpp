@@ -114,9 +114,9 @@ RevisitReport Atlas::closeRevisits(const TrackerOptions& options, std::uint64_t 
   o.extractor.levels = d.levels;  // the atlas's pyramid, not the caller's
   o.extractor.scale = d.scale;
   const std::vector<double> invSigma2 = invSigma2Of(d);
-  detail::Relocalizer database(d.camera, o, invSigma2);
-  database.build(d.map);
-  RevisitReport rep = detail::LoopCloser(d.camera, o, invSigma2).closeRevisits(d.map, database, seed);
+  // The pass picks its candidates by geometry: the relocaliser's check is used, not its vocabulary.
+  const detail::Relocalizer check(d.camera, o, invSigma2);
+  RevisitReport rep = detail::LoopCloser(d.camera, o, invSigma2).closeRevisits(d.map, check, seed);
   d.map = detail::compactMap(d.map);
   d.reloc_index.reset();
   rep.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -153,7 +153,7 @@ int LoopCloser::fuseAll(Map& map, const std::vector<Detection>& loops) const {
   return fused;
 }
 
-RevisitReport LoopCloser::closeRevisits(Map& map, const Relocalizer& database, std::uint64_t seed) const {
+RevisitReport LoopCloser::closeRevisits(Map& map, const Relocalizer& check, std::uint64_t seed) const {
   RevisitReport rep;
   std::vector<Detection> found;
   const LoopClosingOptions& lo = opt_.loop;
@@ -162,7 +162,7 @@ RevisitReport LoopCloser::closeRevisits(Map& map, const Relocalizer& database, s
     ++rep.keyframes_checked;
     Random rng(seed + std::uint64_t(K.id));
     for (int c : revisitCandidates(map, K)) {
-      RelocResult r = database.verify(map, K.features, c, K.id - lo.min_gap, lo.min_inliers, rng);
+      RelocResult r = check.verify(map, K.features, c, K.id - lo.min_gap, lo.min_inliers, rng);
       if (!r.ok) continue;
       found.push_back(detection(K, std::move(r)));
       break;

@@ -51,7 +51,8 @@ class LoopCloser {
   // and share no point with K, by Relocalizer::verify; the detections confirmed by a neighbour
   // (another one at most consistency_window keyframes away whose correction agrees) all go into one
   // pose-graph correction, then each is fused.
-  RevisitReport closeRevisits(Map& map, const Relocalizer& database, std::uint64_t seed) const;
+  // `check` supplies Relocalizer::verify (its vocabulary is not used).
+  RevisitReport closeRevisits(Map& map, const Relocalizer& check, std::uint64_t seed) const;
 
  private:
   struct Detection {
