@@ -14,7 +14,6 @@
 namespace lightnav::vslam::detail {
 namespace {
 
-// Bitwise majority of descriptors (ties: 0).
 // RMS distance of the points from their least-squares plane (the smallest principal axis's spread).
 double planeSpread(const std::vector<Eigen::Vector3d>& points) {
   if (points.size() < 3) return 0.0;
@@ -27,6 +26,7 @@ double planeSpread(const std::vector<Eigen::Vector3d>& points) {
   return std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov, Eigen::EigenvaluesOnly).eigenvalues()(0)));
 }
 
+// Bitwise majority of descriptors (ties: 0).
 Descriptor majority(const std::vector<const Descriptor*>& ds) {
   Descriptor out{};
   int counts[256] = {};
