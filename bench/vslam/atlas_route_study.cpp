@@ -42,8 +42,7 @@ int main(int argc, char** argv) {
     const Eigen::Isometry3d T = vslam::opticalPoseInWorld(f.sensor_in_world);
     if (!tracker) tracker = std::make_unique<vslam::Tracker>(cam, vslam::TrackerOptions(), 1, T);
     const vslam::FrameResult r = tracker->track(vslam::inputFromFrame(f));
-    const double e = (r.T_wc.translation() - T.translation()).norm();
-    const double a = Eigen::AngleAxisd(r.T_wc.linear().transpose() * T.linear()).angle() * 180 / kPi;
+    const auto [e, a] = paper_room::poseError(r.T_wc, T);
     worst = std::max(worst, e);
     est.push_back(r.T_wc), tru.push_back(T);
     if (k % 150 == 0 || r.state != vslam::TrackingState::Ok)
@@ -73,9 +72,8 @@ int main(int argc, char** argv) {
     }
     ++ok;
     const Eigen::Isometry3d Tl = est[k] * tru[k].inverse() * T;
-    const double e = (r.T_wc.translation() - T.translation()).norm();
-    const double el = (r.T_wc.translation() - Tl.translation()).norm();
-    const double al = Eigen::AngleAxisd(r.T_wc.linear().transpose() * Tl.linear()).angle() * 180 / kPi;
+    const double e = paper_room::poseError(r.T_wc, T).m;
+    const auto [el, al] = paper_room::poseError(r.T_wc, Tl);
     good += e < 0.05;
     goodLocal += el < 0.05 && al < 2;
     std::printf("query %d near frame %zu: error %.3f m; in the atlas frame %.3f m %.2f deg, %d inliers, %.1f ms\n", q, k, e, el, al, r.inliers, r.ms);

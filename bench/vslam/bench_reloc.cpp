@@ -66,13 +66,12 @@ struct Data {
         continue;
       }
       ++ok;
-      const double e = (r.T_wc.translation() - truth[q].translation()).norm();
-      const double a = Eigen::AngleAxisd(r.T_wc.linear().transpose() * truth[q].linear()).angle() * 180 / kPi;
-      ep.push_back(e), ea.push_back(a);
-      good += e <= 0.05 && a <= 2.0;
-      if (!(e <= 0.05 && a <= 2.0))
+      const paper_room::PoseError err = paper_room::poseError(r.T_wc, truth[q]);
+      ep.push_back(err.m), ea.push_back(err.deg);
+      good += err.within(0.05, 2.0);
+      if (!err.within(0.05, 2.0))
         std::fprintf(stderr, "query %zu (%.2f %.2f %.0f deg): error %.3f m %.2f deg, %d inliers\n", q, poses[q].x, poses[q].y,
-                     poses[q].yaw * 180 / kPi, e, a, r.inliers);
+                     poses[q].yaw * 180 / kPi, err.m, err.deg, r.inliers);
     }
     const auto quantile = [](std::vector<double> v, double p) {
       if (v.empty()) return 0.0;
@@ -88,12 +87,11 @@ struct Data {
       double deg = 0;
       const FrameResult r = paper_room::relocalizeTurning(t, renderer, poses[q], 10.0, 200000 + 1000 * q, at, deg);
       if (!r.relocalized) continue;
-      const Eigen::Isometry3d T = opticalPoseInWorld(at);
-      const double e = (r.T_wc.translation() - T.translation()).norm();
-      const double a = Eigen::AngleAxisd(r.T_wc.linear().transpose() * T.linear()).angle() * 180 / kPi;
-      ++turnOk, turnGood += e <= 0.05 && a <= 2.0, turned.push_back(deg);
-      if (e > 0.2 || a > 3.0)
-        std::fprintf(stderr, "query %zu turned %.0f deg: wrong pose, error %.3f m %.2f deg, %d inliers\n", q, deg, e, a, r.inliers);
+      const paper_room::PoseError err = paper_room::poseError(r.T_wc, opticalPoseInWorld(at));
+      ++turnOk, turnGood += err.within(0.05, 2.0), turned.push_back(deg);
+      if (!err.within(0.2, 3.0))
+        std::fprintf(stderr, "query %zu turned %.0f deg: wrong pose, error %.3f m %.2f deg, %d inliers\n", q, deg, err.m, err.deg,
+                     r.inliers);
     }
     std::fprintf(stderr, "with the turn search: relocalised %d/%zu, within 5 cm and 2 deg %d; median turn %.0f deg\n", turnOk,
                  poses.size(), turnGood, quantile(turned, 0.5));
@@ -126,9 +124,7 @@ void BM_Relocalize(benchmark::State& state) {
     ++tried;
     if (r.relocalized) {
       ++ok;
-      const double e = (r.T_wc.translation() - d.truth[q].translation()).norm();
-      const double a = Eigen::AngleAxisd(r.T_wc.linear().transpose() * d.truth[q].linear()).angle() * 180 / kPi;
-      good += e <= 0.05 && a <= 2.0;
+      good += paper_room::poseError(r.T_wc, d.truth[q]).within(0.05, 2.0);
     }
     state.ResumeTiming();
   }

@@ -68,6 +68,14 @@ int main(int argc, char** argv) {
   const vslam::RgbdCamera cam = vslam::cameraFor(renderer.intrinsics());
   const auto kfs = atlas.keyframePoses();
   const auto poses = paper_room::randomFreePoses(s, n, seed);
+  // The oracle's check with the atlas's camera and pyramid.
+  const auto& d = vslam::detail::AtlasAccess::data(atlas);
+  vslam::ExtractorOptions eo = opt.extractor;
+  eo.levels = d.levels, eo.scale = d.scale;
+  const vslam::FeatureExtractor extractor(d.camera, eo);
+  std::vector<double> invSigma2;
+  for (int l = 0; l < d.levels; ++l) invSigma2.push_back(extractor.levelInvSigma2(l));
+  const vslam::detail::Relocalizer oracle(d.camera, opt, invSigma2);
   render::RgbdFrame f;
   int ok = 0, good = 0, turnOk = 0, turnGood = 0;
   std::vector<double> ms, turns;
@@ -83,12 +91,10 @@ int main(int argc, char** argv) {
       double turned = 0;
       const vslam::FrameResult rt = paper_room::relocalizeTurning(tt, renderer, poses[q], turnStep, 200000 + q * 1000, at, turned);
       if (rt.relocalized) {
-        const Eigen::Isometry3d Tt = vslam::opticalPoseInWorld(at);
-        const double e = (rt.T_wc.translation() - Tt.translation()).norm();
-        const double a = Eigen::AngleAxisd(rt.T_wc.linear().transpose() * Tt.linear()).angle() * 180 / kPi;
-        ++turnOk, turnGood += e <= 0.05 && a <= 2.0, turns.push_back(turned);
+        const paper_room::PoseError err = paper_room::poseError(rt.T_wc, vslam::opticalPoseInWorld(at));
+        ++turnOk, turnGood += err.within(0.05, 2.0), turns.push_back(turned);
         std::printf("query %zu: with the turn search relocalised after %.0f deg: error %.3f m %.2f deg, %d inliers, keyframe %d, %d candidates\n",
-                    q, turned, e, a, rt.inliers, rt.reference_keyframe, rt.reloc_candidates);
+                    q, turned, err.m, err.deg, rt.inliers, rt.reference_keyframe, rt.reloc_candidates);
       } else {
         std::printf("query %zu: with the turn search not relocalised in a full turn\n", q);
       }
@@ -101,11 +107,7 @@ int main(int argc, char** argv) {
     }
     if (!r.relocalized) {
       // Oracle: the keyframes near the true pose looking the same way, verified in turn.
-      const auto& d = vslam::detail::AtlasAccess::data(atlas);
-      std::vector<double> inv;
-      for (int l = 0; l < d.levels; ++l) inv.push_back(1.0 / std::pow(d.scale, 2.0 * l));
-      vslam::detail::Relocalizer rl(d.camera, opt, inv);
-      const vslam::FeatureSet fs = vslam::FeatureExtractor(d.camera, opt.extractor).extract(vslam::inputFromFrame(f));
+      const vslam::FeatureSet fs = extractor.extract(vslam::inputFromFrame(f));
       std::vector<std::pair<double, int>> near;
       for (const auto& k : d.map.keyframes) {
         const Eigen::Isometry3d W = k.T_cw.inverse();
@@ -116,7 +118,7 @@ int main(int argc, char** argv) {
       Random rng(3);
       int best = 0, tried = 0;
       for (std::size_t i = 0; i < near.size() && i < 10; ++i, ++tried) {
-        const auto rr = rl.verify(d.map, fs, near[i].second, 1 << 30, 6, rng);
+        const auto rr = oracle.verify(d.map, fs, near[i].second, 1 << 30, 6, rng);
         best = std::max(best, rr.ok ? rr.inliers : 0);
       }
       std::printf("query %zu (%.2f %.2f %.0f deg): not relocalised, %d candidates; nearest keyframe within 30 deg %.2f m; oracle %d tried, best %d inliers\n", q,
@@ -124,11 +126,10 @@ int main(int argc, char** argv) {
       continue;
     }
     ++ok;
-    const double e = (r.T_wc.translation() - T.translation()).norm();
-    const double a = Eigen::AngleAxisd(r.T_wc.linear().transpose() * T.linear()).angle() * 180 / kPi;
-    good += e <= 0.05 && a <= 2.0;
+    const paper_room::PoseError err = paper_room::poseError(r.T_wc, T);
+    good += err.within(0.05, 2.0);
     std::printf("query %zu (%.2f %.2f %.0f deg): error %.3f m %.2f deg, %d inliers, %.1f ms; nearest keyframe %.2f m\n", q,
-                poses[q].x, poses[q].y, poses[q].yaw * 180 / kPi, e, a, r.inliers, r.ms, nearest);
+                poses[q].x, poses[q].y, poses[q].yaw * 180 / kPi, err.m, err.deg, r.inliers, r.ms, nearest);
   }
   std::sort(ms.begin(), ms.end());
   std::sort(turns.begin(), turns.end());

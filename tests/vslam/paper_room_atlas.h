@@ -130,6 +130,16 @@ inline std::vector<render::Pose3> randomFreePoses(const world::Scenario& s, int 
   return out;
 }
 
+// An estimated camera pose against the true one: position error (m) and rotation angle (deg).
+struct PoseError {
+  double m = 0, deg = 0;
+  bool within(double maxM, double maxDeg) const { return m <= maxM && deg <= maxDeg; }
+};
+inline PoseError poseError(const Eigen::Isometry3d& estimate, const Eigen::Isometry3d& truth) {
+  return {(estimate.translation() - truth.translation()).norm(),
+          Eigen::AngleAxisd(estimate.linear().transpose() * truth.linear()).angle() * 180 / kPi};
+}
+
 // The bounded search of `run --atlas` (nav::Navigator): from `start`, the view turned counter-
 // clockwise by `stepDeg` at a time, at most a full turn, each view given to the same relocalising
 // tracker until one relocalises. `at`: the pose of the last view; `turnedDeg`: how far it turned.
