@@ -168,3 +168,17 @@ TEST(TebBand, PruningDropsThePosesBehindTheCar) {
   EXPECT_NEAR(b.poses[1].theta, 0.0, 1e-12);    // ... and the rest shifted by whole turns with it
   EXPECT_EQ(pruneBand(b, {5, 5, 0}, 0.5), -1);  // a jump: the caller starts afresh
 }
+
+// Wherever the car is along the band, the pruned band's first segment runs at the band's speed there
+// (a car just short of a pose is on the segment before it, not after it).
+TEST(TebBand, PruningKeepsTheSpeedOfTheSegmentTheCarIsOn) {
+  for (double x = 0.20; x < 0.40; x += 0.01) {
+    TebBand b;
+    for (int i = 0; i < 8; ++i) b.poses.push_back({0.1 * i, 0, 0});
+    b.dt.assign(7, 0.2);  // 0.5 m/s everywhere
+    ASSERT_GE(pruneBand(b, {x, 0.002, 0}, 0.5), 2) << "car at x = " << x;
+    EXPECT_EQ(b.poses[0].x, x);
+    const double v = (b.poses[1].position() - b.poses[0].position()).norm() / b.dt[0];
+    EXPECT_NEAR(v, 0.5, 0.01) << "car at x = " << x;
+  }
+}

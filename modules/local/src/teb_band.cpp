@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace lightnav::local {
 namespace {
@@ -138,16 +139,27 @@ TebBand initialBand(const Pose2& start, const std::vector<Vec2>& path, double v_
 
 int pruneBand(TebBand& band, const Pose2& start, double max_distance) {
   if (band.poses.size() < 2) return -1;
+  // The segment the car is on: the nearest of the first few to it. (The nearest *pose* is not enough:
+  // a car just short of it would start on the segment after it, and the first interval, kept at its
+  // share, would then claim a speed the car does not have: measured, starting bands 5-10 m/s^2 off
+  // the acceleration bound, and Ipopt spent its first iterations repairing that.)
   const std::size_t look = std::min(band.poses.size() - 1, kPruneLookahead);
   std::size_t nearest = 0;
-  double best = (band.poses[0].position() - start.position()).norm();
-  for (std::size_t i = 1; i < look; ++i) {
-    const double d = (band.poses[i].position() - start.position()).norm();
-    if (d < best) {
-      best = d;
-      nearest = i;
+  double best = std::numeric_limits<double>::infinity(), along = 0;
+  for (std::size_t k = 0; k < look; ++k) {
+    const Vec2 a = band.poses[k].position(), d = band.poses[k + 1].position() - a;
+    const double length2 = d.dot(d);
+    const Vec2 toCar = start.position() - a;
+    const double t = length2 > 0 ? std::clamp(toCar.dot(d) / length2, 0.0, 1.0) : 0.0;
+    const double dist = (a + d * t - start.position()).norm();
+    if (dist < best) {
+      best = dist;
+      nearest = k;
+      along = t;
     }
   }
+  // Past the segment's end (outside a corner of the band): the car starts the next one.
+  if (along >= 1.0) ++nearest;
   if (best > max_distance || band.poses.size() - nearest < 2) return -1;
   band.poses.erase(band.poses.begin(), band.poses.begin() + long(nearest));
   band.dt.erase(band.dt.begin(), band.dt.begin() + long(nearest));

@@ -42,11 +42,12 @@ Vec2 pointAlong(const std::vector<Vec2>& polyline, double distance);
 TebBand initialBand(const Pose2& start, const std::vector<Vec2>& path, double v_start, double v_max,
                     bool end_at_rest, const TebOptions& options, double pace = 1.0);
 
-// Drops the poses of a warm band behind the car (teb's updateAndPruneTEB): the pose closest to
-// `start` among the first few becomes s_0 and is replaced by `start` (its heading shifted by whole
-// turns to stay continuous with the band). Returns how many poses were dropped, or -1, leaving the
-// band alone, when the car is farther than `max_distance` from every pose considered or too little
-// band is left.
+// Drops the poses of a warm band behind the car (teb's updateAndPruneTEB): the first pose of the
+// segment the car is on (the nearest to `start` among the first few) becomes s_0 and is replaced by
+// `start` (its heading shifted by whole turns to stay continuous with the band); the first interval
+// shrinks with what is left of the segment, so the band's first speed is the one it had there.
+// Returns how many poses were dropped, or -1, leaving the band alone, when the car is farther than
+// `max_distance` from every segment considered or too little band is left.
 int pruneBand(TebBand& band, const Pose2& start, double max_distance);
 
 // teb's autoResize: splits intervals above dt_ref + dt_hysteresis (inserting the midpoint pose) and
