@@ -102,8 +102,8 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
       });
   }
   if (recorder || (layer && !vslamLocalization))
-    rig.setStepHook([&](const sim::Simulator& sm, const render::RgbdFrame* frame) {
-      if (recorder) recorder->onPhysicsStep(sm, rig.physicsDt(), frame);
+    rig.setStepHook([&](const sim::Simulator& sm, double dt, const render::RgbdFrame* frame) {
+      if (recorder) recorder->onPhysicsStep(sm, dt, frame);
       if (frame && layer && !vslamLocalization) layer->addFrame(*frame, frame->sensor_in_world);
     });
   RobotInterface& robot = rig.robot();

@@ -25,10 +25,10 @@ SimulatedRig::SimulatedRig(const world::Scenario& s, bool camera, bool localize,
     if (faults_.dropsFrames() || faults_.changesFrames())
       car_.setFrameFilter([this, seed = s.seed](render::RgbdFrame& f) { return render::applyFrameFaults(faults_, seed, f); });
   }
-  car_.setStepObserver([this](const sim::Simulator& sm, const render::RgbdFrame* frame) {
+  car_.setStepObserver([this](const sim::Simulator& sm, double dt, const render::RgbdFrame* frame) {
     min_clearance_ = std::min(min_clearance_, sm.clearance());
     if (frame && localizer_) camera_truth_.push_back({frame->timestamp, vslam::opticalPoseInWorld(frame->sensor_in_world)});
-    if (hook_) hook_(sm, frame);
+    if (hook_) hook_(sm, dt, frame);
     // The tracker is not told: it sees the move only in the next frames.
     if (faults_.kidnap_time && !kidnapped_ && sm.time() + 1e-9 >= *faults_.kidnap_time) {
       simulator_.setCarPose(faults_.kidnap_pose);

@@ -30,7 +30,6 @@ class SimulatedRig {
   SimulatedCar& car() { return car_; }
   LocalizedRobot* localized() { return localized_.get(); }
   const VisualLocalizer* localizer() const { return localizer_.get(); }
-  double physicsDt() const { return physics_dt_; }
   double minClearance() const { return min_clearance_; }
   std::uint64_t droppedFrames() const { return car_.droppedFrames(); }
   bool kidnapped() const { return kidnapped_; }  // the [faults] kidnap has happened

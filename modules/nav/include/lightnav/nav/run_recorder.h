@@ -28,8 +28,9 @@ class RunRecorder {
   // Throws lightnav::Error for an unwritable directory.
   RunRecorder(const world::Scenario& scenario, const std::string& dir, const RecordingOptions& options = {});
   ~RunRecorder();
-  // After every physics step: integrates odometry and records `frame` (the camera's frame captured
-  // at this step, or nullptr) with the odometry and the ground truth at its time.
+  // After every physics step of `dt` seconds (0: the frame taken at the start, before the first
+  // step): integrates odometry and records `frame` (the camera's frame captured at this step, or
+  // nullptr) with the odometry and the ground truth at its time.
   void onPhysicsStep(const sim::Simulator& sim, double dt, const render::RgbdFrame* frame);
   // Closes run.rawlog and writes groundtruth.txt.
   void finish();

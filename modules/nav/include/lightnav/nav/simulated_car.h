@@ -3,7 +3,8 @@
 // `localization = truth` navigates on; with `vslam` a LocalizedRobot replaces it by the tracker's).
 // Physics runs at its own rate in between control cycles; an observer sees every physics step (for
 // ground-truth metrics and recording), the navigator not. With a camera attached, a frame is
-// rendered from the true pose at the first physics step at or after each camera period.
+// rendered from the true pose at the start time, before the car first moves, and then at the first
+// physics step at or after each camera period.
 #include <deque>
 #include <functional>
 #include <memory>
@@ -27,11 +28,13 @@ class SimulatedCar : public RobotInterface {
   void waitForNextCycle(double period) override;
   bool nextCameraFrame(render::RgbdFrame& out) override;
 
-  // Renders the camera with `renderer` at `rate_hz`: frames numbered from 0, the first at the first
-  // physics step.
+  // Renders the camera with `renderer` at `rate_hz`: frames numbered from 0, the first at the
+  // simulator's time now, before the next physics step moves the car (a tracker started at the
+  // car's start pose must see its first frame from there).
   void attachCamera(std::unique_ptr<render::Renderer> renderer, double rate_hz);
-  // Called after every physics step, with the frame rendered at that step (nullptr if none).
-  using StepObserver = std::function<void(const sim::Simulator&, const render::RgbdFrame*)>;
+  // Called after every physics step with the time it advanced (s) and the frame rendered at that
+  // step (nullptr if none); and with dt = 0 for the frame rendered before the first step.
+  using StepObserver = std::function<void(const sim::Simulator&, double dt, const render::RgbdFrame*)>;
   void setStepObserver(StepObserver observer) { observer_ = std::move(observer); }
   // Frames are queued for nextCameraFrame only when someone takes them (a tracker); a recording
   // run sees them through the observer. Default: queued.
@@ -44,6 +47,8 @@ class SimulatedCar : public RobotInterface {
 
  private:
   const render::RgbdFrame* captureIfDue();
+  // Captures a frame if one is due and shows it to the observer; `dt`: the step just taken (0: none).
+  void afterStep(double dt, bool observeEmpty);
 
   sim::Simulator& sim_;
   double physics_dt_;
