@@ -32,10 +32,11 @@ int mapCommand(const std::vector<std::string>& argv) {
   if (args.has("help")) {
     std::cout << "usage: lightnav map SCENARIO.ini [options]\n"
                  "Drives the car along the [mapping] route (default: a loop along the walls, then lanes across the\n"
-                 "room) on the camera tracker's pose and builds the map from the camera's depth at the estimated\n"
-                 "poses: grid.pgm + grid.yaml (ROS map_server), grid.gridmap (MRPT), costmap.png, obstacles.csv,\n"
-                 "route.csv, trajectory.csv, map.png, metrics.json. Exit 0: route done; 3: stopped (collision or\n"
-                 "lost: see metrics.json reason); 2: bad input.\n\n"
+                 "room, each left onto the loop the way the loop went, so loops close) on the camera tracker's pose\n"
+                 "and builds the map from the camera's depth at the estimated poses: grid.pgm + grid.yaml (ROS\n"
+                 "map_server), grid.gridmap (MRPT), costmap.png, obstacles.csv, route.csv, trajectory.csv, map.png,\n"
+                 "metrics.json. Exit 0: route done; 3: stopped (collision or lost: see metrics.json reason); 2: bad\n"
+                 "input.\n\n"
               << optionsHelp(specs);
     return 0;
   }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <sstream>
 #include <vector>
 
@@ -36,18 +37,39 @@ std::vector<Rect> obstacleRows(const std::string& csv) {
   return out;
 }
 
+// The rectangle of `found` nearest the 1 x 1 m table at (tx, ty): within `centre` of it, its sides
+// within `size` of 1 m.
+void expectTableMapped(const std::vector<Rect>& found, double tx, double ty, double centre, double size) {
+  double best = 1e9;
+  Rect nearest{};
+  for (const Rect& f : found)
+    if (std::hypot(f.x - tx, f.y - ty) < best) best = std::hypot(f.x - tx, f.y - ty), nearest = f;
+  EXPECT_LE(best, centre) << "table at " << tx << ", " << ty;
+  EXPECT_NEAR(nearest.length, 1.0, size) << "table at " << tx << ", " << ty;
+  EXPECT_NEAR(nearest.width, 1.0, size) << "table at " << tx << ", " << ty;
+}
+
+// Runs `lightnav map` on the paper room with `args` into `dir`: the metrics of a drive that
+// completed (route done, no collision, no frame lost), empty (and a failure recorded) otherwise.
+std::map<std::string, std::string> completedMapDrive(const std::string& args, const std::string& dir) {
+  const CliResult r = runLightnav("map " + kRoom + args + " --out " + dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  if (r.exit_code != 0) return {};
+  auto m = readFlatJson(dir + "/metrics.json");
+  EXPECT_EQ(m["reason"], "done");
+  EXPECT_EQ(m["collisions"], "0");
+  EXPECT_EQ(m["lost_frames"], "0");
+  return m;
+}
+
 }  // namespace
 
 TEST(MapCommand, ShortDriveMapsTheTablesItPasses) {
   const std::string dir = scratchDir("map_short") + "/m";
   // Up the aisle at x = -1.5, then along y = -1.5 to the west wall: the four tables at (-3|0, -3|0).
-  const CliResult r = runLightnav("map " + kRoom + " --set \"mapping.route=-1.5 -4.25 -1.5 -1.5 -4.25 -1.5\" --out " + dir);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  auto m = readFlatJson(dir + "/metrics.json");
-  EXPECT_EQ(m["reason"], "done");
+  auto m = completedMapDrive(" --set \"mapping.route=-1.5 -4.25 -1.5 -1.5 -4.25 -1.5\"", dir);
+  ASSERT_FALSE(m.empty());
   EXPECT_EQ(m["waypoints_reached"], "3");
-  EXPECT_EQ(m["collisions"], "0");
-  EXPECT_EQ(m["lost_frames"], "0");
   EXPECT_EQ(m["frames_mapped"], m["frames"]);
   EXPECT_LT(std::stod(m["ate_rmse_m"]), 0.03);
   // The grid's poses (the frames at their keyframe anchors after the full BA) are as good.
@@ -66,15 +88,8 @@ TEST(MapCommand, ShortDriveMapsTheTablesItPasses) {
   EXPECT_EQ(differ, 0u);
   // Each of the four tables next to the route: one rectangle within 10 cm (centre and size).
   const auto found = obstacleRows(readFile(dir + "/obstacles.csv"));
-  for (const auto& [tx, ty] : std::vector<std::pair<double, double>>{{-3, -3}, {0, -3}, {-3, 0}, {0, 0}}) {
-    double best = 1e9;
-    Rect bestRect{};
-    for (const Rect& f : found)
-      if (std::hypot(f.x - tx, f.y - ty) < best) best = std::hypot(f.x - tx, f.y - ty), bestRect = f;
-    EXPECT_LT(best, 0.10) << "table at " << tx << ", " << ty;
-    EXPECT_NEAR(bestRect.length, 1.0, 0.10);
-    EXPECT_NEAR(bestRect.width, 1.0, 0.10);
-  }
+  for (const auto& [tx, ty] : std::vector<std::pair<double, double>>{{-3, -3}, {0, -3}, {-3, 0}, {0, 0}})
+    expectTableMapped(found, tx, ty, 0.10, 0.10);
   // run --atlas: the planners see the mapped obstacles (t1's path runs between the mapped tables).
   const CliResult run = runLightnav("run " + kRoom + " --target t1 --atlas " + dir + " --out " + dir + "-run");
   ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -113,4 +128,27 @@ TEST(MapCommand, BadRoutesAreBadInput) {
   EXPECT_FALSE(pathExists(dir + "/a"));
   EXPECT_FALSE(pathExists(dir + "/b"));
   EXPECT_FALSE(pathExists(dir + "/c"));
+}
+
+// Issue 6's mapping figures on the default route (the whole room, about 94 m, 6400 frames; the
+// tracker's poses only): all nine tables, each within 5 cm (centre) and 10 cm (size) of the truth,
+// the occupied cells' IoU with the true footprints at least 0.9. Measured 2026-12-21: IoU 0.948,
+// 3.2 cm, 6 cm (docs/mapping.md).
+TEST(MapCommand, DefaultRouteMapsTheWholeRoomWithinTheBounds) {
+#ifdef __SANITIZE_ADDRESS__
+  GTEST_SKIP() << "the whole-room drive takes about 95 s in Release, far longer under ASan+UBSan; the "
+                  "Release suite runs it";
+#endif
+  const std::string dir = scratchDir("map_default") + "/m";
+  auto m = completedMapDrive("", dir);
+  ASSERT_FALSE(m.empty());
+  EXPECT_EQ(m["obstacles_found"], "9");
+  EXPECT_GE(std::stod(m["occupied_iou"]), 0.9);
+  EXPECT_LE(std::stod(m["max_centre_error_m"]), 0.05);
+  EXPECT_LE(std::stod(m["max_size_error_m"]), 0.10);
+  // The same from the obstacles file: one rectangle per table, where the table is.
+  const std::vector<Rect> found = obstacleRows(readFile(dir + "/obstacles.csv"));
+  EXPECT_EQ(found.size(), 9u);
+  for (double tx : {-3.0, 0.0, 3.0})
+    for (double ty : {-3.0, 0.0, 3.0}) expectTableMapped(found, tx, ty, 0.05, 0.10);
 }

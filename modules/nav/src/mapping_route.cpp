@@ -1,7 +1,9 @@
 #include "lightnav/nav/mapping_route.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 
 #include "lightnav/common/text.h"
 
@@ -28,12 +30,71 @@ std::vector<double> laneOffsets(double half, double spacing) {
   return out;
 }
 
+
+// The default route's loop along the walls: the rectangle |x| = hx, |y| = hy, counter-clockwise from
+// the corner nearest `start`, by arc length s in [0, length).
+class WallLoop {
+ public:
+  WallLoop(double hx, double hy, const Vec2& start) {
+    const Vec2 ccw[4] = {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};
+    int first = 0;
+    for (int i = 1; i < 4; ++i)
+      if ((ccw[i] - start).norm() < (ccw[first] - start).norm()) first = i;
+    for (int k = 0; k < 4; ++k) corners_[k] = ccw[(first + k) % 4];
+    for (int k = 0; k < 4; ++k) length_ += side(k);
+  }
+  double length() const { return length_; }
+  const Vec2& first() const { return corners_[0]; }
+  // The arc length of a point on the loop (the nearest point of it, for one off it).
+  double arcOf(const Vec2& p) const {
+    double s = 0, best = std::numeric_limits<double>::infinity(), arc = 0;
+    for (int k = 0; k < 4; ++k) {
+      const Vec2 a = corners_[k], d = corners_[(k + 1) % 4] - a;
+      const double t = std::clamp((p - a).dot(d) / d.dot(d), 0.0, 1.0);
+      const double dist = (a + d * t - p).norm();
+      if (dist < best) best = dist, arc = s + t * side(k);
+      s += side(k);
+    }
+    return arc;
+  }
+  // How far along the loop (counter-clockwise) `to` lies ahead of `from`, in [0, length).
+  double ahead(double from, double to) const {
+    const double d = std::fmod(to - from, length_);
+    return d < 0 ? d + length_ : d;
+  }
+  // Appends the waypoints of driving along the loop from arc `from` to arc `to` (to >= from, may
+  // exceed one turn's length): the corners passed, then the point at `to`.
+  void follow(double from, double to, std::vector<Vec2>& out) const {
+    double s = std::floor(from / length_) * length_;
+    while (s < to)
+      for (int k = 0; k < 4 && s < to; ++k) {
+        s += side(k);
+        if (s > from + 1e-9 && s < to - 1e-9) out.push_back(corners_[(k + 1) % 4]);
+      }
+    out.push_back(pointAt(to));
+  }
+
+ private:
+  double side(int k) const { return (corners_[(k + 1) % 4] - corners_[k]).norm(); }
+  Vec2 pointAt(double arc) const {
+    double s = ahead(0, arc);
+    for (int k = 0; k < 4; ++k) {
+      if (s <= side(k) + 1e-12) return corners_[k] + (corners_[(k + 1) % 4] - corners_[k]) * (s / side(k));
+      s -= side(k);
+    }
+    return corners_[0];
+  }
+  Vec2 corners_[4];
+  double length_ = 0;
+};
+
 }  // namespace
 
 MappingRouteOptions MappingRouteOptions::readFrom(ConfigSection& sec, const world::Scenario& s) {
   MappingRouteOptions o;
   o.route_margin = sec.number("route_margin", o.route_margin, NumberRule::positiveValue());
   o.lane_spacing = sec.number("lane_spacing", o.lane_spacing, NumberRule::positiveValue());
+  o.closing_length = sec.number("closing_length", o.closing_length, NumberRule::between(0, 100));
   const std::vector<double> xy = sec.numbers("route", {}, 0, 2000, "x1 y1 x2 y2 ... (m)");
   if (xy.size() % 2 != 0) sec.fail("route", "needs pairs of numbers (x y), got " + std::to_string(xy.size()) + " numbers");
   for (std::size_t i = 0; i + 1 < xy.size(); i += 2) {
@@ -49,30 +110,44 @@ MappingRouteOptions MappingRouteOptions::readFrom(ConfigSection& sec, const worl
 std::vector<Vec2> mappingRoute(const world::Scenario& s, const MappingRouteOptions& o) {
   if (!o.route.empty()) return o.route;
   const double hx = s.room.size_x / 2 - o.route_margin, hy = s.room.size_y / 2 - o.route_margin;
-  std::vector<Vec2> candidates;
-  // The loop along the walls, starting at the corner nearest the start, counter-clockwise.
-  const Vec2 corners[4] = {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};
-  const Vec2 start = s.car.start.position();
-  int first = 0;
-  for (int i = 1; i < 4; ++i)
-    if ((corners[i] - start).norm() < (corners[first] - start).norm()) first = i;
-  for (int k = 0; k <= 4; ++k) candidates.push_back(corners[(first + k) % 4]);
-  // Lanes along y at each x offset (alternating direction), then along x at each y offset.
-  bool up = true;
-  for (double x : laneOffsets(hx, o.lane_spacing)) {
-    candidates.push_back({x, up ? -hy : hy});
-    candidates.push_back({x, up ? hy : -hy});
-    up = !up;
+  if (hx <= 0 || hy <= 0) return {};  // the margin leaves no room for a loop
+  const WallLoop loop(hx, hy, s.car.start.position());
+  // The loop along the walls, from the corner nearest the start round to it again.
+  std::vector<Vec2> candidates{loop.first()};
+  loop.follow(0, loop.length(), candidates);
+  // The lanes: across the room along y at each x offset, then along x at each y offset.
+  std::vector<std::array<Vec2, 2>> lanes;
+  for (double x : laneOffsets(hx, o.lane_spacing)) lanes.push_back({Vec2{x, -hy}, Vec2{x, hy}});
+  for (double y : laneOffsets(hy, o.lane_spacing)) lanes.push_back({Vec2{-hx, y}, Vec2{hx, y}});
+  // Each lane is entered from the loop at the first of its ends ahead (counter-clockwise), and after
+  // it the car goes on along the loop the way the loop went, at least `closing_length`: what it sees
+  // there it saw before from the same side, so the tracker closes a loop at the end of every lane
+  // (a lane driven once keeps its drift otherwise: measured, up to 9 cm and 1.7 degrees,
+  // docs/mapping.md).
+  double at = 0;  // where on the loop the car is (arc length)
+  for (bool first = true; !lanes.empty(); first = false) {
+    const double least = first ? 0.0 : o.closing_length;  // the loop itself came before the first
+    std::size_t best = 0;
+    int bestEnd = 0;
+    double bestAhead = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < lanes.size(); ++k)
+      for (int e = 0; e < 2; ++e) {
+        double ahead = loop.ahead(at, loop.arcOf(lanes[k][std::size_t(e)]));
+        while (ahead < least) ahead += loop.length();
+        if (ahead < bestAhead) bestAhead = ahead, best = k, bestEnd = e;
+      }
+    const Vec2 exit = lanes[best][std::size_t(1 - bestEnd)];
+    loop.follow(at, at + bestAhead, candidates);  // to the lane's entry
+    candidates.push_back(exit);
+    at = loop.arcOf(exit);
+    lanes.erase(lanes.begin() + long(best));
   }
-  bool right = true;
-  for (double y : laneOffsets(hy, o.lane_spacing)) {
-    candidates.push_back({right ? -hx : hx, y});
-    candidates.push_back({right ? hx : -hx, y});
-    right = !right;
-  }
+  // Round the loop to its first corner, the start's, and `closing_length` on: the last loop closure
+  // where the map began.
+  loop.follow(at, at + loop.ahead(at, 0) + o.closing_length, candidates);
   // Free waypoints only, none right where the car already is.
   std::vector<Vec2> route;
-  Vec2 last = start;
+  Vec2 last = s.car.start.position();
   for (const Vec2& p : candidates) {
     if (blocked(s, p, s.car.safe_radius) || (p - last).norm() < 0.5) continue;
     route.push_back(p);
