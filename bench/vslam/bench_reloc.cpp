@@ -7,7 +7,8 @@
 // share within 5 cm and 2 degrees. The atlas is built on first use (a few minutes) and cached in
 // $LIGHTNAV_ATLAS_CACHE (default build dir/bench_atlas; a `lightnav map` output directory works too:
 // its atlas.bin is read). The quality pass also runs each query with the bounded turn search of
-// `run --atlas` (views 10 degrees apart, at most a full turn) and reports that success rate.
+// `run --atlas` (a view every degree, at most a full turn: `run` turns at 0.5 rad/s and sees a frame
+// every 0.95 degrees) and reports that success rate.
 //   taskset -c 0 bench_reloc --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -21,6 +22,9 @@
 #include "paper_room_atlas.h"
 
 namespace {
+
+// The turn search's step between views (deg): `run`'s (0.5 rad/s at 30 frames/s: 0.95 degrees).
+constexpr double kTurnStepDeg = 1.0;
 
 using namespace lightnav;
 using namespace lightnav::vslam;
@@ -78,14 +82,14 @@ struct Data {
       std::sort(v.begin(), v.end());
       return v[std::min(v.size() - 1, std::size_t(p * double(v.size())))];
     };
-    // With the bounded turn search of `run --atlas` (views every 10 degrees, at most a full turn).
+    // With the bounded turn search of `run --atlas` (a view every degree, at most a full turn).
     int turnOk = 0, turnGood = 0;
     std::vector<double> turned;
     for (std::size_t q = 0; q < poses.size(); ++q) {
       Tracker t(cam, TrackerOptions(), atlas, 1);
       render::Pose3 at;
       double deg = 0;
-      const FrameResult r = paper_room::relocalizeTurning(t, renderer, poses[q], 10.0, 200000 + 1000 * q, at, deg);
+      const FrameResult r = paper_room::relocalizeTurning(t, renderer, poses[q], kTurnStepDeg, 200000 + 1000 * q, at, deg);
       if (!r.relocalized) continue;
       const paper_room::PoseError err = paper_room::poseError(r.T_wc, opticalPoseInWorld(at));
       ++turnOk, turnGood += err.within(0.05, 2.0), turned.push_back(deg);

@@ -130,14 +130,14 @@ TEST(MapCommand, BadRoutesAreBadInput) {
   EXPECT_FALSE(pathExists(dir + "/c"));
 }
 
-// Issue 6's mapping figures on the default route (the whole room, about 94 m, 6400 frames; the
-// tracker's poses only): all nine tables, each within 5 cm (centre) and 10 cm (size) of the truth,
-// the occupied cells' IoU with the true footprints at least 0.9. Measured 2026-12-21: IoU 0.948,
-// 3.2 cm, 6 cm (docs/mapping.md).
+// Issue 6's mapping figures on the default route (the whole room, every lane both ways: 173 m,
+// 11700 frames; the tracker's poses only): all nine tables, each within 5 cm (centre) and 10 cm
+// (size) of the truth, the occupied cells' IoU with the true footprints at least 0.9. Measured
+// 2026-12-21: IoU 0.944, 2.0 cm, 6.0 cm (docs/mapping.md).
 TEST(MapCommand, DefaultRouteMapsTheWholeRoomWithinTheBounds) {
 #ifdef __SANITIZE_ADDRESS__
-  GTEST_SKIP() << "the whole-room drive takes about 95 s in Release, far longer under ASan+UBSan; the "
-                  "Release suite runs it";
+  GTEST_SKIP() << "the whole-room drive takes about 3 minutes in Release, far longer under ASan+UBSan; "
+                  "the Release suite runs it";
 #endif
   const std::string dir = scratchDir("map_default") + "/m";
   auto m = completedMapDrive("", dir);

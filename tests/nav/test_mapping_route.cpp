@@ -2,6 +2,9 @@
 // radius), the loop along the walls first, then lanes through the aisles; a given route is kept.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <map>
+
 #include "lightnav/common/error.h"
 #include "lightnav/nav/mapping_route.h"
 #include "lightnav/world/scenario_loader.h"
@@ -29,8 +32,8 @@ TEST(MappingRoute, DefaultRouteIsFreeAndCoversTheLoopAndTheAisles) {
   // Lanes at x = +-1.5 (the aisles between the tables' columns) and y = +-1.5.
   int aisleX = 0, aisleY = 0;
   for (const Vec2& p : route) aisleX += std::abs(std::abs(p.x) - 1.5) < 1e-9, aisleY += std::abs(std::abs(p.y) - 1.5) < 1e-9;
-  EXPECT_EQ(aisleX, 4);
-  EXPECT_EQ(aisleY, 4);
+  EXPECT_EQ(aisleX, 8);  // each lane both ways (lane_passes = 2)
+  EXPECT_EQ(aisleY, 8);
 }
 
 TEST(MappingRoute, GivenRouteIsKeptAndCheckedAgainstTheObstacles) {
@@ -48,34 +51,65 @@ TEST(MappingRoute, GivenRouteIsKeptAndCheckedAgainstTheObstacles) {
 // clockwise), so it sees again what the loop saw from there and the tracker can close a loop; the
 // route ends closing_length (5 m) past the start's corner, on the loop's first wall.
 TEST(MappingRoute, EveryLaneGoesOnAlongTheLoopTheWayTheLoopWent) {
-  const world::Scenario s = paperRoom();
-  ConfigSection sec = s.config.section("mapping");
-  const auto route = nav::mappingRoute(s, nav::MappingRouteOptions::readFrom(sec, s));
-  const double h = 4.25;  // the loop's half size: 5 m - route_margin 0.75
-  auto onWall = [&](const Vec2& p) { return std::abs(std::abs(p.x) - h) < 1e-9 || std::abs(std::abs(p.y) - h) < 1e-9; };
-  // The loop's way at a point of it (not a corner): south wall +x, east +y, north -x, west -y.
-  auto loopWay = [&](const Vec2& p) -> Vec2 {
-    if (std::abs(p.y + h) < 1e-9) return {1, 0};
-    if (std::abs(p.x - h) < 1e-9) return {0, 1};
-    if (std::abs(p.y - h) < 1e-9) return {-1, 0};
-    return {0, -1};
-  };
-  int lanes = 0;
-  for (std::size_t i = 1; i + 1 < route.size(); ++i) {
-    const Vec2 a = route[i - 1], b = route[i], c = route[i + 1];
-    const bool acrossTheRoom = std::abs(a.x - b.x) > 2 * h - 1e-9 || std::abs(a.y - b.y) > 2 * h - 1e-9;
-    const bool lane = acrossTheRoom && std::abs(std::abs(b.x) - h) + std::abs(std::abs(b.y) - h) > 1e-9;  // not a corner
-    if (!lane) continue;
-    ++lanes;
-    ASSERT_TRUE(onWall(b)) << "lane " << lanes << " ends on the loop";
-    const Vec2 on = c - b;
-    EXPECT_GT(on.dot(loopWay(b)), 1.0) << "after lane " << lanes << " the car goes on the loop's way, > 1 m";
-    EXPECT_NEAR(std::abs(on.cross(loopWay(b))), 0.0, 1e-9) << "along the wall, after lane " << lanes;
+  for (int passes : {1, 2}) {
+    const world::Scenario s = paperRoom({{"mapping", "lane_passes", std::to_string(passes)}});
+    ConfigSection sec = s.config.section("mapping");
+    const auto route = nav::mappingRoute(s, nav::MappingRouteOptions::readFrom(sec, s));
+    const double h = 4.25;  // the loop's half size: 5 m - route_margin 0.75
+    auto onWall = [&](const Vec2& p) {
+      return std::abs(std::abs(p.x) - h) < 1e-9 || std::abs(std::abs(p.y) - h) < 1e-9;
+    };
+    // The loop's way at a point of it (not a corner): south wall +x, east +y, north -x, west -y.
+    auto loopWay = [&](const Vec2& p) -> Vec2 {
+      if (std::abs(p.y + h) < 1e-9) return {1, 0};
+      if (std::abs(p.x - h) < 1e-9) return {0, 1};
+      if (std::abs(p.y - h) < 1e-9) return {-1, 0};
+      return {0, -1};
+    };
+    int lanes = 0;
+    for (std::size_t i = 1; i + 1 < route.size(); ++i) {
+      const Vec2 a = route[i - 1], b = route[i], c = route[i + 1];
+      const bool acrossTheRoom = std::abs(a.x - b.x) > 2 * h - 1e-9 || std::abs(a.y - b.y) > 2 * h - 1e-9;
+      const bool corner = std::abs(std::abs(b.x) - h) + std::abs(std::abs(b.y) - h) < 1e-9;
+      const bool lane = acrossTheRoom && !corner;
+      if (!lane) continue;
+      ++lanes;
+      ASSERT_TRUE(onWall(b)) << "lane " << lanes << " ends on the loop";
+      const Vec2 on = c - b;
+      EXPECT_GT(on.dot(loopWay(b)), 1.0) << "after lane " << lanes << " the car goes on the loop's way, > 1 m";
+      EXPECT_NEAR(std::abs(on.cross(loopWay(b))), 0.0, 1e-9) << "along the wall, after lane " << lanes;
+    }
+    EXPECT_EQ(lanes, 4 * passes);
+    ASSERT_GE(route.size(), 2u);
+    EXPECT_NEAR(route[route.size() - 2].x, -h, 1e-9);  // back at the start's corner ...
+    EXPECT_NEAR(route[route.size() - 2].y, -h, 1e-9);
+    EXPECT_NEAR(route.back().x, -h + 5.0, 1e-9);  // ... and on along the south wall, as the loop began
+    EXPECT_NEAR(route.back().y, -h, 1e-9);
   }
-  EXPECT_EQ(lanes, 4);
-  ASSERT_GE(route.size(), 2u);
-  EXPECT_NEAR(route[route.size() - 2].x, -h, 1e-9);  // back at the start's corner ...
-  EXPECT_NEAR(route[route.size() - 2].y, -h, 1e-9);
-  EXPECT_NEAR(route.back().x, -h + 5.0, 1e-9);  // ... and on along the south wall, as the loop began
-  EXPECT_NEAR(route.back().y, -h, 1e-9);
+}
+
+// lane_passes = 2 (the default): every lane is driven both ways, once each; 1: each lane once.
+TEST(MappingRoute, LanePassesDriveEachLaneOnceOrBothWays) {
+  for (int passes : {1, 2}) {
+    const world::Scenario s = paperRoom({{"mapping", "lane_passes", std::to_string(passes)}});
+    ConfigSection sec = s.config.section("mapping");
+    const auto route = nav::mappingRoute(s, nav::MappingRouteOptions::readFrom(sec, s));
+    const double h = 4.25;
+    std::map<std::pair<long, long>, int> driven;  // (from, to) of each lane, in cm
+    for (std::size_t i = 1; i < route.size(); ++i) {
+      const Vec2 a = route[i - 1], b = route[i];
+      const bool corner = std::abs(std::abs(b.x) - h) + std::abs(std::abs(b.y) - h) < 1e-9;
+      if (corner || (std::abs(a.x - b.x) < 2 * h - 1e-9 && std::abs(a.y - b.y) < 2 * h - 1e-9)) continue;
+      const auto key = [](const Vec2& p) { return std::lround(100 * p.x) * 100000 + std::lround(100 * p.y); };
+      ++driven[{key(a), key(b)}];
+    }
+    EXPECT_EQ(driven.size(), std::size_t(4 * passes)) << passes << " pass(es)";
+    for (const auto& [lane, count] : driven) {
+      EXPECT_EQ(count, 1) << passes << " pass(es)";
+      EXPECT_EQ(driven.count({lane.second, lane.first}), std::size_t(passes - 1)) << passes << " pass(es)";
+    }
+  }
+  const world::Scenario bad = paperRoom({{"mapping", "lane_passes", "3"}});
+  ConfigSection badSec = bad.config.section("mapping");
+  EXPECT_THROW(nav::MappingRouteOptions::readFrom(badSec, bad), Error);
 }

@@ -30,7 +30,6 @@ std::vector<double> laneOffsets(double half, double spacing) {
   return out;
 }
 
-
 // The default route's loop along the walls: the rectangle |x| = hx, |y| = hy, counter-clockwise from
 // the corner nearest `start`, by arc length s in [0, length).
 class WallLoop {
@@ -88,6 +87,32 @@ class WallLoop {
   double length_ = 0;
 };
 
+// A default lane across the room: its two ends on the loop, and the one it must be entered at (-1:
+// either; its second pass: the other).
+struct Lane {
+  std::array<Vec2, 2> ends;
+  int entry = -1;
+};
+
+// Which lane's end the car meets first driving on along the loop from arc `at`, at least `least`
+// ahead (an end nearer than that counts a lap later).
+struct LaneEntry {
+  std::size_t lane = 0;
+  int end = 0;
+  double ahead = 0;  // (m) along the loop from `at`
+};
+LaneEntry nearestEntryAhead(const WallLoop& loop, const std::vector<Lane>& lanes, double at, double least) {
+  LaneEntry best{0, 0, std::numeric_limits<double>::infinity()};
+  for (std::size_t k = 0; k < lanes.size(); ++k)
+    for (int e = 0; e < 2; ++e) {
+      if (lanes[k].entry >= 0 && lanes[k].entry != e) continue;
+      double ahead = loop.ahead(at, loop.arcOf(lanes[k].ends[std::size_t(e)]));
+      while (ahead < least) ahead += loop.length();
+      if (ahead < best.ahead) best = {k, e, ahead};
+    }
+  return best;
+}
+
 }  // namespace
 
 MappingRouteOptions MappingRouteOptions::readFrom(ConfigSection& sec, const world::Scenario& s) {
@@ -95,6 +120,7 @@ MappingRouteOptions MappingRouteOptions::readFrom(ConfigSection& sec, const worl
   o.route_margin = sec.number("route_margin", o.route_margin, NumberRule::positiveValue());
   o.lane_spacing = sec.number("lane_spacing", o.lane_spacing, NumberRule::positiveValue());
   o.closing_length = sec.number("closing_length", o.closing_length, NumberRule::between(0, 100));
+  o.lane_passes = int(sec.integer("lane_passes", o.lane_passes, 1, 2));
   const std::vector<double> xy = sec.numbers("route", {}, 0, 2000, "x1 y1 x2 y2 ... (m)");
   if (xy.size() % 2 != 0) sec.fail("route", "needs pairs of numbers (x y), got " + std::to_string(xy.size()) + " numbers");
   for (std::size_t i = 0; i + 1 < xy.size(); i += 2) {
@@ -116,31 +142,26 @@ std::vector<Vec2> mappingRoute(const world::Scenario& s, const MappingRouteOptio
   std::vector<Vec2> candidates{loop.first()};
   loop.follow(0, loop.length(), candidates);
   // The lanes: across the room along y at each x offset, then along x at each y offset.
-  std::vector<std::array<Vec2, 2>> lanes;
-  for (double x : laneOffsets(hx, o.lane_spacing)) lanes.push_back({Vec2{x, -hy}, Vec2{x, hy}});
-  for (double y : laneOffsets(hy, o.lane_spacing)) lanes.push_back({Vec2{-hx, y}, Vec2{hx, y}});
+  std::vector<Lane> lanes;
+  for (double x : laneOffsets(hx, o.lane_spacing)) lanes.push_back({{Vec2{x, -hy}, Vec2{x, hy}}});
+  for (double y : laneOffsets(hy, o.lane_spacing)) lanes.push_back({{Vec2{-hx, y}, Vec2{hx, y}}});
   // Each lane is entered from the loop at the first of its ends ahead (counter-clockwise), and after
   // it the car goes on along the loop the way the loop went, at least `closing_length`: what it sees
   // there it saw before from the same side, so the tracker closes a loop at the end of every lane
   // (a lane driven once keeps its drift otherwise: measured, up to 9 cm and 1.7 degrees,
   // docs/mapping.md).
   double at = 0;  // where on the loop the car is (arc length)
-  for (bool first = true; !lanes.empty(); first = false) {
-    const double least = first ? 0.0 : o.closing_length;  // the loop itself came before the first
-    std::size_t best = 0;
-    int bestEnd = 0;
-    double bestAhead = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < lanes.size(); ++k)
-      for (int e = 0; e < 2; ++e) {
-        double ahead = loop.ahead(at, loop.arcOf(lanes[k][std::size_t(e)]));
-        while (ahead < least) ahead += loop.length();
-        if (ahead < bestAhead) bestAhead = ahead, best = k, bestEnd = e;
-      }
-    const Vec2 exit = lanes[best][std::size_t(1 - bestEnd)];
-    loop.follow(at, at + bestAhead, candidates);  // to the lane's entry
+  for (bool firstLane = true; !lanes.empty(); firstLane = false) {
+    const double least = firstLane ? 0.0 : o.closing_length;  // the loop itself came before the first
+    const LaneEntry next = nearestEntryAhead(loop, lanes, at, least);
+    const Lane lane = lanes[next.lane];
+    const Vec2 exit = lane.ends[std::size_t(1 - next.end)];
+    loop.follow(at, at + next.ahead, candidates);  // to the lane's entry
     candidates.push_back(exit);
     at = loop.arcOf(exit);
-    lanes.erase(lanes.begin() + long(best));
+    lanes.erase(lanes.begin() + long(next.lane));
+    // Both ways: the same lane again later, entered at its other end (its other side's views).
+    if (o.lane_passes == 2 && lane.entry < 0) lanes.push_back({lane.ends, 1 - next.end});
   }
   // Round the loop to its first corner, the start's, and `closing_length` on: the last loop closure
   // where the map began.

@@ -2,8 +2,8 @@
 // The route of a mapping drive (`lightnav map`): the waypoints the car visits in turn, from the
 // scenario's `[mapping] route = x1 y1 x2 y2 ...` (m), or by default a loop along the walls at
 // `route_margin` from them (counter-clockwise), then lanes across the room `lane_spacing` apart
-// (centred on the room's centre line, both directions), so every wall and every side of the
-// obstacles is seen from a few metres. Each lane is entered from the loop and left onto it the way
+// (centred on the room's centre line), each both ways by default (`lane_passes`), so every wall and
+// every side of the obstacles is seen from a few metres. Each lane is entered from the loop and left onto it the way
 // the loop went, and the car goes on along the loop at least `closing_length` before the next lane
 // and past the start at the end: views the loop saw from the same side, where the tracker closes
 // loops (a lane driven once would keep its drift). Default waypoints inside an obstacle's footprint
@@ -22,6 +22,7 @@ struct MappingRouteOptions {
   double lane_spacing = 3.0;   // (m) distance between the default lanes
   double closing_length = 5.0; // (m) the default route goes on along the loop at least this far after
                                // each lane and past the start at the end (views seen before: loops close)
+  int lane_passes = 2;         // default lanes driven 2: both ways (more viewpoints to relocalise from), 1: once
 
   // Reads route, route_margin, lane_spacing, closing_length from `section` ([mapping]; other keys are left to
   // mapping::MappingOptions). Throws lightnav::Error naming the key for a bad value.
