@@ -15,6 +15,16 @@ namespace {
 world::Scenario paperRoom(const std::vector<world::ConfigOverride>& o = {}) {
   return world::loadScenario(std::string(LIGHTNAV_SOURCE_DIR) + "/scenarios/paper_room.ini", o);
 }
+
+constexpr double kLoopHalf = 4.25;  // the default loop's half size: 5 m - route_margin 0.75
+
+// A leg a -> b of the default route is a lane: across the room, ending on a wall but not in a corner.
+bool isLane(const Vec2& a, const Vec2& b) {
+  const double h = kLoopHalf;
+  const bool acrossTheRoom = std::abs(a.x - b.x) > 2 * h - 1e-9 || std::abs(a.y - b.y) > 2 * h - 1e-9;
+  const bool corner = std::abs(std::abs(b.x) - h) + std::abs(std::abs(b.y) - h) < 1e-9;
+  return acrossTheRoom && !corner;
+}
 }  // namespace
 
 TEST(MappingRoute, DefaultRouteIsFreeAndCoversTheLoopAndTheAisles) {
@@ -55,7 +65,7 @@ TEST(MappingRoute, EveryLaneGoesOnAlongTheLoopTheWayTheLoopWent) {
     const world::Scenario s = paperRoom({{"mapping", "lane_passes", std::to_string(passes)}});
     ConfigSection sec = s.config.section("mapping");
     const auto route = nav::mappingRoute(s, nav::MappingRouteOptions::readFrom(sec, s));
-    const double h = 4.25;  // the loop's half size: 5 m - route_margin 0.75
+    const double h = kLoopHalf;
     auto onWall = [&](const Vec2& p) {
       return std::abs(std::abs(p.x) - h) < 1e-9 || std::abs(std::abs(p.y) - h) < 1e-9;
     };
@@ -68,11 +78,8 @@ TEST(MappingRoute, EveryLaneGoesOnAlongTheLoopTheWayTheLoopWent) {
     };
     int lanes = 0;
     for (std::size_t i = 1; i + 1 < route.size(); ++i) {
-      const Vec2 a = route[i - 1], b = route[i], c = route[i + 1];
-      const bool acrossTheRoom = std::abs(a.x - b.x) > 2 * h - 1e-9 || std::abs(a.y - b.y) > 2 * h - 1e-9;
-      const bool corner = std::abs(std::abs(b.x) - h) + std::abs(std::abs(b.y) - h) < 1e-9;
-      const bool lane = acrossTheRoom && !corner;
-      if (!lane) continue;
+      const Vec2 b = route[i], c = route[i + 1];
+      if (!isLane(route[i - 1], b)) continue;
       ++lanes;
       ASSERT_TRUE(onWall(b)) << "lane " << lanes << " ends on the loop";
       const Vec2 on = c - b;
@@ -94,12 +101,10 @@ TEST(MappingRoute, LanePassesDriveEachLaneOnceOrBothWays) {
     const world::Scenario s = paperRoom({{"mapping", "lane_passes", std::to_string(passes)}});
     ConfigSection sec = s.config.section("mapping");
     const auto route = nav::mappingRoute(s, nav::MappingRouteOptions::readFrom(sec, s));
-    const double h = 4.25;
     std::map<std::pair<long, long>, int> driven;  // (from, to) of each lane, in cm
     for (std::size_t i = 1; i < route.size(); ++i) {
       const Vec2 a = route[i - 1], b = route[i];
-      const bool corner = std::abs(std::abs(b.x) - h) + std::abs(std::abs(b.y) - h) < 1e-9;
-      if (corner || (std::abs(a.x - b.x) < 2 * h - 1e-9 && std::abs(a.y - b.y) < 2 * h - 1e-9)) continue;
+      if (!isLane(a, b)) continue;
       const auto key = [](const Vec2& p) { return std::lround(100 * p.x) * 100000 + std::lround(100 * p.y); };
       ++driven[{key(a), key(b)}];
     }

@@ -46,17 +46,17 @@ void SimulatedCar::waitForNextCycle(double period) {
   // first physics step of a car turning on the spot, it had shown the tracker, started at the start
   // pose, a view already 0.4 degrees further round: `lightnav map`'s whole map came out rotated by
   // that about the start (2026-12-21, docs/mapping.md).
-  afterStep(0.0, false);
+  captureAndObserve(0.0, false);
   const int steps = std::max(1, int(std::lround(period / physics_dt_)));
   for (int i = 0; i < steps; ++i) {
     sim_.step(period / steps);
-    afterStep(period / steps, true);
+    captureAndObserve(period / steps, true);
   }
 }
 
-void SimulatedCar::afterStep(double dt, bool observeEmpty) {
+void SimulatedCar::captureAndObserve(double dt, bool observeWithoutFrame) {
   const render::RgbdFrame* f = captureIfDue();
-  if (observer_ && (f || observeEmpty)) observer_(sim_, dt, f);
+  if (observer_ && (f || observeWithoutFrame)) observer_(sim_, dt, f);
   if (f && !queue_frames_) {
     spare_.push_back(std::move(queue_.back()));
     queue_.pop_back();

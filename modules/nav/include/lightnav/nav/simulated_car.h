@@ -47,8 +47,9 @@ class SimulatedCar : public RobotInterface {
 
  private:
   const render::RgbdFrame* captureIfDue();
-  // Captures a frame if one is due and shows it to the observer; `dt`: the step just taken (0: none).
-  void afterStep(double dt, bool observeEmpty);
+  // Captures a frame if one is due and shows it to the observer with `dt`, the step just taken (0:
+  // none; then the observer hears only of a frame).
+  void captureAndObserve(double dt, bool observeWithoutFrame);
 
   sim::Simulator& sim_;
   double physics_dt_;
