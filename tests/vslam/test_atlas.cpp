@@ -303,6 +303,46 @@ TEST(Relocalization, PoseOnOnePlaneAloneIsRefused) {
   EXPECT_GT(acceptedWith, 30);
 }
 
+// The free-space check (reloc_max_see_through). Views at route poses, each also with its depth
+// image changed the way an alias looks: the readings beyond the view's median pushed 2 m farther
+// (the same near features, the room around them elsewhere). Without the check the near features
+// alone relocalise some of the changed views; with it none, while it refuses no unchanged view.
+TEST(Relocalization, PoseWhoseDepthSeesThroughTheMapIsRefused) {
+  Shared& s = shared();
+  const RgbdCamera cam = cameraFor(s.renderer.intrinsics());
+  TrackerOptions noCheck;
+  noCheck.reloc.max_see_through = 1.0;
+  int views = 0, rightWith = 0, rightWithout = 0, changedWith = 0, changedWithout = 0;
+  render::RgbdFrame f;
+  for (std::size_t k = 0; k < s.run.truth.size(); k += 20) {
+    s.renderer.renderFromPose(sensorPoseOfOptical(s.run.truth[k].T_wc), 0, 400000 + k, f);
+    const RgbdInput in = inputFromFrame(f);
+    RgbdInput changed = in;
+    std::vector<std::uint16_t> valid;
+    for (std::uint16_t d : in.depth)
+      if (d > 0) valid.push_back(d);
+    if (valid.empty()) continue;
+    std::nth_element(valid.begin(), valid.begin() + valid.size() / 2, valid.end());
+    const std::uint16_t median = valid[valid.size() / 2];
+    for (std::uint16_t& d : changed.depth)
+      if (d > median) d = std::uint16_t(std::min(65535.0, d + 2.0 * cam.depth_factor));
+    ++views;
+    const auto relocalised = [&](const TrackerOptions& o, const RgbdInput& frame) {
+      Tracker t(cam, o, s.refined, 1);
+      return t.track(frame).relocalized;
+    };
+    rightWith += relocalised(TrackerOptions(), in), rightWithout += relocalised(noCheck, in);
+    changedWith += relocalised(TrackerOptions(), changed), changedWithout += relocalised(noCheck, changed);
+  }
+  std::printf("route views: %d; relocalised with the free-space check %d, without %d; with the far depth moved: with %d, without %d\n",
+              views, rightWith, rightWithout, changedWith, changedWithout);
+  // Measured: 68 views; 57 relocalised with and without the check; changed: none with it, 39 without.
+  EXPECT_EQ(changedWith, 0);
+  EXPECT_GE(changedWithout, 3);
+  EXPECT_EQ(rightWith, rightWithout);
+  EXPECT_GT(rightWith, views / 2);
+}
+
 TEST(Relocalization, OptionsAreReadAndValidated) {
   using namespace lightnav;
   Config ok;
@@ -310,14 +350,17 @@ TEST(Relocalization, OptionsAreReadAndValidated) {
   ok.set("vslam", "reloc_min_inliers", "40");
   ok.set("vslam", "reloc_ratio", "0.7");
   ok.set("vslam", "reloc_min_spread", "0.05");
+  ok.set("vslam", "reloc_max_see_through", "0.1");
   const vslam::TrackerOptions o = vslam::TrackerOptions::load(ok);
   EXPECT_EQ(o.reloc.candidates, 3);
   EXPECT_EQ(o.reloc.min_inliers, 40);
   EXPECT_EQ(o.reloc.ratio, 0.7);
   EXPECT_EQ(o.reloc.min_spread, 0.05);
+  EXPECT_EQ(o.reloc.max_see_through, 0.1);
   for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
            {"reloc_candidates", "0"}, {"reloc_min_inliers", "2"}, {"reloc_ratio", "1.5"}, {"reloc_vocabulary", "x"},
-           {"reloc_max_distance", "300"}, {"reloc_ransac_iterations", "0"}, {"reloc_covisible", "-1"}, {"reloc_min_spread", "-0.1"}}) {
+           {"reloc_max_distance", "300"}, {"reloc_ransac_iterations", "0"}, {"reloc_covisible", "-1"}, {"reloc_min_spread", "-0.1"},
+           {"reloc_max_see_through", "1.5"}}) {
     Config bad;
     bad.set("vslam", key, value);
     try {

@@ -130,17 +130,55 @@ std::vector<int> Relocalizer::candidates(const FeatureSet& query, std::size_t n)
   return out;
 }
 
-RelocResult Relocalizer::relocalize(const Map& map, const FeatureSet& query, std::uint64_t seed) const {
+RelocResult Relocalizer::relocalize(const Map& map, const FeatureSet& query, std::uint64_t seed, const RgbdInput* frame) const {
   RelocResult best;
   Random rng(seed);
   for (int kf : candidates(query, std::size_t(opt_.reloc.candidates))) {
     ++best.candidates_tried;
     RelocResult r = verify(map, query, kf, std::numeric_limits<int>::max(), opt_.reloc.min_inliers, rng);
     if (!r.ok) continue;
+    if (frame) {
+      const SeeThroughCount st = seeThrough(map, r.T_cw, *frame);
+      if (st.share() > opt_.reloc.max_see_through) continue;
+    }
     r.candidates_tried = best.candidates_tried;
     return r;  // the first candidate that passes (candidates come best first)
   }
   return best;
+}
+
+SeeThroughCount Relocalizer::seeThrough(const Map& map, const Eigen::Isometry3d& T_cw, const RgbdInput& frame) const {
+  // A reading "beyond" the point: farther than 0.1 m + 10 % of its depth. The share covers the
+  // floor seen at a grazing angle, where half a degree of pose error moves a point's projection onto
+  // readings 20-50 % farther (measured at right poses of the paper room: at most 2 % of the points
+  // then seen through; at the table-grid aliases 12-14 %, 2.5-3 m beyond). The readings within
+  // kWindow px count (any of them at or before the point clears it): a corner on a silhouette
+  // projects next to the background it was seen against.
+  constexpr int kWindow = 2;
+  const auto margin = [](double z) { return 0.1 + 0.1 * z; };
+  const ExtractorOptions& eo = opt_.extractor;
+  SeeThroughCount n;
+  for (const MapPoint& mp : map.points) {
+    if (mp.bad) continue;
+    const Eigen::Vector3d Xc = T_cw * mp.X;
+    if (!(Xc.z() >= eo.min_depth && Xc.z() <= eo.max_depth)) continue;
+    Eigen::Vector2d uv = projectPinhole(cam_, Xc);
+    if (cam_.hasDistortion()) uv = cam_.distort(uv);
+    const int c = int(std::lround(uv.x())), r = int(std::lround(uv.y()));
+    if (c < kWindow || r < kWindow || c >= frame.width - kWindow || r >= frame.height - kWindow) continue;
+    bool reading = false, cleared = false;
+    for (int dr = -kWindow; dr <= kWindow && !cleared; ++dr)
+      for (int dc = -kWindow; dc <= kWindow && !cleared; ++dc) {
+        const double d = depthAt(frame, cam_.depth_factor, c + dc, r + dr, eo);
+        if (d <= 0) continue;
+        reading = true;
+        cleared = d <= Xc.z() + margin(Xc.z());
+      }
+    if (!reading) continue;
+    ++n.checked;
+    n.seen_through += !cleared;
+  }
+  return n;
 }
 
 RelocResult Relocalizer::verify(const Map& map, const FeatureSet& query, int kf, int newestGroupKeyframe, int minInliers,

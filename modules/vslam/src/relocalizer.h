@@ -19,6 +19,7 @@
 #include "lightnav/common/random.h"
 #include "lightnav/vslam/camera.h"
 #include "lightnav/vslam/features.h"
+#include "lightnav/vslam/rgbd_input.h"
 #include "lightnav/vslam/tracker_options.h"
 #include "map.h"
 
@@ -31,6 +32,17 @@ struct RelocResult {
   int keyframe = -1;         // the candidate that gave the pose
   int candidates_tried = 0;
   int inliers = 0;
+};
+
+// The free-space check of a relocalised pose: of the map points in view at the pose (in the image,
+// in the depth range) where the depth image has a reading, how many it sees through, i.e. every
+// reading around the point's projection lies beyond it. At the right pose the map's surfaces are
+// where the depth image sees them; a pose aliased onto a repeated part of the room (a grid of
+// alike tables) matches those features but looks through the map's walls and furniture elsewhere.
+struct SeeThroughCount {
+  int checked = 0;
+  int seen_through = 0;
+  double share() const { return checked > 0 ? double(seen_through) / double(checked) : 0.0; }
 };
 
 // The retrieval index: the vocabulary, the words' idf and the inverted file of the keyframes' bags.
@@ -57,7 +69,10 @@ class Relocalizer {
   // Keyframes ranked by retrieval score, best first (at most n).
   std::vector<int> candidates(const FeatureSet& query, std::size_t n) const;
   // Tries the `candidates` best keyframes in turn (verify()); the first that passes gives the pose.
-  RelocResult relocalize(const Map& map, const FeatureSet& query, std::uint64_t seed) const;
+  // With `frame` (the query's depth image), a pose the free-space check refutes (seeThrough() share
+  // above options.reloc.max_see_through) goes on to the next candidate.
+  RelocResult relocalize(const Map& map, const FeatureSet& query, std::uint64_t seed, const RgbdInput* frame = nullptr) const;
+  SeeThroughCount seeThrough(const Map& map, const Eigen::Isometry3d& T_cw, const RgbdInput& frame) const;
   // Steps 2-3 for one candidate keyframe `kf`: its group (it and its best covisible keyframes with
   // ids up to `newestGroupKeyframe`), matching, RANSAC, BA; ok with at least `minInliers` inliers.
   // The RANSAC samples are drawn from `rng`. Also the loop closer's geometric check (loop_closing.h).

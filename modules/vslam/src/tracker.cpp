@@ -96,20 +96,19 @@ struct Tracker::Impl {
     return v;
   }
 
-  // Relocalisation of `cur` in the map; on success `cur` has its pose and matched points.
-  bool relocalize(Frame& cur, FrameResult& res) {
+  // Relocalisation of `cur` in the map, then the local map tracked from the pose found (as ORB-SLAM
+  // does: the relocaliser's matches come from one keyframe group, the local map adds the rest of the
+  // view and pins the pose). On success `cur` has its pose and matched points.
+  bool relocalize(Frame& cur, const RgbdInput& in, FrameResult& res) {
     ++stats.reloc_attempts;
-    const detail::RelocResult r = reloc->relocalize(map, cur.features, mix(seed ^ mix(std::uint64_t(cur.id) + 0x2545F491ull)));
+    const detail::RelocResult r = reloc->relocalize(map, cur.features, mix(seed ^ mix(std::uint64_t(cur.id) + 0x2545F491ull)), &in);
     res.reloc_candidates = r.candidates_tried;
     if (!r.ok) return false;
     cur.T_cw = r.T_cw;
     cur.points = r.points;
     cur.outlier.assign(cur.features.size(), 0);
-    for (int p : cur.points)
-      if (p >= 0) ++map.points[std::size_t(p)].found;
-    res.inliers = r.inliers;
-    res.map_matches = r.inliers;
     refKf = r.keyframe;
+    if (!trackLocalMap(cur, std::vector<char>(cur.features.size(), 0), {}, res)) return false;
     lastKfFrame = cur.id;
     haveVelocity = false;
     lastOmega = Eigen::Vector3d::Zero();
@@ -360,6 +359,72 @@ struct Tracker::Impl {
     return out;
   }
 
+  // Step 4 of track(): the points of the local map (the covisible keyframes') projected and matched,
+  // then the motion-only BA on all matches and `temporaryObs`. False: too few inliers (cur.T_cw kept).
+  bool trackLocalMap(Frame& cur, const std::vector<char>& kpTemporary, const std::vector<PoseObservation>& temporaryObs,
+                     FrameResult& res) {
+    const long fid = cur.id;
+    for (std::size_t i = 0; i < cur.points.size(); ++i)
+      if (cur.points[i] >= 0) map.points[std::size_t(cur.points[i])].matched_in_frame = fid;
+    const std::vector<int> localKfs = localKeyFrames(cur);
+    const Eigen::Vector3d Ow = cur.T_cw.inverse().translation();
+    std::vector<MatchSource> msrc;
+    std::vector<int> msrcPoint;
+    for (int k : localKfs)
+      for (int p : map.keyframes[std::size_t(k)].points) {
+        if (p < 0) continue;
+        MapPoint& mp = map.points[std::size_t(p)];
+        if (mp.bad || mp.matched_in_frame == fid || mp.local_map_frame == fid) continue;
+        mp.local_map_frame = fid;
+        const Eigen::Vector3d Xc = cur.T_cw * mp.X;
+        if (!(Xc.z() > 0.05)) continue;
+        const Eigen::Vector2d uv = projectPinhole(cam, Xc);
+        if (!inBounds(uv)) continue;
+        const Eigen::Vector3d ray = mp.X - Ow;
+        const double dist = ray.norm();
+        if (dist < 0.8 * mp.min_distance || dist > 1.2 * mp.max_distance) continue;
+        if (ray.dot(mp.normal) < 0.5 * dist) continue;
+        ++mp.visible;
+        MatchSource s;
+        s.predicted = uv;
+        s.level = std::clamp(int(std::ceil(std::log(mp.max_distance / dist) / std::log(opt.extractor.scale))), 0,
+                             opt.extractor.levels - 1);
+        s.descriptor = mp.descriptor;
+        msrc.push_back(s);
+        msrcPoint.push_back(p);
+      }
+    std::vector<char> taken(cur.features.size(), 0);
+    for (std::size_t i = 0; i < cur.points.size(); ++i) taken[i] = cur.points[i] >= 0 || kpTemporary[i];
+    for (const Match& m : matchByProjection(msrc, cur.features, opt.map_match, &taken))
+      cur.points[std::size_t(m.feature)] = msrcPoint[std::size_t(m.source)];
+    std::vector<PoseObservation> obs;
+    std::vector<int> obsKp;
+    for (std::size_t i = 0; i < cur.points.size(); ++i) {
+      if (cur.points[i] < 0) continue;
+      obs.push_back(observation(cur, int(i), map.points[std::size_t(cur.points[i])].X));
+      obsKp.push_back(int(i));
+    }
+    const std::size_t mapObs = obs.size();
+    obs.insert(obs.end(), temporaryObs.begin(), temporaryObs.end());
+    res.map_matches = int(obs.size());
+    const PoseOptimizationResult po = optimizePose(cam, obs, cur.T_cw, opt.pose);
+    res.inliers = po.inliers;
+    res.chi2_per_inlier = po.inliers > 0 ? po.chi2 / po.inliers : 0;
+    if (po.inliers < opt.min_inliers) return false;
+    cur.T_cw = po.T_cw;
+    for (std::size_t i = 0; i < mapObs; ++i) {
+      const int kp = obsKp[i];
+      if (po.inlier[i]) {
+        ++map.points[std::size_t(cur.points[std::size_t(kp)])].found;
+      } else {
+        cur.outlier[std::size_t(kp)] = 1;
+      }
+    }
+    const Eigen::LDLT<Matrix6d> ldlt(po.information);
+    if (ldlt.info() == Eigen::Success && ldlt.isPositive()) res.covariance = ldlt.solve(Matrix6d::Identity());
+    return true;
+  }
+
   FrameResult track(const RgbdInput& in) {
     const auto t0 = std::chrono::steady_clock::now();
     FrameResult res;
@@ -409,16 +474,10 @@ struct Tracker::Impl {
 
     if (hasAtlas && (relocalizing || lostInRow >= opt.lost_reset_frames)) {
       relocalizing = true;
-      if (!relocalize(cur, res)) return lost("relocalizing");
+      if (!relocalize(cur, in, res)) return lost("relocalizing");
       res.state = TrackingState::Ok;
       res.relocalized = true;
       res.T_wc = cur.T_cw.inverse();
-      std::vector<PoseObservation> obs;
-      for (std::size_t i = 0; i < cur.points.size(); ++i)
-        if (cur.points[i] >= 0) obs.push_back(observation(cur, int(i), map.points[std::size_t(cur.points[i])].X));
-      const PoseOptimizationResult po = optimizePose(cam, obs, cur.T_cw, opt.pose);
-      const Eigen::LDLT<Matrix6d> ldlt(po.information);
-      if (ldlt.info() == Eigen::Success && ldlt.isPositive()) res.covariance = ldlt.solve(Matrix6d::Identity());
       lostInRow = 0;
       anchor(res);
       last = std::move(cur);
@@ -552,64 +611,7 @@ struct Tracker::Impl {
     }
 
     // 4. The local map: points of the covisible keyframes, projected and matched, then BA again.
-    for (std::size_t i = 0; i < cur.points.size(); ++i)
-      if (cur.points[i] >= 0) map.points[std::size_t(cur.points[i])].matched_in_frame = fid;
-    const std::vector<int> localKfs = localKeyFrames(cur);
-    const Eigen::Vector3d Ow = cur.T_cw.inverse().translation();
-    std::vector<MatchSource> msrc;
-    std::vector<int> msrcPoint;
-    for (int k : localKfs)
-      for (int p : map.keyframes[std::size_t(k)].points) {
-        if (p < 0) continue;
-        MapPoint& mp = map.points[std::size_t(p)];
-        if (mp.bad || mp.matched_in_frame == fid || mp.local_map_frame == fid) continue;
-        mp.local_map_frame = fid;
-        const Eigen::Vector3d Xc = cur.T_cw * mp.X;
-        if (!(Xc.z() > 0.05)) continue;
-        const Eigen::Vector2d uv = projectPinhole(cam, Xc);
-        if (!inBounds(uv)) continue;
-        const Eigen::Vector3d ray = mp.X - Ow;
-        const double dist = ray.norm();
-        if (dist < 0.8 * mp.min_distance || dist > 1.2 * mp.max_distance) continue;
-        if (ray.dot(mp.normal) < 0.5 * dist) continue;
-        ++mp.visible;
-        MatchSource s;
-        s.predicted = uv;
-        s.level = std::clamp(int(std::ceil(std::log(mp.max_distance / dist) / std::log(opt.extractor.scale))), 0,
-                             opt.extractor.levels - 1);
-        s.descriptor = mp.descriptor;
-        msrc.push_back(s);
-        msrcPoint.push_back(p);
-      }
-    std::vector<char> taken(cur.features.size(), 0);
-    for (std::size_t i = 0; i < cur.points.size(); ++i) taken[i] = cur.points[i] >= 0 || kpTemporary[i];
-    for (const Match& m : matchByProjection(msrc, cur.features, opt.map_match, &taken))
-      cur.points[std::size_t(m.feature)] = msrcPoint[std::size_t(m.source)];
-    obs.clear();
-    obsKp.clear();
-    for (std::size_t i = 0; i < cur.points.size(); ++i) {
-      if (cur.points[i] < 0) continue;
-      obs.push_back(observation(cur, int(i), map.points[std::size_t(cur.points[i])].X));
-      obsKp.push_back(int(i));
-    }
-    const std::size_t mapObs = obs.size();
-    obs.insert(obs.end(), temporaryObs.begin(), temporaryObs.end());
-    res.map_matches = int(obs.size());
-    po = optimizePose(cam, obs, cur.T_cw, opt.pose);
-    res.inliers = po.inliers;
-    res.chi2_per_inlier = po.inliers > 0 ? po.chi2 / po.inliers : 0;
-    if (po.inliers < opt.min_inliers) return lost("too few inliers");
-    cur.T_cw = po.T_cw;
-    for (std::size_t i = 0; i < mapObs; ++i) {
-      const int kp = obsKp[i];
-      if (po.inlier[i]) {
-        ++map.points[std::size_t(cur.points[std::size_t(kp)])].found;
-      } else {
-        cur.outlier[std::size_t(kp)] = 1;
-      }
-    }
-    const Eigen::LDLT<Matrix6d> ldlt(po.information);
-    if (ldlt.info() == Eigen::Success && ldlt.isPositive()) res.covariance = ldlt.solve(Matrix6d::Identity());
+    if (!trackLocalMap(cur, kpTemporary, temporaryObs, res)) return lost("too few inliers");
 
     // 5. Motion model, keyframe.
     velocity = cur.T_cw * last.T_cw.inverse();
@@ -617,7 +619,7 @@ struct Tracker::Impl {
     haveVelocity = true;
     lastOmega = omega;
     lostInRow = 0;
-    if (needKeyFrame(cur, po.inliers)) {
+    if (needKeyFrame(cur, res.inliers)) {
       const int kf = createKeyFrame(cur, false);
       res.keyframe = true;
       if (opt.local_ba) {

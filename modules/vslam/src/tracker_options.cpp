@@ -99,6 +99,7 @@ TrackerOptions TrackerOptions::loadFrom(ConfigSection& s) {
   r.ransac_iterations = int(s.integer("reloc_ransac_iterations", r.ransac_iterations, 1, 100000));
   r.min_inliers = int(s.integer("reloc_min_inliers", r.min_inliers, 6, 10000));
   r.min_spread = s.number("reloc_min_spread", r.min_spread, NumberRule::between(0.0, 10.0));
+  r.max_see_through = s.number("reloc_max_see_through", r.max_see_through, NumberRule::between(0.0, 1.0));
   LoopClosingOptions& c = o.loop;
   c.enabled = s.flag("loop_closing", c.enabled);
   c.min_gap = int(s.integer("loop_min_gap", c.min_gap, 1, 100000));

@@ -22,6 +22,10 @@ struct RelocalizationOptions {
   // texture on one plane (a tiled floor) matches at many poses shifted by its period, so a pose
   // held up by one plane alone is refused (the next view, e.g. turned, decides). 0: no check.
   double min_spread = 0.02;
+  // The free-space check: a pose at which the query's depth image sees through (reads well beyond)
+  // more than this share of the map points in view is refused and the next candidate tried: a pose
+  // aliased onto a repeated part of the room. 1: no check.
+  double max_see_through = 0.05;
 };
 
 // Loop closing on keyframe insertion (docs/tracker.md "Loop closing").
