@@ -52,3 +52,26 @@ TEST(Geometry, PointRectAndCircle) {
   EXPECT_EQ(pointRectDistance({0.1, 0.5}, r), 0.0);
   EXPECT_NEAR(rectCircleDistance(r, {{3, 0}, 0.5}), 2.0, 1e-12);
 }
+
+// The projection's point is the segment's nearest: no sample of the segment is nearer to p, and
+// t is clamped to the ends (a degenerate segment projects onto its one point, t = 0).
+TEST(Geometry, ProjectionOntoASegmentIsItsNearestPoint) {
+  Random rng(12);
+  for (int i = 0; i < 200; ++i) {
+    const Vec2 a{rng.uniform(-2, 2), rng.uniform(-2, 2)}, b{rng.uniform(-2, 2), rng.uniform(-2, 2)};
+    const Vec2 p{rng.uniform(-3, 3), rng.uniform(-3, 3)};
+    const SegmentProjection pr = projectOntoSegment(p, a, b);
+    ASSERT_GE(pr.t, 0.0);
+    ASSERT_LE(pr.t, 1.0);
+    EXPECT_NEAR((a + (b - a) * pr.t - p).norm(), pr.distance, 1e-12);
+    double sampled = std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= 1000; ++k) sampled = std::min(sampled, (a + (b - a) * (k / 1000.0) - p).norm());
+    EXPECT_LE(pr.distance, sampled + 1e-12) << "case " << i;
+    EXPECT_NEAR(pr.distance, sampled, 5e-3) << "case " << i;
+  }
+  EXPECT_EQ(projectOntoSegment({3, 1}, {0, 0}, {2, 0}).t, 1.0);
+  EXPECT_EQ(projectOntoSegment({-1, 1}, {0, 0}, {2, 0}).t, 0.0);
+  const SegmentProjection point = projectOntoSegment({3, 4}, {0, 0}, {0, 0});
+  EXPECT_EQ(point.t, 0.0);
+  EXPECT_DOUBLE_EQ(point.distance, 5.0);
+}

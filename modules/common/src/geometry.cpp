@@ -12,11 +12,13 @@ std::array<Vec2, 4> OrientedRect::corners() const {
   return {center - ax - ay, center + ax - ay, center + ax + ay, center - ax + ay};
 }
 
-double pointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
+SegmentProjection projectOntoSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
   const Vec2 ab = b - a;
   const double len2 = ab.dot(ab);
-  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + ab * t)).norm();
+  SegmentProjection r;
+  r.t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  r.distance = (p - (a + ab * r.t)).norm();
+  return r;
 }
 
 bool rectContains(const OrientedRect& r, const Vec2& p) {

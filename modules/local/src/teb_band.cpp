@@ -147,15 +147,11 @@ int pruneBand(TebBand& band, const Pose2& start, double max_distance) {
   std::size_t nearest = 0;
   double best = std::numeric_limits<double>::infinity(), along = 0;
   for (std::size_t k = 0; k < look; ++k) {
-    const Vec2 a = band.poses[k].position(), d = band.poses[k + 1].position() - a;
-    const double length2 = d.dot(d);
-    const Vec2 toCar = start.position() - a;
-    const double t = length2 > 0 ? std::clamp(toCar.dot(d) / length2, 0.0, 1.0) : 0.0;
-    const double dist = (a + d * t - start.position()).norm();
-    if (dist < best) {
-      best = dist;
+    const SegmentProjection pr = projectOntoSegment(start.position(), band.poses[k].position(), band.poses[k + 1].position());
+    if (pr.distance < best) {
+      best = pr.distance;
       nearest = k;
-      along = t;
+      along = pr.t;
     }
   }
   // Past the segment's end (outside a corner of the band): the car starts the next one.

@@ -48,10 +48,8 @@ class WallLoop {
   double arcOf(const Vec2& p) const {
     double s = 0, best = std::numeric_limits<double>::infinity(), arc = 0;
     for (int k = 0; k < 4; ++k) {
-      const Vec2 a = corners_[k], d = corners_[(k + 1) % 4] - a;
-      const double t = std::clamp((p - a).dot(d) / d.dot(d), 0.0, 1.0);
-      const double dist = (a + d * t - p).norm();
-      if (dist < best) best = dist, arc = s + t * side(k);
+      const SegmentProjection pr = projectOntoSegment(p, corners_[k], corners_[(k + 1) % 4]);
+      if (pr.distance < best) best = pr.distance, arc = s + pr.t * side(k);
       s += side(k);
     }
     return arc;

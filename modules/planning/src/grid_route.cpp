@@ -152,10 +152,9 @@ Vec2 RouteCarrot::carrot(const Vec2& car, double lookahead) {
   if (route_.size() == 1) return route_.front();
   // Advance the current segment while the car is closer to a later one (never go back).
   auto projection = [&](std::size_t s, double& t) {
-    const Vec2 a = route_[s], b = route_[s + 1], ab = b - a;
-    const double len2 = ab.dot(ab);
-    t = len2 > 0 ? std::clamp((car - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    return (car - (a + ab * t)).norm();
+    const SegmentProjection pr = projectOntoSegment(car, route_[s], route_[s + 1]);
+    t = pr.t;
+    return pr.distance;
   };
   double t = 0;
   double best = projection(segment_, t);

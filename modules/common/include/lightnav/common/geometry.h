@@ -46,8 +46,16 @@ struct Circle {
   double radius = 0;
 };
 
+// The point of segment [a, b] nearest to p: its parameter t in [0, 1] from a to b (0 for a
+// degenerate segment) and its distance from p.
+struct SegmentProjection {
+  double t = 0;
+  double distance = 0;
+};
+SegmentProjection projectOntoSegment(const Vec2& p, const Vec2& a, const Vec2& b);
+
 // Distance from point p to segment [a, b].
-double pointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b);
+inline double pointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) { return projectOntoSegment(p, a, b).distance; }
 
 // True if p lies inside (or on) the rectangle.
 bool rectContains(const OrientedRect& r, const Vec2& p);
