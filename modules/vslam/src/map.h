@@ -4,6 +4,8 @@
 // entries are flagged), so ids stay valid.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <vector>
 
@@ -28,6 +30,11 @@ struct MapPoint {
   long local_map_frame = -1;
 
   int observationWeight(const std::vector<KeyFrame>& kfs) const;
+  // The pyramid level it should be detected at from `distance` (m) away (ORB-SLAM's
+  // PredictScale), in [0, levels - 1].
+  int predictedLevel(double distance, const ExtractorOptions& extractor) const {
+    return std::clamp(int(std::ceil(std::log(max_distance / distance) / std::log(extractor.scale))), 0, extractor.levels - 1);
+  }
 };
 
 struct KeyFrame {

@@ -130,17 +130,14 @@ std::vector<int> Relocalizer::candidates(const FeatureSet& query, std::size_t n)
   return out;
 }
 
-RelocResult Relocalizer::relocalize(const Map& map, const FeatureSet& query, std::uint64_t seed, const RgbdInput* frame) const {
+RelocResult Relocalizer::relocalize(const Map& map, const FeatureSet& query, std::uint64_t seed, const RgbdInput& frame) const {
   RelocResult best;
   Random rng(seed);
   for (int kf : candidates(query, std::size_t(opt_.reloc.candidates))) {
     ++best.candidates_tried;
     RelocResult r = verify(map, query, kf, std::numeric_limits<int>::max(), opt_.reloc.min_inliers, rng);
     if (!r.ok) continue;
-    if (frame) {
-      const SeeThroughCount st = seeThrough(map, r.T_cw, *frame);
-      if (st.share() > opt_.reloc.max_see_through) continue;
-    }
+    if (opt_.reloc.max_see_through < 1.0 && seeThrough(map, r.T_cw, frame).share() > opt_.reloc.max_see_through) continue;
     r.candidates_tried = best.candidates_tried;
     return r;  // the first candidate that passes (candidates come best first)
   }
@@ -302,7 +299,7 @@ RelocResult Relocalizer::verify(const Map& map, const FeatureSet& query, int kf,
     if (dist < 0.8 * mp.min_distance || dist > 1.2 * mp.max_distance) continue;
     MatchSource s;
     s.predicted = uv;
-    s.level = std::clamp(int(std::ceil(std::log(mp.max_distance / dist) / std::log(opt_.extractor.scale))), 0, opt_.extractor.levels - 1);
+    s.level = mp.predictedLevel(dist, opt_.extractor);
     s.descriptor = mp.descriptor;
     src.push_back(s);
     srcPoint.push_back(p);

@@ -69,9 +69,9 @@ class Relocalizer {
   // Keyframes ranked by retrieval score, best first (at most n).
   std::vector<int> candidates(const FeatureSet& query, std::size_t n) const;
   // Tries the `candidates` best keyframes in turn (verify()); the first that passes gives the pose.
-  // With `frame` (the query's depth image), a pose the free-space check refutes (seeThrough() share
-  // above options.reloc.max_see_through) goes on to the next candidate.
-  RelocResult relocalize(const Map& map, const FeatureSet& query, std::uint64_t seed, const RgbdInput* frame = nullptr) const;
+  // A pose the free-space check refutes against `frame`, the query's depth image (seeThrough() share
+  // above options.reloc.max_see_through), goes on to the next candidate.
+  RelocResult relocalize(const Map& map, const FeatureSet& query, std::uint64_t seed, const RgbdInput& frame) const;
   SeeThroughCount seeThrough(const Map& map, const Eigen::Isometry3d& T_cw, const RgbdInput& frame) const;
   // Steps 2-3 for one candidate keyframe `kf`: its group (it and its best covisible keyframes with
   // ids up to `newestGroupKeyframe`), matching, RANSAC, BA; ok with at least `minInliers` inliers.

@@ -101,7 +101,7 @@ struct Tracker::Impl {
   // view and pins the pose). On success `cur` has its pose and matched points.
   bool relocalize(Frame& cur, const RgbdInput& in, FrameResult& res) {
     ++stats.reloc_attempts;
-    const detail::RelocResult r = reloc->relocalize(map, cur.features, mix(seed ^ mix(std::uint64_t(cur.id) + 0x2545F491ull)), &in);
+    const detail::RelocResult r = reloc->relocalize(map, cur.features, mix(seed ^ mix(std::uint64_t(cur.id) + 0x2545F491ull)), in);
     res.reloc_candidates = r.candidates_tried;
     if (!r.ok) return false;
     cur.T_cw = r.T_cw;
@@ -387,8 +387,7 @@ struct Tracker::Impl {
         ++mp.visible;
         MatchSource s;
         s.predicted = uv;
-        s.level = std::clamp(int(std::ceil(std::log(mp.max_distance / dist) / std::log(opt.extractor.scale))), 0,
-                             opt.extractor.levels - 1);
+        s.level = mp.predictedLevel(dist, opt.extractor);
         s.descriptor = mp.descriptor;
         msrc.push_back(s);
         msrcPoint.push_back(p);
