@@ -185,3 +185,30 @@ TEST(Ma27Interface, InterleavedPatternsOfTheSameSizeEachSolveTheirOwnSystem) {
   ASSERT_EQ(first.factor(secondValues), 0);
   EXPECT_LT(residual(first, secondDense), 1e-12);
 }
+
+// Ipopt allocates IW afresh for each solve, uninitialised: it may still hold an earlier solve's
+// factor of the same pattern. A solve's first factorization must choose its order on its own values
+// whatever IW held, or a planner's result would depend on the heap's history.
+TEST(Ma27Interface, ASolvesFirstFactorizationIgnoresWhatItsWorkArrayHeld) {
+  // The order starts at a degree-1 row whose diagonal passes the pivot test: row 4 when only it
+  // passes (earlier), row 1 when both do (now).
+  std::vector<double> earlier = kSmallValues, now = kSmallValues;
+  earlier[0] = 0.0, earlier[6] = 5.0;  // (1,1) = 0, (4,4) = 5
+  now[6] = 5.0;                        // (1,1) = 2, (4,4) = 5
+  Ma27Caller before = smallKkt(), recycled = smallKkt(), clean = smallKkt();
+  ASSERT_EQ(before.analyse(), 0);
+  ASSERT_EQ(before.factor(earlier), 0);
+  ASSERT_EQ(recycled.analyse(), 0);
+  ASSERT_EQ(recycled.iw.size(), before.iw.size());
+  recycled.iw = before.iw;  // the new solve's IW still holds the earlier factor
+  ASSERT_EQ(recycled.factor(now), 0);
+  ASSERT_EQ(clean.analyse(), 0);
+  ASSERT_EQ(clean.factor(now), 0);
+  constexpr int kOrderAt = 8;  // IW: [header 8][order n]...
+  const std::vector<int> earlierOrder(before.iw.begin() + kOrderAt, before.iw.begin() + kOrderAt + 4);
+  const std::vector<int> recycledOrder(recycled.iw.begin() + kOrderAt, recycled.iw.begin() + kOrderAt + 4);
+  const std::vector<int> cleanOrder(clean.iw.begin() + kOrderAt, clean.iw.begin() + kOrderAt + 4);
+  ASSERT_NE(earlierOrder, cleanOrder) << "the two value sets must lead to different orders";
+  EXPECT_EQ(recycledOrder, cleanOrder);
+  EXPECT_EQ(recycled.solve({1, -2, 3, 0.5}), clean.solve({1, -2, 3, 0.5}));
+}

@@ -2,8 +2,12 @@
 // lightnav::ldl, for Ipopt's run-time HSL loader. Ipopt owns every array; the factor lives in them:
 //   IW: [header 8][perm n][L column starts n + 1][L row indices]
 //   A:  [the matrix's nz triplet values, written by Ipopt][D n][L entries]
-// The header records the pattern (n, nz, a hash of the triplets) so that a later factorization of
-// the same pattern can reuse the pivot order; Ipopt reallocates IW only on a size change.
+// The header records the pattern (n, nz) for MA27CD. Whether a factorization reuses the pivot order
+// of the one before is decided from this thread's own record (PatternCache), never from IW: Ipopt
+// allocates IW afresh for every solve, and its uninitialised memory can still hold an earlier
+// solve's header, whose order (chosen on other values) would then be reused or not depending on
+// the heap's history: measured, bench_teb's iteration count changed with unrelated code in the
+// bench (32.5 / 33.0 per cycle).
 // Status codes as MA27 reports them and Ipopt reads them: INFO(1) = 0 ok, 3 singular (INFO(2) the
 // rank), -3 / -4 IW / A too small (INFO(2) the size needed), 1 an index out of range; INFO(15) the
 // number of negative eigenvalues. MA27CD reports nothing (Ipopt 3.11 gives it no INFO array).
@@ -21,53 +25,42 @@ using lightnav::ldl::FactorResult;
 using lightnav::ldl::FactorStatus;
 using lightnav::ldl::FactorStorage;
 
-constexpr int kMagic = 0x314C444C;  // "LDL1"
 constexpr int kHeader = 8;
-enum HeaderField { kMagicAt, kN, kNz, kHashLow, kHashHigh, kValid };  // slots 6 and 7 unused
-
-std::uint64_t patternHash(int n, int nz, const int* irn, const int* icn) {
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a
-  auto mix = [&h](std::uint32_t v) {
-    for (int b = 0; b < 4; ++b) h = (h ^ ((v >> (8 * b)) & 0xffu)) * 1099511628211ull;
-  };
-  mix(static_cast<std::uint32_t>(n));
-  mix(static_cast<std::uint32_t>(nz));
-  for (int k = 0; k < nz; ++k) mix(static_cast<std::uint32_t>(irn[k])), mix(static_cast<std::uint32_t>(icn[k]));
-  return h;
-}
+enum HeaderField { kN, kNz };  // slots 2 to 7 unused
 
 std::int64_t integersNeeded(int n, std::int64_t entries) { return kHeader + 2 * std::int64_t(n) + 1 + entries; }
 std::int64_t doublesNeeded(int n, int nz, std::int64_t entries) { return std::int64_t(nz) + n + entries; }
 
 int clampToInt(std::int64_t v) { return static_cast<int>(std::min<std::int64_t>(v, 2147483647)); }
 
-// The last pattern MA27BD built, with its triplets and hash: Ipopt factorizes the same KKT pattern
-// several times per iteration (inertia corrections) and every iteration of a solve, so comparing
-// the triplets (memcmp) replaces rebuilding the pattern and hashing it byte by byte (together about
-// a fifth of a TEB cycle, docs/ldl.md). Per thread, as Ipopt calls from the solving thread.
+// The last pattern MA27BD built, with its triplets: Ipopt factorizes the same KKT pattern several
+// times per iteration (inertia corrections) and every iteration of a solve, so comparing the
+// triplets (memcmp) replaces rebuilding the pattern at every factorization (docs/ldl.md). With it,
+// the pivot order of the analysis's last successful factorization: MA27AD starts an analysis (a new
+// solve), whose first factorization chooses its order on its own values. Per thread, as Ipopt
+// calls from the solving thread.
 struct PatternCache {
   int n = -1, nz = -1;
   std::vector<int> irn, icn;
   lightnav::ldl::SymmetricPattern pattern;
-  std::uint64_t hash = 0;
   bool valid = false;
+  std::vector<int> order;  // n entries when haveOrder
+  bool haveOrder = false;
 
-  // The pattern of these triplets (built unless they are the cached ones); false if an index is out
-  // of range. `hashOut`: patternHash of the triplets.
-  const lightnav::ldl::SymmetricPattern* get(int N, int NZ, const int* rows, const int* cols, std::uint64_t& hashOut) {
+  // The pattern of these triplets (built, forgetting the order, unless they are the cached ones);
+  // null if an index is out of range.
+  const lightnav::ldl::SymmetricPattern* get(int N, int NZ, const int* rows, const int* cols) {
     const std::size_t bytes = std::size_t(std::max(NZ, 0)) * sizeof(int);
     const bool same = valid && N == n && NZ == nz && (bytes == 0 || (std::memcmp(rows, irn.data(), bytes) == 0 &&
                                                                      std::memcmp(cols, icn.data(), bytes) == 0));
     if (!same) {
-      valid = false;
+      valid = haveOrder = false;
       if (!lightnav::ldl::buildPattern(N, NZ, rows, cols, 1, pattern)) return nullptr;
       n = N, nz = NZ;
       irn.assign(rows, rows + std::max(NZ, 0));
       icn.assign(cols, cols + std::max(NZ, 0));
-      hash = patternHash(N, NZ, rows, cols);
       valid = true;
     }
-    hashOut = hash;
     return &pattern;
   }
 };
@@ -93,8 +86,8 @@ void ma27ad_(const int* n, const int* nz, const int* irn, const int* icn, int* /
   std::fill(info, info + 20, 0);
   *ops = 0.0;
   *nsteps = 1;
-  std::uint64_t hash = 0;
-  const lightnav::ldl::SymmetricPattern* pattern = patternCache.get(*n, *nz, irn, icn, hash);
+  patternCache.haveOrder = false;
+  const lightnav::ldl::SymmetricPattern* pattern = patternCache.get(*n, *nz, irn, icn);
   if (!pattern) {
     info[0] = *iflag = 1;
     return;
@@ -113,8 +106,7 @@ void ma27bd_(const int* n, const int* nz, const int* irn, const int* icn, double
   std::fill(info, info + 20, 0);
   const int N = *n, NZ = *nz;
   *maxfrt = std::max(N, 1);  // MA27CD's W: the solve's work vector
-  std::uint64_t hash = 0;
-  const lightnav::ldl::SymmetricPattern* cached = patternCache.get(N, NZ, irn, icn, hash);
+  const lightnav::ldl::SymmetricPattern* cached = patternCache.get(N, NZ, irn, icn);
   if (!cached) {
     info[0] = 1;
     return;
@@ -134,10 +126,9 @@ void ma27bd_(const int* n, const int* nz, const int* irn, const int* icn, double
   lightnav::ldl::SymmetricValues values;
   lightnav::ldl::assemble(pattern, a, values);
   const double threshold = std::clamp(cntl[0], 1e-12, 0.5);
-  const bool sameOrder = iw[kMagicAt] == kMagic && iw[kN] == N && iw[kNz] == NZ && iw[kValid] == 1 &&
-                         iw[kHashLow] == int(hash & 0xffffffffu) && iw[kHashHigh] == int(hash >> 32);
-  iw[kValid] = 0;
+  const bool sameOrder = patternCache.haveOrder;
   int* perm = iw + kHeader;
+  if (sameOrder) std::copy(patternCache.order.begin(), patternCache.order.end(), perm);
   FactorStorage storage;
   storage.colStart = perm + N;
   storage.rowIndex = storage.colStart + N + 1;
@@ -166,12 +157,10 @@ void ma27bd_(const int* n, const int* nz, const int* irn, const int* icn, double
     }
     return;
   }
-  iw[kMagicAt] = kMagic;
   iw[kN] = N;
   iw[kNz] = NZ;
-  iw[kHashLow] = int(hash & 0xffffffffu);
-  iw[kHashHigh] = int(hash >> 32);
-  iw[kValid] = 1;
+  patternCache.order.assign(perm, perm + N);
+  patternCache.haveOrder = true;
   info[8] = clampToInt(doublesNeeded(N, NZ, result.neededEntries));
   info[9] = clampToInt(integersNeeded(N, result.neededEntries));
   info[14] = result.negativePivots;
