@@ -4,7 +4,10 @@
 //   build/bench/local/bench_teb [--benchmark_repetitions=3]
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
+#include <ctime>
+#include <numeric>
 
 #include "lightnav/common/random.h"
 #include "lightnav/local/teb_planner.h"
@@ -54,6 +57,13 @@ struct Course {
   std::vector<LocalObstacle> obstacles;
 };
 
+// CPU time of the calling thread (ms).
+double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * double(t.tv_sec) + 1e-6 * double(t.tv_nsec);
+}
+
 TebOptions benchOptions() {
   TebOptions o;
   o.dt_ref = 0.1;
@@ -88,18 +98,34 @@ void BM_TebCycle(benchmark::State& state, bool exactHessian, const char* linearS
   };
   p.obstacles = course.obstacles;
   drive(planner.plan(p));  // the cold first cycle is not timed
+  const double startX = p.start.x;
+  std::vector<double> cycleMs;
+  double duration = 0;
   for (auto _ : state) {
     if (p.start.x > 90) state.SkipWithError("the car reached the end of the bench reference");
+    const double before = threadCpuMs();
     const LocalPlan plan = planner.plan(p);
+    cycleMs.push_back(threadCpuMs() - before);
     ++cycles;
     iterations += plan.iterations;
     poses = plan.poses.size();
-    if (plan.ok()) ++ok;
+    if (plan.ok()) {
+      ++ok;
+      duration += std::accumulate(plan.dt.begin(), plan.dt.end(), 0.0);
+    }
     drive(plan);
   }
   state.counters["ok_fraction"] = double(ok) / cycles;
   state.counters["iterations"] = double(iterations) / cycles;
   state.counters["poses"] = double(poses);
+  // The target is on the median cycle; a few cycles (a new obstacle, a retry) cost several times more.
+  std::sort(cycleMs.begin(), cycleMs.end());
+  state.counters["median_cpu_ms"] = cycleMs[cycleMs.size() / 2];
+  state.counters["p90_cpu_ms"] = cycleMs[cycleMs.size() * 9 / 10];
+  // The bands' quality, so that a faster variant is not a worse one: the distance the car drove in
+  // the timed cycles (m) and the mean duration of an Ok band (s).
+  state.counters["driven_m"] = p.start.x - startX;
+  state.counters["band_s"] = ok ? duration / ok : 0.0;
 }
 
 }  // namespace
