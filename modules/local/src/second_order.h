@@ -13,13 +13,19 @@ constexpr int kMaxLocal = 8;
 struct SecondOrder {
   int n = 0;  // number of local variables
   double v = 0;
-  double g[kMaxLocal] = {};
-  double h[kMaxLocal][kMaxLocal] = {};  // symmetric, both triangles filled
+  // Only the first n entries (the n x n block) are meaningful, and only they are written: zeroing
+  // all 72 for a 2-variable obstacle row was most of its cost.
+  double g[kMaxLocal];
+  double h[kMaxLocal][kMaxLocal];  // symmetric, both triangles filled
 
   static SecondOrder constant(int n, double value) {
     SecondOrder r;
     r.n = n;
     r.v = value;
+    for (int i = 0; i < n; ++i) {
+      r.g[i] = 0;
+      for (int j = 0; j < n; ++j) r.h[i][j] = 0;
+    }
     return r;
   }
   // Local variable i of n, at `value`.
@@ -58,7 +64,14 @@ inline SecondOrder operator*(double s, const SecondOrder& a) {
   return r;
 }
 
-inline SecondOrder operator-(const SecondOrder& a, const SecondOrder& b) { return a + (-1.0) * b; }
+inline SecondOrder operator-(const SecondOrder& a, const SecondOrder& b) {
+  SecondOrder r = SecondOrder::constant(a.n, a.v - b.v);
+  for (int i = 0; i < a.n; ++i) {
+    r.g[i] = a.g[i] - b.g[i];
+    for (int j = 0; j < a.n; ++j) r.h[i][j] = a.h[i][j] - b.h[i][j];
+  }
+  return r;
+}
 inline SecondOrder operator-(const SecondOrder& a, double c) {
   SecondOrder r = a;
   r.v -= c;
