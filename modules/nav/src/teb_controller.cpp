@@ -92,7 +92,13 @@ void TebController::replanIfBlocked(const planning::ControlInput& in) {
   // A plan that does not reach the goal (a box moving across the way, seen where it was) replaces
   // only a reference that did not either; else the band goes around on the old one.
   if (plan.trajectory.size() < 2 || (!plan.reached() && plan_reached_)) return;
+  // The progress measure goes on from where the old reference left it: a detour longer than what
+  // was left would otherwise read as lost progress until the car had driven the difference, and the
+  // navigator's deadlock check ended runs on a car driving round a box at full speed (measured:
+  // paper_room_unmapped t1 with vslam on an atlas, "deadlock" at 11 s, 0.5 m/s).
+  const double before = *distanceToGo(in.pose);
   setReference(plan, in.pose);
+  progress_offset_ += before - *distanceToGo(in.pose);
   teb_->reset();
   ++replans_;
 }
@@ -168,8 +174,10 @@ planning::ControlOutput TebController::compute(const planning::ControlInput& in)
 
 std::optional<double> TebController::distanceToGo(const Pose2& pose) const {
   // Along the reference from the progress point (the deadlock check wants progress along the path,
-  // not toward the goal: a detour around a new obstacle first moves away from it).
-  return (reference_[progress_].position() - pose.position()).norm() + (arc_.back() - arc_[progress_]);
+  // not toward the goal: a detour around a new obstacle first moves away from it), continued across
+  // re-plans (progress_offset_).
+  return (reference_[progress_].position() - pose.position()).norm() + (arc_.back() - arc_[progress_]) +
+         progress_offset_;
 }
 
 }  // namespace lightnav::nav

@@ -81,6 +81,7 @@ class TebController : public planning::Controller {
   std::function<double()> pose_sigma_;
   std::unique_ptr<local::TebPlanner> teb_;
   std::size_t progress_ = 0;
+  double progress_offset_ = 0;     // distanceToGo's shift at the re-plans, so it runs on continuously (m)
   local::LocalPlan last_;
   int infeasible_ = 0;
 };
