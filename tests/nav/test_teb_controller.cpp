@@ -1,5 +1,5 @@
-// nav::TebController's progress measure (distanceToGo, which the navigator's deadlock check reads)
-// across a global re-plan onto a longer reference.
+// nav::TebController: its reference (it ends at the goal) and its progress measure (distanceToGo,
+// which the navigator's deadlock check reads) across a global re-plan onto a longer reference.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -66,4 +66,19 @@ TEST(TebController, ARePlanOntoALongerDetourKeepsTheProgressMeasureContinuous) {
   const Pose2 along{0, 1, kPi / 2};  // 1 m up the detour
   controller.compute({2.0, along, 0.5, 0.0});
   EXPECT_NEAR(*controller.distanceToGo(along), before - 1.0, 0.06);  // reference samples 5 cm apart
+}
+
+// A global plan stops once it is within the goal tolerance; the band ends where the reference does
+// and the car comes to rest there, so a reference ending at the plan's last sample would leave the
+// car just inside the tolerance or, a millimetre off, just outside it ("deadlock" at the goal,
+// measured on paper_room_moving t1). The reference must run on to the goal itself.
+TEST(TebController, TheReferenceEndsAtTheGoalNotWhereThePlanStoppedInsideTheTolerance) {
+  planning::PlanningProblem problem;
+  problem.start = {0, 0, 0};
+  problem.goal = {2, 0};
+  problem.goal_tolerance = 0.1;
+  const planning::PlanResult plan = straightPlan({{0, 0}, {1.901, 0}}, planning::PlanStatus::Reached);
+  nav::TebController controller(problem, plan, {}, nullptr, nullptr);
+  // Along the reference: 1.901 m of plan and the 0.099 m on to the goal (1.901 if it ended with the plan).
+  EXPECT_NEAR(*controller.distanceToGo(problem.start), 2.0, 1e-9);
 }

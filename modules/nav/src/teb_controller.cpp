@@ -17,6 +17,8 @@ constexpr double kProgressWindow = 1.0;
 constexpr double kMaxWindow = 6.0;
 // How far inside the clearance of an obstacle the car may start a band (m): see localProblem().
 constexpr double kStartMargin = 0.02;
+// A plan ending closer than this to the goal (m) ends at the goal; farther, the goal is appended.
+constexpr double kGoalJoin = 0.01;
 
 // A mapped obstacle as discs of radius spacing/2 centred along its outline at most `spacing` apart:
 // every point of the outline is inside a disc, so keeping a clearance c from the discs keeps c from
@@ -61,8 +63,11 @@ void TebController::setReference(const planning::PlanResult& plan, const Pose2& 
     if (reference_.empty() || (s.pose.position() - reference_.back().position()).norm() > 1e-6)
       reference_.push_back(s.pose);
   if (reference_.empty()) reference_.push_back(from);
+  // The band ends where the reference does and the car stops there, so the reference must end at
+  // the goal itself: a plan that stopped within the goal tolerance (a global planner's own test)
+  // would leave the car at rest just inside, or, a millimetre off, just outside the tolerance.
   const Vec2 goal = problem_.goal;
-  if ((reference_.back().position() - goal).norm() > problem_.goal_tolerance) {
+  if ((reference_.back().position() - goal).norm() > kGoalJoin) {
     const Vec2 d = goal - reference_.back().position();
     reference_.push_back({goal.x, goal.y, std::atan2(d.y, d.x)});
   }
