@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "second_order.h"
 
@@ -350,16 +351,18 @@ double squareWeight(TebNlp::Kind k, const TebOptions& o) {
 }  // namespace
 
 void TebNlp::buildHessianStructure() {
-  const int nv = variables();
-  std::vector<int> table(std::size_t(nv) * std::size_t(nv), -1);  // (row, col) -> slot
+  // Per Hessian row, its (column, slot) pairs: a variable meets a few dozen others at most, and a
+  // dense table of all pairs (n^2 entries, 240 KB for 50 poses) cost more to clear than the search.
+  std::vector<std::vector<std::pair<int, int>>> slots(static_cast<std::size_t>(variables()));
   auto slot = [&](int i, int j) {
     if (i < j) std::swap(i, j);
-    int& s = table[std::size_t(i) * std::size_t(nv) + std::size_t(j)];
-    if (s < 0) {
-      s = int(hessianRows_.size());
-      hessianRows_.push_back(i);
-      hessianCols_.push_back(j);
-    }
+    auto& row = slots[std::size_t(i)];
+    for (const auto& [col, s] : row)
+      if (col == j) return s;
+    const int s = int(hessianRows_.size());
+    row.push_back({j, s});
+    hessianRows_.push_back(i);
+    hessianCols_.push_back(j);
     return s;
   };
   poseSlots_.assign(std::size_t(poses_), {0, 0, 0});
