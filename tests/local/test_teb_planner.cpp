@@ -1,7 +1,9 @@
 // The TEB local planner on hand-made and random problems, every Ok band checked by band_checker.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "band_checker.h"
 #include "lightnav/common/error.h"
@@ -29,6 +31,15 @@ LocalProblem straightProblem() {
   p.vehicle.omega_max = 1.0;
   p.clearance = 0.25;
   return p;
+}
+
+// Applies the plan's command for one control period (unicycle): the next cycle's start.
+void driveOneCycle(LocalProblem& p, const LocalPlan& plan) {
+  constexpr double kPeriod = 0.05;  // 20 Hz
+  p.start = {p.start.x + plan.v * std::cos(p.start.theta) * kPeriod,
+             p.start.y + plan.v * std::sin(p.start.theta) * kPeriod, p.start.theta + plan.omega * kPeriod};
+  p.v = plan.v;
+  p.omega = plan.omega;
 }
 
 void expectSound(const LocalProblem& p, const LocalPlan& plan, const TebOptions& o) {
@@ -86,10 +97,7 @@ TEST(TebPlanner, KeepsClearOfAMovingObstacleAtThePredictedTimes) {
   expectSound(p, plan, o);
   // Drive a few cycles: every band keeps the clearance at its own predicted times.
   for (int cycle = 0; cycle < 10; ++cycle) {
-    p.start = {p.start.x + plan.v * std::cos(p.start.theta) * 0.05, p.start.y + plan.v * std::sin(p.start.theta) * 0.05,
-               p.start.theta + plan.omega * 0.05};
-    p.v = plan.v;
-    p.omega = plan.omega;
+    driveOneCycle(p, plan);
     p.obstacles[0].center = p.obstacles[0].center + p.obstacles[0].velocity * 0.05;
     plan = planner.plan(p);
     expectSound(p, plan, o);
@@ -106,10 +114,7 @@ TEST(TebPlanner, AWarmCycleTakesFewerIterationsThanACold) {
     LocalPlan plan = warm.plan(p);
     ASSERT_TRUE(plan.ok()) << plan.message;
     for (int cycle = 0; cycle < 5; ++cycle) {
-      p.start = {p.start.x + plan.v * std::cos(p.start.theta) * 0.05,
-                 p.start.y + plan.v * std::sin(p.start.theta) * 0.05, p.start.theta + plan.omega * 0.05};
-      p.v = plan.v;
-      p.omega = plan.omega;
+      driveOneCycle(p, plan);
       plan = warm.plan(p);
       ASSERT_TRUE(plan.ok()) << plan.message;
       TebPlanner cold(o);
@@ -121,6 +126,34 @@ TEST(TebPlanner, AWarmCycleTakesFewerIterationsThanACold) {
   }
   std::printf("iterations over 15 cycles: warm %d, cold %d\n", warmTotal, coldTotal);
   EXPECT_LT(warmTotal, coldTotal);
+}
+
+// The objective's per-pose terms count the time each pose stands for. As plain per-pose sums they
+// rewarded bunching the poses where the terms are small: with the sample count pinned (as in
+// bench_teb) and the reference-following term on, the first intervals sat at dt_min (poses 1 cm
+// apart), the car passed several poses per control period, and each next start was far from feasible.
+TEST(TebPlanner, PinnedBandsKeepTheirPosesSpreadOut) {
+  TebOptions o;
+  o.dt_ref = 0.1;
+  o.dt_hysteresis = 0.03;
+  o.min_samples = o.max_samples = 50;
+  o.max_global_plan_lookahead_dist = 2.4;
+  o.weight_viapoint = 10;
+  TebPlanner planner(o);
+  LocalProblem p = straightProblem();
+  p.reference = straightReference(0, 10);
+  p.obstacles.push_back({{1.6, 0.03}, 0.08, {0, 0}});  // on the reference: the band must detour
+  double shortest = 1e9;
+  for (int cycle = 0; cycle < 20; ++cycle) {
+    const LocalPlan plan = planner.plan(p);
+    ASSERT_TRUE(plan.ok()) << plan.message;
+    if (cycle >= 5)  // past the start from rest
+      for (std::size_t k = 1; k + 1 < plan.dt.size(); ++k) shortest = std::min(shortest, plan.dt[k]);
+    driveOneCycle(p, plan);
+  }
+  std::printf("shortest inner interval over cycles 5-19: %.3f s (dt_ref %.2f, dt_min %.2f)\n", shortest, o.dt_ref,
+              o.dt_min);
+  EXPECT_GT(shortest, 0.4 * o.dt_ref);
 }
 
 TEST(TebPlanner, SameInputSameBand) {

@@ -193,6 +193,43 @@ TebNlp::TebNlp(TebNlpSetup setup, const TebBand& initial) : s_(std::move(setup))
   buildHessianStructure();
 }
 
+double TebNlp::crossTrack(int i, const double* x) const {
+  const Vec2 p{x[3 * i], x[3 * i + 1]};
+  return crossNormal_[std::size_t(i)].dot(p - crossPoint_[std::size_t(i)]);
+}
+
+double TebNlp::crossTimeShare(int i, const double* x) const {
+  return 0.5 * (x[dtIndex(i - 1)] + x[dtIndex(i)]) / s_.options.dt_ref;
+}
+
+double TebNlp::timeShare(const Row& r, const double* x, int* dts, double* shares) const {
+  dts[0] = dts[1] = -1;
+  const double inv = 1 / s_.options.dt_ref;
+  switch (r.kind) {
+    case Kind::Acceleration:
+    case Kind::AngularAcceleration:  // the two intervals around pose k + 1, half each
+      dts[0] = dtIndex(r.k), dts[1] = dtIndex(r.k + 1);
+      shares[0] = shares[1] = 0.5 * inv;
+      return 0.5 * (x[dts[0]] + x[dts[1]]) * inv;
+    default:  // the first or the last interval, whole
+      dts[0] = dtIndex(r.k);
+      shares[0] = inv;
+      return x[dts[0]] * inv;
+  }
+}
+
+SecondOrder TebNlp::timeShare(const Row& r, const SecondOrder* local) const {
+  // The intervals' places among the row's local variables (localVariables()).
+  const double inv = 1 / s_.options.dt_ref;
+  switch (r.kind) {
+    case Kind::Acceleration: return (0.5 * inv) * (local[6] + local[7]);
+    case Kind::AngularAcceleration: return (0.5 * inv) * (local[3] + local[4]);
+    case Kind::AccelerationStart:
+    case Kind::AccelerationEnd: return inv * local[4];
+    default: return inv * local[2];  // the angular start and end rows
+  }
+}
+
 void TebNlp::evalRow(const Row& r, const double* x, Term& t) const {
   t.clear();
   const Elements e{x, poses_};
@@ -368,6 +405,10 @@ void TebNlp::buildHessianStructure() {
   poseSlots_.assign(std::size_t(poses_), {0, 0, 0});
   for (int i = 1; i + 1 < poses_; ++i)
     poseSlots_[std::size_t(i)] = {slot(3 * i, 3 * i), slot(3 * i + 1, 3 * i), slot(3 * i + 1, 3 * i + 1)};
+  crossSlots_.assign(std::size_t(poses_), {0, 0, 0, 0});
+  for (int i = 1; i + 1 < poses_; ++i)
+    crossSlots_[std::size_t(i)] = {slot(dtIndex(i - 1), 3 * i), slot(dtIndex(i - 1), 3 * i + 1),
+                                   slot(dtIndex(i), 3 * i), slot(dtIndex(i), 3 * i + 1)};
   for (int k = 0; k + 1 < poses_; ++k) dtSlots_.push_back(slot(dtIndex(k), dtIndex(k)));
   int vars[kMaxLocal];
   for (auto& r : rows_) {
@@ -391,13 +432,21 @@ SecondOrder TebNlp::rowSecondOrder(const Row& r, const SecondOrder* local) const
 void TebNlp::hessianValues(const double* x, double sigma, const double* lambda, double* values) const {
   const TebOptions& o = s_.options;
   std::fill(values, values + hessianNonZeros(), 0.0);
-  for (int i = 1; i + 1 < poses_; ++i) {  // the cross-track term: 2 w nu nu'
+  for (int i = 1; i + 1 < poses_; ++i) {  // the cross-track term w c^2 tau: 2 w tau nu nu' and 2 w c nu tau'
     const Vec2 nu = crossNormal_[std::size_t(i)];
-    const double w = 2 * sigma * o.weight_viapoint;
+    const double c = crossTrack(i, x);
+    const double tau = crossTimeShare(i, x);
+    const double w = sigma * o.weight_viapoint;
     const auto& ps = poseSlots_[std::size_t(i)];
-    values[ps[0]] += w * nu.x * nu.x;
-    values[ps[1]] += w * nu.y * nu.x;
-    values[ps[2]] += w * nu.y * nu.y;
+    values[ps[0]] += 2 * w * tau * nu.x * nu.x;
+    values[ps[1]] += 2 * w * tau * nu.y * nu.x;
+    values[ps[2]] += 2 * w * tau * nu.y * nu.y;
+    const double mixed = 2 * w * c * 0.5 / s_.options.dt_ref;  // d tau / d dt = 1 / (2 dt_ref)
+    const auto& cs = crossSlots_[std::size_t(i)];
+    values[cs[0]] += mixed * nu.x;
+    values[cs[1]] += mixed * nu.y;
+    values[cs[2]] += mixed * nu.x;
+    values[cs[3]] += mixed * nu.y;
   }
   for (int k = 0; k + 1 < poses_; ++k) values[dtSlots_[std::size_t(k)]] += 2 * sigma * o.weight_dt_ref;
   int vars[kMaxLocal];
@@ -408,13 +457,19 @@ void TebNlp::hessianValues(const double* x, double sigma, const double* lambda, 
     if (n == 0) continue;
     for (int i = 0; i < n; ++i) a[i] = SecondOrder::variable(n, i, x[vars[i]]);
     const SecondOrder f = rowSecondOrder(row, a);
-    // Accelerations also enter the objective as w f^2: Hessian w (2 f f'' + 2 f' f'').
-    const double w = sigma * squareWeight(row.kind, o);
-    const double curvature = lambda[r] + 2 * w * f.v;
     const int* slots = &rowHessianSlots_[std::size_t(row.hessian)];
+    const double w = sigma * squareWeight(row.kind, o);
     int q = 0;
+    if (w == 0) {
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j <= i; ++j, ++q) values[slots[q]] += lambda[r] * f.h[i][j];
+      continue;
+    }
+    // Accelerations also enter the objective as w f^2 tau, tau their time share (linear in the
+    // row's own intervals, which are among its local variables).
+    const SecondOrder objective = f * f * timeShare(row, a);
     for (int i = 0; i < n; ++i)
-      for (int j = 0; j <= i; ++j, ++q) values[slots[q]] += curvature * f.h[i][j] + 2 * w * f.g[i] * f.g[j];
+      for (int j = 0; j <= i; ++j, ++q) values[slots[q]] += lambda[r] * f.h[i][j] + w * objective.h[i][j];
   }
 }
 
@@ -467,16 +522,17 @@ double TebNlp::objective(const double* x) const {
     f += o.weight_optimaltime * e.dt(k) + o.weight_dt_ref * off * off;
   }
   for (int i = 1; i + 1 < poses_; ++i) {
-    const Vec2 p{x[e.px(i)], x[e.py(i)]};
-    const double c = crossNormal_[std::size_t(i)].dot(p - crossPoint_[std::size_t(i)]);
-    f += o.weight_viapoint * c * c;
+    const double c = crossTrack(i, x);
+    f += o.weight_viapoint * c * c * crossTimeShare(i, x);
   }
   Term t;
+  int dts[2];
+  double shares[2];
   for (const auto& r : rows_) {
     const double w = squareWeight(r.kind, o);
     if (w == 0) continue;
     evalRow(r, x, t);
-    f += w * t.value * t.value;
+    f += w * t.value * t.value * timeShare(r, x, dts, shares);
   }
   return f;
 }
@@ -487,18 +543,25 @@ void TebNlp::objectiveGradient(const double* x, double* grad) const {
   std::fill(grad, grad + variables(), 0.0);
   for (int k = 0; k + 1 < poses_; ++k) grad[e.pdt(k)] += o.weight_optimaltime + 2 * o.weight_dt_ref * (e.dt(k) - o.dt_ref);
   for (int i = 1; i + 1 < poses_; ++i) {
-    const Vec2 p{x[e.px(i)], x[e.py(i)]};
     const Vec2 nu = crossNormal_[std::size_t(i)];
-    const double c = nu.dot(p - crossPoint_[std::size_t(i)]);
-    grad[e.px(i)] += 2 * o.weight_viapoint * c * nu.x;
-    grad[e.py(i)] += 2 * o.weight_viapoint * c * nu.y;
+    const double c = crossTrack(i, x);
+    const double tau = crossTimeShare(i, x);
+    grad[e.px(i)] += 2 * o.weight_viapoint * c * tau * nu.x;
+    grad[e.py(i)] += 2 * o.weight_viapoint * c * tau * nu.y;
+    const double dTau = o.weight_viapoint * c * c * 0.5 / o.dt_ref;
+    grad[e.pdt(i - 1)] += dTau;
+    grad[e.pdt(i)] += dTau;
   }
   Term t;
+  int dts[2];
+  double shares[2];
   for (const auto& r : rows_) {
     const double w = squareWeight(r.kind, o);
     if (w == 0) continue;
     evalRow(r, x, t);
-    for (std::size_t j = 0; j < t.var.size(); ++j) grad[t.var[j]] += 2 * w * t.value * t.d[j];
+    const double tau = timeShare(r, x, dts, shares);
+    for (std::size_t j = 0; j < t.var.size(); ++j) grad[t.var[j]] += 2 * w * t.value * tau * t.d[j];
+    for (int j = 0; j < 2 && dts[j] >= 0; ++j) grad[dts[j]] += w * t.value * t.value * shares[j];
   }
 }
 

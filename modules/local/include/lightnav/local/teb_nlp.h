@@ -9,9 +9,12 @@
 // Jacobian and Hessian stay banded (with t_i = sum_{k<i} dt_k substituted they would be dense in dt).
 // Objective:
 //   weight_optimaltime sum dt_k + weight_dt_ref sum (dt_k - dt_ref)^2
-//   + weight_viapoint sum_{0<i<n-1} (nu_i . (p_i - q_i))^2   (cross-track distance to the reference's
-//     tangent at q_i, the reference point nearest to pose i of the initial band)
-//   + weight_acc_lim_x sum a_k^2 + weight_acc_lim_theta sum alpha_k^2
+//   + weight_viapoint sum_{0<i<n-1} (nu_i . (p_i - q_i))^2 tau_i   (cross-track distance to the
+//     reference's tangent at q_i, the reference point nearest to pose i of the initial band)
+//   + weight_acc_lim_x sum a_k^2 tau_k + weight_acc_lim_theta sum alpha_k^2 tau_k
+//   with the time shares tau_i = (dt_i-1 + dt_i) / (2 dt_ref) (tau_k likewise over the intervals
+//   around pose k+1; the first and last acceleration dt / dt_ref): the sums then behave like
+//   integrals over the band's time, and are unchanged on a band of even intervals dt_ref.
 // Constraints (hard), per segment k: kinematics (cos th_k + cos th_k+1) dy - (sin th_k + sin th_k+1) dx = 0,
 // forward driving cos th_k dx + sin th_k dy >= 0, |dp| <= max_pose_separation, v_k = |dp|/dt_k <= v_max,
 // |dth/dt_k| <= omega_max, T_k+1 - T_k - dt_k = 0; per pair of segments |a_k| <= acc_lim_x,
@@ -107,6 +110,15 @@ class TebNlp {
   void evalRow(const Row& r, const double* x, Term& t) const;
   int localVariables(const Row& r, int* vars) const;  // the variables a nonlinear row reads (0: linear)
   SecondOrder rowSecondOrder(const Row& r, const SecondOrder* local) const;
+  // The objective's per-pose and per-segment terms are weighted by the time they stand for, over
+  // dt_ref (1 on a band of even intervals dt_ref), so that they sum like integrals over the band's
+  // time: per-pose sums reward bunching poses where a term is small (docs/teb.md).
+  double crossTrack(int i, const double* x) const;      // nu_i . (p_i - q_i) (m)
+  double crossTimeShare(int i, const double* x) const;  // (dt_i-1 + dt_i) / (2 dt_ref)
+  // An acceleration row's time share: its two intervals halved, or the first or last interval;
+  // `dts` gets the intervals' variables (-1 when unused) and `shares` the derivatives.
+  double timeShare(const Row& r, const double* x, int* dts, double* shares) const;
+  SecondOrder timeShare(const Row& r, const SecondOrder* local) const;  // the same on local variables
   void buildHessianStructure();
   int dtIndex(int k) const { return 3 * poses_ + k; }
   int timeIndex(int i) const { return 4 * poses_ - 1 + i; }
@@ -122,6 +134,7 @@ class TebNlp {
   std::vector<int> rowHessianSlots_;            // per row: its local pairs (a >= b) in order
   std::vector<std::array<int, 3>> poseSlots_;   // per pose: (x,x), (y,x), (y,y)
   std::vector<int> dtSlots_;                    // per interval: (dt, dt)
+  std::vector<std::array<int, 4>> crossSlots_;  // per pose i: (dt_i-1, x_i), (dt_i-1, y_i), (dt_i, x_i), (dt_i, y_i)
 };
 
 }  // namespace lightnav::local
