@@ -112,8 +112,11 @@ IpoptBandSolver::IpoptBandSolver(const TebOptions& options) : impl_(std::make_un
   o.SetStringValue("sb", "yes");  // no banner
   o.SetNumericValue("tol", options.solver_tolerance);
   o.SetNumericValue("constr_viol_tol", options.solver_tolerance);
-  o.SetNumericValue("acceptable_tol", 1e-2);
-  o.SetIntegerValue("acceptable_iter", 3);
+  // A band is used as soon as it is feasible (to solver_tolerance) and near stationary (Ipopt's
+  // scaled optimality error <= 0.1); the next cycle goes on optimising from it. About a third fewer
+  // iterations than 1e-2 after 3 (docs/teb.md, "Ipopt settings").
+  o.SetNumericValue("acceptable_tol", 0.1);
+  o.SetIntegerValue("acceptable_iter", 1);
   o.SetNumericValue("acceptable_constr_viol_tol", options.solver_tolerance);
   o.SetIntegerValue("max_iter", options.max_iterations);
   o.SetStringValue("hessian_approximation", options.exact_hessian ? "exact" : "limited-memory");
