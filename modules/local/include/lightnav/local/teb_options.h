@@ -39,7 +39,11 @@ struct TebOptions {
   // Pins the spacing of the poses, which the time-optimal objective leaves free (at v_max any spacing
   // gives the same duration): on squared deviations of each dt from dt_ref (1/s^2).
   double weight_dt_ref = 1.0;
-  double weight_viapoint = 10.0;     // on squared cross-track distance of each pose to the reference (1/m^2)
+  // On squared cross-track distance of each pose to the reference (1/m^2). Off by default, as
+  // teb_local_planner's via-points are: the band still ends on the reference, the hard clearance
+  // keeps it off obstacles, and pulling it onto the reference against an obstacle costs Ipopt about
+  // twice the iterations (docs/teb.md, "Following the reference").
+  double weight_viapoint = 0.0;
   double weight_acc_lim_x = 0.1;     // smoothness: on squared linear accelerations (s^4/m^2)
   double weight_acc_lim_theta = 0.1; // smoothness: on squared angular accelerations (s^4/rad^2)
 
