@@ -202,32 +202,50 @@ double TebNlp::crossTimeShare(int i, const double* x) const {
   return 0.5 * (x[dtIndex(i - 1)] + x[dtIndex(i)]) / s_.options.dt_ref;
 }
 
-double TebNlp::timeShare(const Row& r, const double* x, int* dts, double* shares) const {
-  dts[0] = dts[1] = -1;
-  const double inv = 1 / s_.options.dt_ref;
-  switch (r.kind) {
-    case Kind::Acceleration:
-    case Kind::AngularAcceleration:  // the two intervals around pose k + 1, half each
-      dts[0] = dtIndex(r.k), dts[1] = dtIndex(r.k + 1);
-      shares[0] = shares[1] = 0.5 * inv;
-      return 0.5 * (x[dts[0]] + x[dts[1]]) * inv;
-    default:  // the first or the last interval, whole
-      dts[0] = dtIndex(r.k);
-      shares[0] = inv;
-      return x[dts[0]] * inv;
+namespace {
+
+// Where an acceleration row's intervals sit among its local variables (localVariables()), and the
+// share of the row's time each carries: the two intervals around its pose half each, or the first
+// or the last interval whole.
+struct IntervalShare {
+  int local[2];
+  int count;
+  double share;
+};
+
+IntervalShare intervalShare(TebNlp::Kind kind) {
+  using K = TebNlp::Kind;
+  switch (kind) {
+    case K::Acceleration: return {{6, 7}, 2, 0.5};
+    case K::AngularAcceleration: return {{3, 4}, 2, 0.5};
+    case K::AccelerationStart:
+    case K::AccelerationEnd: return {{4, -1}, 1, 1.0};
+    default: return {{2, -1}, 1, 1.0};  // the angular start and end rows
   }
 }
 
-SecondOrder TebNlp::timeShare(const Row& r, const SecondOrder* local) const {
-  // The intervals' places among the row's local variables (localVariables()).
+}  // namespace
+
+double TebNlp::timeShare(const Row& r, const double* x, int* dts, double* shares) const {
+  int vars[kMaxLocal] = {};
+  localVariables(r, vars);
+  const IntervalShare s = intervalShare(r.kind);
   const double inv = 1 / s_.options.dt_ref;
-  switch (r.kind) {
-    case Kind::Acceleration: return (0.5 * inv) * (local[6] + local[7]);
-    case Kind::AngularAcceleration: return (0.5 * inv) * (local[3] + local[4]);
-    case Kind::AccelerationStart:
-    case Kind::AccelerationEnd: return inv * local[4];
-    default: return inv * local[2];  // the angular start and end rows
+  double sum = 0;
+  for (int j = 0; j < 2; ++j) {
+    dts[j] = j < s.count ? vars[s.local[j]] : -1;
+    if (dts[j] < 0) continue;
+    shares[j] = s.share * inv;
+    sum += x[dts[j]];
   }
+  return s.share * sum * inv;
+}
+
+SecondOrder TebNlp::timeShare(const Row& r, const SecondOrder* local) const {
+  const IntervalShare s = intervalShare(r.kind);
+  const SecondOrder sum = s.count == 2 ? local[s.local[0]] + local[s.local[1]] : local[s.local[0]];
+  const double inv = 1 / s_.options.dt_ref;
+  return (s.share * inv) * sum;
 }
 
 void TebNlp::evalRow(const Row& r, const double* x, Term& t) const {

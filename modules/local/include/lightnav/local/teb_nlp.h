@@ -115,8 +115,9 @@ class TebNlp {
   // time: per-pose sums reward bunching poses where a term is small (docs/teb.md).
   double crossTrack(int i, const double* x) const;      // nu_i . (p_i - q_i) (m)
   double crossTimeShare(int i, const double* x) const;  // (dt_i-1 + dt_i) / (2 dt_ref)
-  // An acceleration row's time share: its two intervals halved, or the first or last interval;
-  // `dts` gets the intervals' variables (-1 when unused) and `shares` the derivatives.
+  // An acceleration row's time share: its two intervals halved, or the first or last interval
+  // (one mapping, intervalShare() in teb_nlp.cpp); `dts` gets the intervals' variables (-1 when
+  // unused) and `shares` the derivatives.
   double timeShare(const Row& r, const double* x, int* dts, double* shares) const;
   SecondOrder timeShare(const Row& r, const SecondOrder* local) const;  // the same on local variables
   void buildHessianStructure();
