@@ -1,7 +1,8 @@
 // Choosing the pivot order on the numbers: a right-looking elimination with minimum degree among
 // the pivots that pass the preferred threshold. A row that does not pass now (a constraint row's
-// zero diagonal) waits until an elimination updates it, so the order is found in O(updates) (rows kept in one list per degree);
-// when only waiting rows are left, the one of least degree that passes the least threshold is taken.
+// zero diagonal) waits until an elimination updates it, so the order is found in O(updates) (rows
+// kept in one list per degree); when only waiting rows are left, the one of least degree that
+// passes the least threshold is taken.
 #include <algorithm>
 #include <cmath>
 #include <vector>
