@@ -1,6 +1,9 @@
 // pi_d (paper eq. 7 in ORB-SLAM's RGB-D form) and its Jacobians against finite differences; SE(3)
-// and the lens model; the epipolar distance of eq. 4 on a known fundamental matrix.
+// and the lens model; the epipolar distance of eq. 4 on a known fundamental matrix; the RANSAC F
+// independent of OpenCV's global RNG.
 #include <gtest/gtest.h>
+
+#include <opencv2/core.hpp>
 
 #include <Eigen/Dense>
 
@@ -170,14 +173,14 @@ TEST(Epipolar, DistanceOfEq4OnAKnownF) {
   EXPECT_TRUE(std::isinf(epipolarDistance(Eigen::Matrix3d::Zero(), {1, 2}, {3, 4})));
 }
 
-TEST(Epipolar, RansacFundamentalSeparatesOutliers) {
+namespace {
+// 200 flow pairs of a known motion, 0.3 px noise, every fourth an outlier (bad).
+void noisyPairs(std::vector<Eigen::Vector2d>& a, std::vector<Eigen::Vector2d>& b, std::vector<bool>& bad) {
   const RgbdCamera c = camera();
   Vector6d xi;
   xi << 0.08, -0.03, 0.02, 0.03, 0.04, -0.02;
   const Eigen::Isometry3d T21 = expSE3(xi);
   Random rng(9);
-  std::vector<Eigen::Vector2d> a, b;
-  std::vector<bool> bad;
   for (int i = 0; i < 200; ++i) {
     const Eigen::Vector3d X1(rng.uniform(-1.5, 1.5), rng.uniform(-1, 1), rng.uniform(1, 4));
     a.push_back(projectPinhole(c, X1) + Eigen::Vector2d(rng.normal(0, 0.3), rng.normal(0, 0.3)));
@@ -185,6 +188,13 @@ TEST(Epipolar, RansacFundamentalSeparatesOutliers) {
     bad.push_back(i % 4 == 0);
     if (bad.back()) b.back() += Eigen::Vector2d(rng.uniform(15, 40), rng.uniform(-40, -15));
   }
+}
+}  // namespace
+
+TEST(Epipolar, RansacFundamentalSeparatesOutliers) {
+  std::vector<Eigen::Vector2d> a, b;
+  std::vector<bool> bad;
+  noisyPairs(a, b, bad);
   FlowOptions o;
   const EpipolarGeometry g = fundamentalFromPairs(a, b, o);
   ASSERT_TRUE(g.valid);
@@ -196,4 +206,29 @@ TEST(Epipolar, RansacFundamentalSeparatesOutliers) {
   EXPECT_GE(goodKept, 140);  // of 150 (0.3 px noise on both points; F itself is estimated)
   EXPECT_LE(badKept, 2);     // of 50 (an outlier may fall on its epipolar line by chance)
   EXPECT_FALSE(fundamentalFromPairs({a.begin(), a.begin() + 5}, {b.begin(), b.begin() + 5}, o).valid);
+}
+
+// The tracker relies on this (tracker.h "Deterministic"): OpenCV's FM_RANSAC samples from a cv::RNG it
+// seeds itself on every call, so the result does not depend on cv::theRNG(), which it leaves alone.
+// With 25% outliers, samples drawn from cv::theRNG() would give another F for another state.
+TEST(Epipolar, RansacFundamentalNeitherReadsNorAdvancesTheGlobalRng) {
+  std::vector<Eigen::Vector2d> a, b;
+  std::vector<bool> bad;
+  noisyPairs(a, b, bad);
+  FlowOptions o;
+  std::vector<EpipolarGeometry> results;
+  std::vector<std::vector<char>> masks;
+  for (const std::uint64_t state : {0x1ull, 0xFFFFFFFFull, 0x9E3779B97F4A7C15ull, 0x0123456789ABCDEFull}) {
+    cv::theRNG().state = state;
+    std::vector<char> mask;
+    results.push_back(fundamentalFromPairs(a, b, o, &mask));
+    masks.push_back(mask);
+    EXPECT_EQ(cv::theRNG().state, state) << "cv::findFundamentalMat drew from cv::theRNG()";
+  }
+  ASSERT_TRUE(results[0].valid);
+  for (std::size_t k = 1; k < results.size(); ++k) {
+    EXPECT_TRUE(results[k].F == results[0].F) << "state " << k;
+    EXPECT_EQ(results[k].inliers, results[0].inliers);
+    EXPECT_EQ(masks[k], masks[0]);
+  }
 }

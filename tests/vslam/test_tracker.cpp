@@ -1,7 +1,7 @@
 // The tracker's states and outputs: textureless, blank and depth-less frames are lost without an
 // exception; a static textured scene is tracked at the origin with a proper covariance; the pose as
 // an MRPT CPose3DPDFGaussian; the real TUM sequence (skipped without ../shared/data) within the
-// accuracy target, without lost frames, and deterministic.
+// accuracy target, without lost frames, and deterministic, also whatever OpenCV's global RNG holds.
 #include <gtest/gtest.h>
 
 #include <opencv2/core.hpp>
@@ -9,6 +9,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <sys/stat.h>
 
@@ -51,6 +52,36 @@ RgbdCamera camera() { return tumCamera("fr3"); }
 bool isDirectory(const std::string& p) {
   struct stat st {};
   return ::stat(p.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+// Tracks `frames` with a fresh tracker (seed 1), setting cv::theRNG() to an unrelated state drawn
+// from `rngSeed` before every frame, and checks that the frame leaves that state as it was.
+std::vector<FrameResult> trackWithGlobalRngStates(const RgbdCamera& cam, const std::vector<RgbdInput>& frames,
+                                                  std::uint64_t rngSeed) {
+  Tracker t(cam, TrackerOptions{}, 1);
+  Random unrelated(rngSeed);
+  std::vector<FrameResult> out;
+  for (const RgbdInput& f : frames) {
+    const std::uint64_t state = unrelated.nextU64();
+    cv::theRNG().state = state;
+    out.push_back(t.track(f));
+    EXPECT_EQ(cv::theRNG().state, state) << "frame " << out.size() - 1 << ": the tracker changed cv::theRNG()";
+  }
+  return out;
+}
+
+// The same frames tracked twice give identical results though cv::theRNG() held unrelated states.
+// A tracker that reseeded the global RNG fails the state check in trackWithGlobalRngStates; one that
+// drew from it without reseeding fails here (its RANSAC samples would differ between the runs).
+void expectSameTracking(const std::vector<FrameResult>& a, const std::vector<FrameResult>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].state, b[i].state) << "frame " << i;
+    EXPECT_TRUE(a[i].T_wc.isApprox(b[i].T_wc, 0)) << "frame " << i;
+    EXPECT_EQ(a[i].flow_inliers, b[i].flow_inliers) << "frame " << i;
+    EXPECT_EQ(a[i].culled_epipolar, b[i].culled_epipolar) << "frame " << i;
+    EXPECT_EQ(a[i].inliers, b[i].inliers) << "frame " << i;
+  }
 }
 
 }  // namespace
@@ -201,4 +232,39 @@ TEST(TrackerTum, Fr1RpyHead120WithinTargetNoLostFramesDeterministic) {
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) ASSERT_TRUE(a[i].T_wc.isApprox(b[i].T_wc, 0)) << "frame " << i;
   (void)lostB;
+}
+
+// A textured plane sliding sideways (synthetic, always runs).
+TEST(Tracker, ResultsDoNotDependOnTheGlobalRngState) {
+  const cv::Mat img = texture(5);
+  std::vector<RgbdInput> frames;
+  for (int k = 0; k < 8; ++k) {
+    cv::Mat shifted;
+    const cv::Mat M = (cv::Mat_<double>(2, 3) << 1, 0, 2.0 * k, 0, 1, 0.5 * k);
+    cv::warpAffine(img, shifted, M, img.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
+    frames.push_back(frameOf(shifted, 0.033 * k));
+  }
+  const auto a = trackWithGlobalRngStates(camera(), frames, 11);
+  const auto b = trackWithGlobalRngStates(camera(), frames, 12);
+  expectSameTracking(a, b);
+  int ok = 0;
+  for (const FrameResult& r : a) ok += r.state == TrackingState::Ok;
+  EXPECT_EQ(ok, int(frames.size()));
+}
+
+// Real Kinect frames, where the epipolar RANSAC runs on every frame after the first (skips when the
+// shared data are absent).
+TEST(TrackerTum, ResultsDoNotDependOnTheGlobalRngState) {
+  const std::string dir = std::string(LIGHTNAV_SHARED_DATA_DIR) + "/tum_fr1_rpy_head120";
+  if (!isDirectory(dir)) GTEST_SKIP() << "TUM data not found at " << dir << " (../shared/data is not available here)";
+  const TumSequence seq = TumSequence::open(dir);
+  const RgbdCamera cam = tumCamera("fr1");
+  std::vector<RgbdInput> frames;
+  for (std::size_t i = 0; i < std::min<std::size_t>(seq.size(), 40); ++i) frames.push_back(seq.load(i, cam));
+  const auto a = trackWithGlobalRngStates(cam, frames, 21);
+  const auto b = trackWithGlobalRngStates(cam, frames, 22);
+  expectSameTracking(a, b);
+  int withF = 0;
+  for (const FrameResult& r : a) withF += r.flow_inliers > 0;
+  EXPECT_GE(withF, int(frames.size()) / 2);  // the RANSAC did run
 }

@@ -1,7 +1,5 @@
 #include "lightnav/vslam/tracker.h"
 
-#include <opencv2/core.hpp>
-
 #include <utility>
 
 #include "lightnav/common/error.h"
@@ -36,8 +34,11 @@ FrameResult Tracker::Impl::track(const RgbdInput& in) {
   FrameResult res;
   res.index = std::uint64_t(frames);
   res.timestamp = in.timestamp;
+  // cv::theRNG() is neither reseeded nor read: nothing the tracker calls draws from it (the RANSAC
+  // of cv::findFundamentalMat seeds a local cv::RNG with a fixed value on every call; ORB and LK
+  // draw nothing). The tracker's own draws come from lightnav::Random seeded by (seed, frame) or
+  // (seed, keyframe): the LK pairs' order, the relocaliser's and the loop closer's samples.
   const long fid = frames++;
-  cv::theRNG().state = detail::mix(seed ^ detail::mix(std::uint64_t(fid)));
 
   Frame cur = extractFrame(in, fid, res);
   const Prediction pred = predict(cur, in, res);

@@ -133,7 +133,8 @@ std::vector<char> Tracker::Impl::cullEpipolar(const Frame& cur, const FrameMatch
   // LK on an evenly strided subset of the sources (they are in grid round-robin order, so a prefix
   // would cover only the top of the image).
   // The order of the pairs is shuffled by the seed: cv::findFundamentalMat's RANSAC draws its samples
-  // with a fixed internal generator, so the order is what makes runs seed-dependent.
+  // from a generator it seeds with a fixed value on every call (not cv::theRNG()), so the order is
+  // what makes runs seed-dependent.
   std::vector<Eigen::Vector2d> prevPx, guessPx;
   const std::size_t nLk = std::min(fm.src.size(), std::size_t(opt.flow.max_points));
   std::vector<std::size_t> order(nLk);

@@ -68,6 +68,8 @@ class FlowEpipolarEstimator {
 
 // RANSAC fundamental matrix of undistorted point pairs (cv::findFundamentalMat, FM_RANSAC);
 // `inlierMask` (optional) receives one flag per pair. Invalid with fewer than `min_pairs` pairs.
+// OpenCV's RANSAC samples from a cv::RNG it seeds with a fixed value on every call, not from
+// cv::theRNG(): the result depends on the pairs and their order only.
 EpipolarGeometry fundamentalFromPairs(const std::vector<Eigen::Vector2d>& p1, const std::vector<Eigen::Vector2d>& p2,
                                       const FlowOptions& options, std::vector<char>* inlierMask = nullptr);
 

@@ -22,7 +22,10 @@
 // With an atlas (atlas.h): the tracker starts relocalising in it (no start pose), and after
 // `lost_reset_frames` lost frames it relocalises in it again instead of starting a new map; once
 // relocalised it tracks against the atlas's points and adds keyframes and points to that map.
-// Deterministic: OpenCV's RNG is re-seeded from (seed, frame number) before each frame's RANSAC.
+// Deterministic per (seed, input), whatever the state of OpenCV's global cv::theRNG(), which the
+// tracker neither reads nor reseeds: its random draws come from generators of its own seeded by
+// (seed, frame number) or (seed, keyframe) (common/random.h), and cv::findFundamentalMat's RANSAC
+// uses a generator OpenCV seeds with a fixed value on each call (the LK pairs' order carries the seed).
 // Not thread-safe; one Tracker per sequence.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
