@@ -30,3 +30,4 @@ if(TARGET lightnav_render)
 endif()
 add_executable(revisit_study revisit_study.cpp)
 target_link_libraries(revisit_study PRIVATE lightnav::vslam)  # the revisit pass on a saved atlas
+lightnav_add_bench(bench_pose_graph SOURCES bench_pose_graph.cpp DEPS lightnav::vslam)
