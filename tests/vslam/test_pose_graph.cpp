@@ -1,6 +1,9 @@
 // The SE(3) pose graph of the loop closer (pose_graph.h): a drifted ring of poses with a loop edge is
-// pulled back onto the truth, the fixed pose stays, a consistent graph is left as it is.
+// pulled back onto the truth, the fixed pose stays, a consistent graph is left as it is; the analytic
+// edge Jacobians against central differences, and the solve against one with those differences.
 #include <gtest/gtest.h>
+
+#include <Eigen/Dense>
 
 #include <cmath>
 
@@ -91,6 +94,94 @@ TEST(PoseGraph, EdgesOutOfRangeAreIgnoredAndAllFixedChangesNothing) {
   EXPECT_EQ(rep.iterations, 0);
   EXPECT_DOUBLE_EQ(rep.cost_before, rep.cost_after);
   for (std::size_t k = 0; k < poses.size(); ++k) EXPECT_TRUE(poses[k].isApprox(g.drifted[k], 0));
+}
+
+Eigen::Isometry3d randomPose(Random& rng, double rot, double trans) {
+  Vector6d xi;
+  for (int c = 0; c < 6; ++c) xi[c] = rng.uniform(-1, 1) * (c < 3 ? trans : rot);
+  return expSE3(xi);
+}
+
+// d r / d xi of the edge by central differences of the residual, xi_i (columns 0-5), xi_j (6-11).
+Eigen::Matrix<double, 6, 12> centralDifferences(const PoseGraphEdge& e, const Eigen::Isometry3d& Ti, const Eigen::Isometry3d& Tj,
+                                                double h) {
+  Eigen::Matrix<double, 6, 12> J;
+  for (int k = 0; k < 6; ++k) {
+    Vector6d d = Vector6d::Zero();
+    d[k] = h;
+    J.col(k) = (poseGraphResidual(e, expSE3(d) * Ti, Tj) - poseGraphResidual(e, expSE3(-d) * Ti, Tj)) / (2 * h);
+    J.col(6 + k) = (poseGraphResidual(e, Ti, expSE3(d) * Tj) - poseGraphResidual(e, Ti, expSE3(-d) * Tj)) / (2 * h);
+  }
+  return J;
+}
+
+// Random poses and measurements; residual rotations from 0 (a consistent edge) through the small-angle
+// series (below 1e-2 rad) to about 2 rad.
+TEST(PoseGraph, AnalyticJacobiansMatchCentralDifferences) {
+  Random rng(17);
+  const double residualScales[] = {0, 1e-7, 1e-4, 3e-3, 0.05, 0.3, 1.0};
+  double worst = 0;
+  for (int trial = 0; trial < 140; ++trial) {
+    const Eigen::Isometry3d Ti = randomPose(rng, 1.5, 3), Tj = randomPose(rng, 1.5, 3);
+    const double scale = residualScales[trial % 7];
+    PoseGraphEdge e;
+    e.i = 0, e.j = 1;
+    e.T_ij = randomPose(rng, scale, scale) * Ti * Tj.inverse();
+    Matrix6d Ji, Jj;
+    const Vector6d r = poseGraphResidual(e, Ti, Tj, &Ji, &Jj);
+    ASSERT_LT(r.tail<3>().norm(), 2.7);  // away from pi, where log is not smooth
+    const Eigen::Matrix<double, 6, 12> N = centralDifferences(e, Ti, Tj, 1e-6);
+    const double err = std::max((Ji - N.leftCols<6>()).cwiseAbs().maxCoeff(), (Jj - N.rightCols<6>()).cwiseAbs().maxCoeff());
+    worst = std::max(worst, err);
+    EXPECT_LT(err, 2e-7 * std::max(1.0, N.cwiseAbs().maxCoeff())) << "trial " << trial << ", residual scale " << scale;
+  }
+  std::printf("analytic vs central differences (h = 1e-6): worst entry difference %.2e\n", worst);
+}
+
+// A reference solve with the Jacobians by central differences (dense Gauss-Newton, run to convergence).
+std::vector<Eigen::Isometry3d> solveWithCentralDifferences(std::vector<Eigen::Isometry3d> poses, const std::vector<PoseGraphEdge>& edges) {
+  const int n = int(poses.size()) - 1;  // pose 0 fixed
+  for (int it = 0; it < 30; ++it) {
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(6 * n, 6 * n);
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(6 * n);
+    for (const PoseGraphEdge& e : edges) {
+      const Eigen::Isometry3d &Ti = poses[std::size_t(e.i)], &Tj = poses[std::size_t(e.j)];
+      const Vector6d r = poseGraphResidual(e, Ti, Tj);
+      const Eigen::Matrix<double, 6, 12> J = centralDifferences(e, Ti, Tj, 1e-6);
+      const int s[2] = {e.i - 1, e.j - 1};
+      for (int a = 0; a < 2; ++a) {
+        if (s[a] < 0) continue;
+        b.segment<6>(6 * s[a]) -= e.weight * J.middleCols<6>(6 * a).transpose() * r;
+        for (int c = 0; c < 2; ++c)
+          if (s[c] >= 0) H.block<6, 6>(6 * s[a], 6 * s[c]) += e.weight * J.middleCols<6>(6 * a).transpose() * J.middleCols<6>(6 * c);
+      }
+    }
+    const Eigen::VectorXd dx = H.ldlt().solve(b);
+    for (int k = 0; k < n; ++k) poses[std::size_t(k + 1)] = normalized(expSE3(dx.segment<6>(6 * k)) * poses[std::size_t(k + 1)]);
+    if (dx.cwiseAbs().maxCoeff() < 1e-13) break;
+  }
+  return poses;
+}
+
+TEST(PoseGraph, SolveMatchesTheSolveWithCentralDifferences) {
+  const Ring g = makeRing(40, 0.1, 23);
+  std::vector<char> fixed(g.drifted.size(), 0);
+  fixed[0] = 1;
+  std::vector<Eigen::Isometry3d> poses = g.drifted;
+  PoseGraphOptions o;
+  o.iterations = 100;
+  o.tolerance = 0;  // until no step lowers the cost
+  optimizePoseGraph(poses, g.edges, fixed, o);
+  const std::vector<Eigen::Isometry3d> ref = solveWithCentralDifferences(g.drifted, g.edges);
+  double worstT = 0, worstR = 0;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    worstT = std::max(worstT, (poses[k].translation() - ref[k].translation()).norm());
+    worstR = std::max(worstR, logSO3(poses[k].linear() * ref[k].linear().transpose()).norm());
+  }
+  std::printf("ring of 40: worst difference to the central-difference solve %.2e m, %.2e rad\n", worstT, worstR);
+  EXPECT_LT(worstT, 1e-9);
+  EXPECT_LT(worstR, 1e-9);
+  EXPECT_GT(worstPositionError(g.drifted, g.truth), 0.2);  // the solve had something to do
 }
 
 }  // namespace

@@ -10,36 +10,32 @@
 namespace lightnav::vslam {
 namespace {
 
-using Matrix6x12d = Eigen::Matrix<double, 6, 12>;
-
 bool valid(const PoseGraphEdge& e, std::size_t n) {
   return e.i >= 0 && e.j >= 0 && e.i != e.j && std::size_t(e.i) < n && std::size_t(e.j) < n;
 }
 
-Vector6d residual(const PoseGraphEdge& e, const Eigen::Isometry3d& Ti, const Eigen::Isometry3d& Tj) {
-  return logSE3(e.T_ij.inverse() * Ti * Tj.inverse());
-}
-
-// d r / d (xi_i, xi_j) by central differences: the log's Jacobian has no short closed form and the
-// graph is small (a few hundred poses), so twelve residuals per edge cost nothing next to the solve.
-Matrix6x12d jacobian(const PoseGraphEdge& e, const Eigen::Isometry3d& Ti, const Eigen::Isometry3d& Tj) {
-  constexpr double h = 1e-6;
-  Matrix6x12d J;
-  for (int k = 0; k < 6; ++k) {
-    Vector6d d = Vector6d::Zero();
-    d[k] = h;
-    J.col(k) = (residual(e, expSE3(d) * Ti, Tj) - residual(e, expSE3(-d) * Ti, Tj)) / (2 * h);
-    J.col(6 + k) = (residual(e, Ti, expSE3(d) * Tj) - residual(e, Ti, expSE3(-d) * Tj)) / (2 * h);
-  }
-  return J;
-}
-
 }  // namespace
+
+// With E = T_ij^-1 T_i T_j^-1 and r = log(E): perturbing T_i gives T_ij^-1 exp(a) T_i T_j^-1 =
+// exp(Ad(T_ij^-1) a) E, perturbing T_j gives E exp(-b) = exp(-Ad(E) b) E, and
+// log(exp(d) E) = r + J_l(r)^-1 d to first order.
+Vector6d poseGraphResidual(const PoseGraphEdge& e, const Eigen::Isometry3d& Ti, const Eigen::Isometry3d& Tj, Matrix6d* J_i,
+                           Matrix6d* J_j) {
+  const Eigen::Isometry3d Tji = e.T_ij.inverse();
+  const Eigen::Isometry3d E = Tji * Ti * Tj.inverse();
+  const Vector6d r = logSE3(E);
+  if (J_i || J_j) {
+    const Matrix6d Jl = leftJacobianSE3Inverse(r);
+    if (J_i) *J_i = Jl * adjointSE3(Tji);
+    if (J_j) *J_j = -Jl * adjointSE3(E);
+  }
+  return r;
+}
 
 double poseGraphCost(const std::vector<Eigen::Isometry3d>& poses, const std::vector<PoseGraphEdge>& edges) {
   double c = 0;
   for (const PoseGraphEdge& e : edges)
-    if (valid(e, poses.size())) c += e.weight * residual(e, poses[std::size_t(e.i)], poses[std::size_t(e.j)]).squaredNorm();
+    if (valid(e, poses.size())) c += e.weight * poseGraphResidual(e, poses[std::size_t(e.i)], poses[std::size_t(e.j)]).squaredNorm();
   return c;
 }
 
@@ -64,15 +60,15 @@ PoseGraphReport optimizePoseGraph(std::vector<Eigen::Isometry3d>& poses, const s
     for (const PoseGraphEdge& e : edges) {
       if (!valid(e, n)) continue;
       const Eigen::Isometry3d &Ti = poses[std::size_t(e.i)], &Tj = poses[std::size_t(e.j)];
-      const Vector6d r = residual(e, Ti, Tj);
-      const Matrix6x12d J = jacobian(e, Ti, Tj);
+      Matrix6d J[2];
+      const Vector6d r = poseGraphResidual(e, Ti, Tj, &J[0], &J[1]);
       const int s[2] = {slot[std::size_t(e.i)], slot[std::size_t(e.j)]};
       for (int a = 0; a < 2; ++a) {
         if (s[a] < 0) continue;
-        b.segment<6>(6 * s[a]) -= e.weight * J.middleCols<6>(6 * a).transpose() * r;
+        b.segment<6>(6 * s[a]) -= e.weight * J[a].transpose() * r;
         for (int c = 0; c < 2; ++c) {
           if (s[c] < 0) continue;
-          const Matrix6d H = e.weight * J.middleCols<6>(6 * a).transpose() * J.middleCols<6>(6 * c);
+          const Matrix6d H = e.weight * J[a].transpose() * J[c];
           for (int u = 0; u < 6; ++u)
             for (int v = 0; v < 6; ++v) triplets.emplace_back(6 * s[a] + u, 6 * s[c] + v, H(u, v));
         }

@@ -32,8 +32,6 @@ Eigen::Vector3d logSO3(const Eigen::Matrix3d& R) {
   return (th / s) * v;
 }
 
-namespace {
-// The left Jacobian of SO(3), V in t = V rho.
 Eigen::Matrix3d leftJacobianSO3(const Eigen::Vector3d& phi) {
   const double th2 = phi.squaredNorm();
   const Eigen::Matrix3d W = skew(phi);
@@ -41,7 +39,6 @@ Eigen::Matrix3d leftJacobianSO3(const Eigen::Vector3d& phi) {
   const double th = std::sqrt(th2);
   return Eigen::Matrix3d::Identity() + ((1 - std::cos(th)) / th2) * W + ((th - std::sin(th)) / (th2 * th)) * W * W;
 }
-}  // namespace
 
 Eigen::Isometry3d expSE3(const Vector6d& xi) {
   const Eigen::Vector3d rho = xi.head<3>(), phi = xi.tail<3>();
@@ -57,6 +54,41 @@ Vector6d logSE3(const Eigen::Isometry3d& T) {
   xi.head<3>() = leftJacobianSO3(phi).inverse() * T.translation();
   xi.tail<3>() = phi;
   return xi;
+}
+
+Matrix6d adjointSE3(const Eigen::Isometry3d& T) {
+  const Eigen::Matrix3d R = T.linear();
+  Matrix6d A = Matrix6d::Zero();
+  A.topLeftCorner<3, 3>() = R;
+  A.topRightCorner<3, 3>() = skew(T.translation()) * R;
+  A.bottomRightCorner<3, 3>() = R;
+  return A;
+}
+
+Matrix6d leftJacobianSE3Inverse(const Vector6d& xi) {
+  const Eigen::Vector3d phi = xi.tail<3>();
+  const Eigen::Matrix3d P = skew(phi), Rh = skew(xi.head<3>());
+  const double th2 = phi.squaredNorm();
+  // Q's three coefficients; below 1e-2 rad their Taylor series (the closed forms cancel badly).
+  double a, b, c;
+  if (th2 < 1e-4) {
+    a = 1.0 / 6 - th2 / 120;
+    b = 1.0 / 24 - th2 / 720;
+    c = 1.0 / 120 - th2 / 2520;
+  } else {
+    const double th = std::sqrt(th2), s = std::sin(th), co = std::cos(th);
+    a = (th - s) / (th2 * th);
+    b = (th2 + 2 * co - 2) / (2 * th2 * th2);
+    c = (2 * th - 3 * s + th * co) / (2 * th2 * th2 * th);
+  }
+  const Eigen::Matrix3d PR = P * Rh, RP = Rh * P, PRP = PR * P;
+  const Eigen::Matrix3d Q = 0.5 * Rh + a * (PR + RP + PRP) + b * (P * PR + RP * P - 3 * PRP) + c * (PRP * P + P * PRP);
+  const Eigen::Matrix3d Ji = leftJacobianSO3(phi).inverse();
+  Matrix6d J = Matrix6d::Zero();
+  J.topLeftCorner<3, 3>() = Ji;
+  J.topRightCorner<3, 3>() = -Ji * Q * Ji;
+  J.bottomRightCorner<3, 3>() = Ji;
+  return J;
 }
 
 Eigen::Isometry3d normalized(const Eigen::Isometry3d& T) {

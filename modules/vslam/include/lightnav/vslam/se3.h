@@ -16,9 +16,17 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& w);
 // SO(3) exponential (Rodrigues) and logarithm.
 Eigen::Matrix3d expSO3(const Eigen::Vector3d& phi);
 Eigen::Vector3d logSO3(const Eigen::Matrix3d& R);
+// The left Jacobian of SO(3): exp(phi + d) = exp(J(phi) d) exp(phi) to first order; t = J(phi) rho
+// in expSE3.
+Eigen::Matrix3d leftJacobianSO3(const Eigen::Vector3d& phi);
 // SE(3) exponential and logarithm with xi = (rho, phi).
 Eigen::Isometry3d expSE3(const Vector6d& xi);
 Vector6d logSE3(const Eigen::Isometry3d& T);
+// The adjoint of T: T exp(xi) T^-1 = exp(Ad(T) xi), Ad(T) = [R  [t]_x R; 0  R].
+Matrix6d adjointSE3(const Eigen::Isometry3d& T);
+// The inverse of SE(3)'s left Jacobian at xi = log(T): log(exp(d) T) = xi + J_l(xi)^-1 d to first
+// order (closed form, Barfoot, "State Estimation for Robotics", sec. 7.1.5).
+Matrix6d leftJacobianSE3Inverse(const Vector6d& xi);
 // Re-orthonormalises the rotation part (after many compositions).
 Eigen::Isometry3d normalized(const Eigen::Isometry3d& T);
 
