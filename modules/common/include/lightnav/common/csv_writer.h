@@ -1,5 +1,6 @@
 #pragma once
 // CSV text built row by row; numbers via formatNumber so output is reproducible byte for byte.
+// Fields holding a comma, a quote or a newline are quoted (quotes doubled); csv_reader.h reads it back.
 #include <string>
 #include <vector>
 
