@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <sstream>
 
+#include "lightnav/common/csv_reader.h"
 #include "lightnav/common/csv_writer.h"
 #include "lightnav/common/error.h"
 #include "lightnav/common/text.h"
@@ -74,22 +74,18 @@ std::string benchCsv(const std::vector<nav::BenchRow>& rows) {
 }
 
 std::vector<nav::BenchRow> parseBenchCsv(const std::string& text, const std::string& source) {
-  std::istringstream in(text);
-  std::string line;
-  int lineNo = 1;
-  if (!std::getline(in, line)) throw Error(source + ": empty file (expected a bench.csv header)");
+  const std::vector<CsvRecord> records = parseCsv(text, source);
+  if (records.empty()) throw Error(source + ": empty file (expected a bench.csv header)");
   std::string header;
   for (std::size_t i = 0; i < kColumns.size(); ++i) header += (i ? "," : "") + kColumns[i];
-  if (trim(line) != header) throw Error(source + ":1: not a lightnav bench.csv header (expected " + header + ")");
+  std::vector<std::string> got = records.front().fields;
+  for (auto& name : got) name = trim(name);  // spaces around the names, a CRLF file's '\r'
+  if (got != kColumns) throw Error(source + ":1: not a lightnav bench.csv header (expected " + header + ")");
   std::vector<nav::BenchRow> rows;
-  while (std::getline(in, line)) {
-    ++lineNo;
-    if (trim(line).empty()) continue;
-    std::vector<std::string> f;
-    std::string cell;
-    std::istringstream ls(line);
-    while (std::getline(ls, cell, ',')) f.push_back(cell);
-    const std::string where = source + ":" + std::to_string(lineNo) + ": ";
+  for (std::size_t k = 1; k < records.size(); ++k) {
+    const auto& f = records[k].fields;
+    if (f.size() == 1 && trim(f[0]).empty()) continue;  // a blank line
+    const std::string where = source + ":" + std::to_string(records[k].line) + ": ";
     if (f.size() != kColumns.size())
       throw Error(where + "expected " + std::to_string(kColumns.size()) + " fields, got " + std::to_string(f.size()));
     auto number = [&](std::size_t i) {
