@@ -19,6 +19,16 @@
 // rawlog declaring a huge range image crashes any MRPT program (lightnav track and export-tum too:
 // SIGSEGV), and lightnav cannot see the declared size before MRPT allocates. Throwing emulates the
 // MRPT fix so that fuzzing goes on past that known defect ("Bugs found" in docs/RELIABILITY.md).
+//
+// The budget is per input: LLVMFuzzerTestOneInput calls startInputBudget() (allocation_cap.h) first,
+// which takes what is live then as the baseline, and only what is live above it counts. MRPT keeps
+// memory across inputs (its range-image pool; allocations made while an exception unwinds are exempt
+// from the budget and may be what the pool keeps), so a budget over everything live would, after a
+// few damaged inputs, refuse a later input's every allocation, the reader's error message included:
+// a std::bad_alloc out of the reader's error path, std::terminate, a crash that says nothing about
+// that input.
+#include "allocation_cap.h"
+
 #include <malloc.h>
 
 #include <atomic>
@@ -38,14 +48,21 @@ constexpr std::size_t kMaxLive = std::size_t(1) << 30;
 constexpr std::size_t kMaxLiveBlocks = std::size_t(1) << 18;
 std::atomic<std::size_t> live{0};        // usable bytes of the blocks handed out below, not yet freed
 std::atomic<std::size_t> liveBlocks{0};  // how many of them
+std::atomic<std::size_t> baseLive{0};    // live and liveBlocks when the current input started
+std::atomic<std::size_t> baseBlocks{0};
+
+// How far `now` is above `base` (0 below it: the input may free what earlier inputs left).
+std::size_t above(const std::atomic<std::size_t>& now, const std::atomic<std::size_t>& base) {
+  const std::size_t n = now.load(std::memory_order_relaxed), b = base.load(std::memory_order_relaxed);
+  return n > b ? n - b : 0;
+}
 
 bool overBudget(std::size_t n) {
   if (n > kMaxAllocation) return true;
   // While an exception unwinds, destructors run, and some of MRPT's allocate (the range-image pool of
   // ~CObservation3DRangeScan): a throw there would be std::terminate, a memory budget cannot mean that.
   if (std::uncaught_exceptions() > 0) return false;
-  return live.load(std::memory_order_relaxed) + n > kMaxLive ||
-         liveBlocks.load(std::memory_order_relaxed) >= kMaxLiveBlocks;
+  return above(live, baseLive) + n > kMaxLive || above(liveBlocks, baseBlocks) >= kMaxLiveBlocks;
 }
 
 void* allocate(std::size_t n, std::size_t align) {
@@ -74,6 +91,11 @@ void release(void* p) noexcept {
 }
 
 }  // namespace
+
+void lightnav::fuzz::startInputBudget() noexcept {
+  baseLive.store(live.load(std::memory_order_relaxed), std::memory_order_relaxed);
+  baseBlocks.store(liveBlocks.load(std::memory_order_relaxed), std::memory_order_relaxed);
+}
 
 void* operator new(std::size_t n) { return allocate(n, 0); }
 void* operator new[](std::size_t n) { return allocate(n, 0); }

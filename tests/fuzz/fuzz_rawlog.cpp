@@ -18,6 +18,7 @@
 #include <cstring>
 #include <string>
 
+#include "allocation_cap.h"
 #include "fuzz_support.h"
 #include "lightnav/common/error.h"
 #include "lightnav/vslam/render_frames.h"
@@ -45,6 +46,7 @@ bool knownMrptCrash(const std::uint8_t* data, std::size_t size) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  fuzz::startInputBudget();  // the budget counts what this input allocates, not what MRPT kept
   if (knownMrptCrash(data, size)) return 0;
   const std::string path = fuzz::ScratchDir::path() + "/fuzz.rawlog";
   fuzz::writeFile(path, reinterpret_cast<const char*>(data), size);
