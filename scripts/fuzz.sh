@@ -7,10 +7,17 @@
 # the input is saved as build-fuzz/artifacts/<target>/crash-* (or leak-, timeout-, oom-) and can
 # be replayed with: build-fuzz/tests/fuzz/fuzz_<target> FILE
 #   scripts/fuzz.sh [SECONDS] [TARGET...]        (targets: scenario tum rawlog atlas grid; default all)
+# libFuzzer's random seed is fixed, FUZZ_SEED (default 1), so that a run from a fresh clone (an empty
+# working corpus) mutates the same inputs on every machine: the same commit fuzzes the same inputs, up
+# to how many fit in SECONDS (a working corpus left by earlier runs changes them too). FUZZ_SEED=N
+# scripts/fuzz.sh ... tries other inputs, FUZZ_SEED=0 lets libFuzzer pick one; the log names the seed
+# used ("Seed: N"), so a run that found something can be repeated from the same corpus.
 # Long runs, docs/RELIABILITY.md: scripts/fuzz.sh 3600 rawlog, or the binary with -jobs=N.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 secs="${1:-60}"
+seed="${FUZZ_SEED:-1}"
+[[ "$seed" =~ ^[0-9]+$ ]] || { echo "fuzz: FUZZ_SEED must be a number, got '$seed'" >&2; exit 2; }
 shift || true
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(scenario tum rawlog atlas grid)
@@ -25,10 +32,10 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
 for t in "${targets[@]}"; do
   mkdir -p "$dir/corpus/$t" "$dir/artifacts/$t" "$dir/logs"
   log="$dir/logs/$t.log"
-  echo "== fuzz_$t for ${secs} s (log: $log)"
+  echo "== fuzz_$t for ${secs} s, seed $seed (log: $log)"
   # -rss_limit_mb: AddressSanitizer keeps freed memory (quarantine, caches); fuzz_rawlog's budget
-  # (tests/fuzz/allocation_cap.cpp) allows 1 GiB live, so its resident size reaches about 1.9 GB.
-  if ! "$dir/tests/fuzz/fuzz_$t" -max_total_time="$secs" -timeout=10 -rss_limit_mb=3072 -print_final_stats=1 \
+  # (tests/fuzz/allocation_cap.cpp) allows each input 1 GiB live, so its resident size reaches about 1.9 GB.
+  if ! "$dir/tests/fuzz/fuzz_$t" -seed="$seed" -max_total_time="$secs" -timeout=10 -rss_limit_mb=3072 -print_final_stats=1 \
        -artifact_prefix="$dir/artifacts/$t/" "$dir/corpus/$t" "tests/fuzz/corpus/$t" >"$log" 2>&1; then
     tail -n 60 "$log"
     echo "fuzz: fuzz_$t FAILED: see $log and $dir/artifacts/$t/" >&2
