@@ -33,8 +33,8 @@ lightnav_add_fuzz_target(fuzz_atlas SOURCES fuzz_atlas.cpp DEPS lightnav::vslam 
 if(TARGET lightnav_mapping)
   lightnav_add_fuzz_target(fuzz_grid SOURCES fuzz_grid.cpp DEPS lightnav::mapping)
 endif()
-# allocation_cap.cpp: a memory budget (256 MiB per allocation, 1 GiB or 262,144 blocks live per input) and a throwing
-# mrpt::aligned_malloc (see the file).
+# allocation_cap.cpp: a memory budget (256 MiB per allocation, 1 GiB (small ones: + 16 MiB) or 262,144 blocks live
+# per input) and a throwing mrpt::aligned_malloc (see the file).
 # jpeg_error_handler.cpp: libjpeg's error_exit throws instead of calling exit() (see the file).
 lightnav_add_fuzz_target(fuzz_rawlog SOURCES fuzz_rawlog.cpp allocation_cap.cpp jpeg_error_handler.cpp
   DEPS lightnav::vslam ${CMAKE_DL_LIBS})

@@ -1,8 +1,9 @@
 // Linked into fuzz_rawlog: a memory budget, as on a small robot computer or under `ulimit -v`. An
 // allocation fails with std::bad_alloc when it alone exceeds 256 MiB or when it would take the bytes
-// live through operator new and mrpt::aligned_malloc past 1 GiB (or past 262,144 live blocks); under AddressSanitizer malloc also
-// returns null above 256 MiB (so OpenCV's cv::Mat::create throws cv::Exception). libFuzzer's memory
-// limit then never trips on what an input merely declares.
+// the current input holds live through operator new and mrpt::aligned_malloc past 1 GiB (small ones:
+// 1 GiB + 16 MiB), or past 262,144 live blocks; under AddressSanitizer malloc also returns null above
+// 256 MiB (so OpenCV's cv::Mat::create throws cv::Exception). libFuzzer's memory limit then never
+// trips on what an input merely declares.
 //
 // Why: MRPT's deserialisation sizes strings, vectors, matrices and images from the counts the file
 // declares and allocates (strings and vectors zero-filled) before reading the data, so a damaged
@@ -46,6 +47,15 @@ constexpr std::size_t kMaxLive = std::size_t(1) << 30;
 // bytes each) fails at this many live blocks (128 MiB of them, under a second) instead of after 1 GiB
 // (seconds of page faults). A real rawlog's observations live in a few thousand blocks.
 constexpr std::size_t kMaxLiveBlocks = std::size_t(1) << 18;
+// Small allocations (up to 64 KiB) may take the live bytes 16 MiB past the budget. An error path
+// allocates a little before anything is freed (MRPT's exceptions record the call stack when they are
+// made; the reader composes its message outside its try); an input whose large allocations stopped a
+// few KB short of the budget would otherwise see those refused too, and the std::bad_alloc is then
+// std::terminate (seen: out of the constructor of an MRPT exception in MRPT's deserialisation) or
+// escapes the reader, not the rejection being tested. A real computer whose allocation of a declared
+// size fails still has room for them. Floods of small blocks stay bounded by the block count.
+constexpr std::size_t kSmallAllocation = std::size_t(64) << 10;
+constexpr std::size_t kSmallReserve = std::size_t(16) << 20;
 std::atomic<std::size_t> live{0};        // usable bytes of the blocks handed out below, not yet freed
 std::atomic<std::size_t> liveBlocks{0};  // how many of them
 std::atomic<std::size_t> baseLive{0};    // live and liveBlocks when the current input started
@@ -62,7 +72,8 @@ bool overBudget(std::size_t n) {
   // While an exception unwinds, destructors run, and some of MRPT's allocate (the range-image pool of
   // ~CObservation3DRangeScan): a throw there would be std::terminate, a memory budget cannot mean that.
   if (std::uncaught_exceptions() > 0) return false;
-  return above(live, baseLive) + n > kMaxLive || above(liveBlocks, baseBlocks) >= kMaxLiveBlocks;
+  const std::size_t maxLive = kMaxLive + (n <= kSmallAllocation ? kSmallReserve : 0);
+  return above(live, baseLive) + n > maxLive || above(liveBlocks, baseBlocks) >= kMaxLiveBlocks;
 }
 
 void* allocate(std::size_t n, std::size_t align) {
