@@ -82,6 +82,7 @@ TEST(CsvReader, MalformedTextIsAnErrorNamingTheSourceAndLine) {
   EXPECT_EQ(errorOf("a,b\nx,\"open\n\nstill open"), "in.csv:2: field 2: the quote opened here is never closed");
   EXPECT_EQ(errorOf("a,b\n\"x\"y,z\n"), "in.csv:2: field 1: 'y' after the closing quote (expected ',' or the end of the line)");
   EXPECT_EQ(errorOf("a\n\"multi\nline\" x\n"), "in.csv:3: field 1: ' ' after the closing quote (expected ',' or the end of the line)");
+  EXPECT_EQ(errorOf("a,\"b\"\r\n"), "in.csv:1: field 2: byte 0x0d after the closing quote (expected ',' or the end of the line)");
   EXPECT_NE(errorOf("a,b\n1,2\nx,y\"z\n").find("in.csv:3: field 2: a quote inside an unquoted field"), std::string::npos);
   EXPECT_EQ(errorOf("a,\"\"\"\n"), "in.csv:1: field 2: the quote opened here is never closed");
 }

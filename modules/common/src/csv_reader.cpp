@@ -3,6 +3,17 @@
 #include "lightnav/common/error.h"
 
 namespace lightnav {
+namespace {
+
+// A character for a message: 'x', or its code when it does not print ("byte 0x0d").
+std::string shown(char c) {
+  if (c >= 0x20 && c < 0x7f) return "'" + std::string(1, c) + "'";
+  static const char* hex = "0123456789abcdef";
+  const auto u = static_cast<unsigned char>(c);
+  return std::string("byte 0x") + hex[u >> 4] + hex[u & 15];
+}
+
+}  // namespace
 
 std::vector<CsvRecord> parseCsv(const std::string& text, const std::string& source) {
   std::vector<CsvRecord> records;
@@ -33,8 +44,8 @@ std::vector<CsvRecord> parseCsv(const std::string& text, const std::string& sour
           field += text[i];
         }
         if (i < text.size() && text[i] != ',' && text[i] != '\n')
-          fail(line, "field " + std::to_string(column) + ": '" + std::string(1, text[i]) +
-                         "' after the closing quote (expected ',' or the end of the line)");
+          fail(line, "field " + std::to_string(column) + ": " + shown(text[i]) +
+                         " after the closing quote (expected ',' or the end of the line)");
       } else {
         const std::size_t end = text.find_first_of(",\n", i);
         field = text.substr(i, end == std::string::npos ? std::string::npos : end - i);
