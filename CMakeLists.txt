@@ -57,6 +57,8 @@ add_subdirectory(modules/ldl)
 add_subdirectory(modules/planning)
 add_subdirectory(modules/local)
 add_subdirectory(modules/nav)
+add_subdirectory(modules/rig)
+add_subdirectory(modules/studies)
 add_subdirectory(modules/report)
 add_subdirectory(apps/lightnav)
 

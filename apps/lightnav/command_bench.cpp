@@ -9,7 +9,7 @@
 #include "lightnav/common/atomic_file.h"
 #include "lightnav/common/error.h"
 #include "lightnav/common/text.h"
-#include "lightnav/nav/bench_runner.h"
+#include "lightnav/studies/bench_runner.h"
 #include "lightnav/planning/planner_registry.h"
 #include "lightnav/report/bench_report.h"
 #include "lightnav/report/html_report.h"
@@ -36,7 +36,7 @@ std::vector<std::string> commaList(const std::string& s) {
   return out;
 }
 
-nav::Shard parseShard(const std::string& s) {
+studies::Shard parseShard(const std::string& s) {
   const auto slash = s.find('/');
   const auto i = slash == std::string::npos ? std::nullopt : parseInteger(s.substr(0, slash));
   const auto n = slash == std::string::npos ? std::nullopt : parseInteger(s.substr(slash + 1));
@@ -85,7 +85,7 @@ int benchCommand(const std::vector<std::string>& argv) {
   }
   const auto repeats = parseInteger(args.value("repeat").value_or("1"));
   if (!repeats || *repeats < 1 || *repeats > 100000) throw Error("bench: --repeat " + args.value("repeat").value_or("") + ": expected a whole number >= 1");
-  const nav::Shard shard = parseShard(args.value("shard").value_or("0/1"));
+  const studies::Shard shard = parseShard(args.value("shard").value_or("0/1"));
   const std::vector<std::string> planners = selectPlanners(args);
   const std::vector<std::string> targets = commaList(args.value("targets").value_or("all"));
   const std::string out = args.value("out").value_or("runs/bench");
@@ -97,20 +97,20 @@ int benchCommand(const std::vector<std::string>& argv) {
   for (auto& g : generated) g = withOverrides(g, args);
   scenarios.insert(scenarios.end(), generated.begin(), generated.end());
   if (scenarios.empty()) throw Error("bench: no scenario (expected SCENARIO.ini files and/or --random N)");
-  const auto jobs = nav::benchJobs(scenarios, planners, targets, int(*repeats));
+  const auto jobs = studies::benchJobs(scenarios, planners, targets, int(*repeats));
 
-  std::vector<nav::BenchJob> mine;
+  std::vector<studies::BenchJob> mine;
   for (const auto& j : jobs)
     if (shard.owns(j)) mine.push_back(j);
-  std::vector<nav::BenchRow> rows;
+  std::vector<studies::BenchRow> rows;
   std::vector<report::ComparePanel> panels;
   {
     ProgressBar bar(mine.size());
     for (std::size_t k = 0; k < mine.size(); ++k) {
       const auto& j = mine[k];
       bar.update(k, scenarios[j.scenario].name + " " + j.target + " " + j.planner);
-      nav::RunResult r = nav::runBenchJob(scenarios[j.scenario], j);
-      rows.push_back(nav::benchRow(j, r));
+      rig::RunResult r = studies::runBenchJob(scenarios[j.scenario], j);
+      rows.push_back(studies::benchRow(j, r));
       if (j.scenario == 0 && j.repeat == 0) panels.push_back({j.planner, j.target, std::move(r)});
     }
     bar.update(mine.size(), "done");
@@ -160,13 +160,13 @@ int benchMergeCommand(const std::vector<std::string>& argv) {
   const auto out = args.value("out");
   if (!out) throw Error("bench-merge: --out DIR is required");
   checkOutputDirUsable(*out);
-  std::vector<nav::BenchRow> rows;
+  std::vector<studies::BenchRow> rows;
   for (const auto& dir : args.positional()) {
     const std::string path = joinPath(dir, "bench.csv");
     const auto part = report::parseBenchCsv(readWholeFile(path), path);
     rows.insert(rows.end(), part.begin(), part.end());
   }
-  std::sort(rows.begin(), rows.end(), [](const nav::BenchRow& a, const nav::BenchRow& b) { return a.job < b.job; });
+  std::sort(rows.begin(), rows.end(), [](const studies::BenchRow& a, const studies::BenchRow& b) { return a.job < b.job; });
   for (std::size_t i = 1; i < rows.size(); ++i)
     if (rows[i].job == rows[i - 1].job) throw Error("bench-merge: job " + std::to_string(rows[i].job) + " appears in more than one shard");
   makeDirectories(*out);

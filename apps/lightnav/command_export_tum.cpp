@@ -4,7 +4,7 @@
 #include "cli_args.h"
 #include "commands.h"
 #include "lightnav/common/error.h"
-#include "lightnav/nav/tum_export.h"
+#include "lightnav/studies/tum_export.h"
 #include "lightnav/render/rawlog_probe.h"
 #include "output_dir.h"
 
@@ -28,7 +28,7 @@ int exportTumCommand(const std::vector<std::string>& argv) {
   if (!out) throw Error("export-tum: --out DIR is required");
   checkOutputDirUsable(*out);
   render::probeRawlog(args.positional()[0]);  // a file MRPT's reader would crash on is an Error, not a crash
-  const auto summary = nav::exportRawlogToTum(args.positional()[0], *out);
+  const auto summary = studies::exportRawlogToTum(args.positional()[0], *out);
   std::cerr << "lightnav: export-tum: " << summary.frames << " frames, " << summary.ground_truth_poses
             << " ground-truth poses -> " << *out << "\n";
   return 0;

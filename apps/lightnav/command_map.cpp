@@ -5,8 +5,8 @@
 #include "cli_args.h"
 #include "commands.h"
 #include "lightnav/common/error.h"
-#include "lightnav/nav/mapping_drive.h"
-#include "lightnav/nav/mapping_route.h"
+#include "lightnav/studies/mapping_drive.h"
+#include "lightnav/studies/mapping_route.h"
 #include "lightnav/report/map_outputs.h"
 #include "output_dir.h"
 #include "scenario_args.h"
@@ -43,14 +43,14 @@ int mapCommand(const std::vector<std::string>& argv) {
   if (args.positional().size() != 1) throw Error("map: expected one SCENARIO.ini (see lightnav map --help)");
   const world::Scenario s = loadScenarioFromArgs(args.positional()[0], args);  // --seed, --set
   ConfigSection section = s.config.section("mapping");
-  const nav::MappingRouteOptions routeOptions = nav::MappingRouteOptions::readFrom(section, s);
+  const studies::MappingRouteOptions routeOptions = studies::MappingRouteOptions::readFrom(section, s);
   const mapping::MappingOptions options = mapping::MappingOptions::loadFrom(section);
-  const std::vector<Vec2> route = nav::mappingRoute(s, routeOptions);
+  const std::vector<Vec2> route = studies::mappingRoute(s, routeOptions);
   if (route.empty()) throw Error(s.source + ": [mapping] the default route has no free waypoint (set route = x1 y1 ...)");
   const std::string dir = args.value("out").value_or("runs/" + s.name + "-map");
   checkOutputDirUsable(dir);
 
-  const nav::MappingDriveResult r = nav::runMappingDrive(s, options, route);
+  const studies::MappingDriveResult r = studies::runMappingDrive(s, options, route);
   report::writeMapOutputs(dir, s, r, options);
   char line[400];
   std::snprintf(line, sizeof line,

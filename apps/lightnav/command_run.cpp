@@ -6,7 +6,7 @@
 #include "commands.h"
 #include "lightnav/common/error.h"
 #include "lightnav/common/text.h"
-#include "lightnav/nav/scenario_run.h"
+#include "lightnav/rig/scenario_run.h"
 #include "lightnav/report/run_outputs.h"
 #include "output_dir.h"
 #include "scenario_args.h"
@@ -60,10 +60,10 @@ int runCommand(const std::vector<std::string>& argv) {
                       "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& t : targets) {
     const std::string dir = runDir(t);
-    nav::RunOptions options;
+    rig::RunOptions options;
     if (args.has("record")) options.record_dir = dir;
     if (const auto atlas = args.value("atlas")) options.map_dir = *atlas;
-    const nav::RunResult r = nav::runScenario(s, t, options);
+    const rig::RunResult r = rig::runScenario(s, t, options);
     report::writeRunOutputs(dir, s, r);
     failures += r.goal_reached ? 0 : 1;
     std::cerr << "lightnav: " << s.name << " " << t << ": " << (r.goal_reached ? "goal reached" : "not reached (" + r.reason + ")")

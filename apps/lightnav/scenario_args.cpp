@@ -6,8 +6,8 @@
 #include "lightnav/render/render_options.h"
 #include "lightnav/mapping/mapping_options.h"
 #include "lightnav/nav/local_obstacle_layer.h"
-#include "lightnav/nav/mapping_route.h"
-#include "lightnav/nav/teb_controller.h"
+#include "lightnav/studies/mapping_route.h"
+#include "lightnav/nav/local_planner.h"
 #include "lightnav/vslam/tracker_options.h"
 #include "lightnav/world/scenario_loader.h"
 #include "lightnav/world/scenario_writer.h"
@@ -28,15 +28,16 @@ std::vector<OptionSpec> scenarioOptionSpecs() {
 namespace {
 // Validates the algorithm sections of a loaded scenario.
 void validateAlgorithmSections(const world::Scenario& s) {
+  nav::LocalPlannerRegistry::builtin().requireKnown(s.config, s.run.local_planner);
   planning::validatePlannerSections(s.config);
   render::RenderOptions::fromConfig(s.config);
   vslam::TrackerOptions::load(s.config);
   {  // [mapping]: the drive's route keys, then every mapping algorithm's (unknown keys rejected)
     ConfigSection mappingSection = s.config.section("mapping");
-    nav::MappingRouteOptions::readFrom(mappingSection, s);
+    studies::MappingRouteOptions::readFrom(mappingSection, s);
     mapping::MappingOptions::loadFrom(mappingSection);
   }
-  nav::TebControllerOptions::load(s.config);  // [teb] and [teb_controller]
+  nav::LocalPlannerRegistry::builtin().validateSections(s.config);  // [teb] and [teb_controller]
   nav::LocalObstacleLayerOptions::load(s.config);
 }
 }  // namespace

@@ -1,4 +1,4 @@
 lightnav_add_test(test_nav
-  SOURCES test_navigator.cpp test_mapping_route.cpp test_local_obstacle_layer.cpp test_nav_options.cpp
-          test_visual_localizer.cpp test_simulated_car.cpp test_teb_controller.cpp
+  SOURCES test_navigator.cpp test_local_obstacle_layer.cpp test_nav_options.cpp test_visual_localizer.cpp
+          test_teb_controller.cpp
   DEPS lightnav::nav lightnav::vslam lightnav::world lightnav::render lightnav::sim)

@@ -31,8 +31,8 @@ world::Scenario hostileScenario() {
   return world::scenarioFromConfig(Config::fromText(ini, "hostile.ini"));
 }
 
-nav::RunResult runOf(const world::Scenario& s) {
-  nav::RunResult r;
+rig::RunResult runOf(const world::Scenario& s) {
+  rig::RunResult r;
   r.scenario = s.name;
   r.target = "t<1>";  // names in a RunResult come from input too (section names are stricter)
   r.planner = "cbf";
@@ -76,7 +76,7 @@ TEST(MetricUnit, NamesTheUnitOfEachKindOfField) {
 
 TEST(RunReportHtml, EscapesInputEverywhereAndListsEveryMetric) {
   const world::Scenario s = hostileScenario();
-  const nav::RunResult r = runOf(s);
+  const rig::RunResult r = runOf(s);
   JsonObject m;
   m.add("scenario", r.scenario).add("goal_reached", false).add("reason", "collision").add("min_h", 0.25)
       .add("time_to_goal_s", std::nan("")).add("label", "say \"hi\"");

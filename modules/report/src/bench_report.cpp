@@ -32,7 +32,7 @@ std::string fmt(double v, int decimals) {
 double median(std::vector<double> v) { return percentile(std::move(v), 0.5); }
 
 // The summary of a group of rows (one table line).
-std::string summaryLine(const std::string& label, const std::vector<const nav::BenchRow*>& rows) {
+std::string summaryLine(const std::string& label, const std::vector<const studies::BenchRow*>& rows) {
   int ok = 0, collisions = 0;
   std::vector<double> len, osc, rms, plan;
   double minClear = INFINITY;
@@ -63,7 +63,7 @@ double percentile(std::vector<double> v, double p) {
   return v[std::min(v.size() - 1, rank == 0 ? 0 : rank - 1)];
 }
 
-std::string benchCsv(const std::vector<nav::BenchRow>& rows) {
+std::string benchCsv(const std::vector<studies::BenchRow>& rows) {
   CsvTable t(kColumns);
   for (const auto& r : rows) {
     t.row().cell(double(r.job)).cell(r.scenario).cell(r.target).cell(r.planner).cell(double(r.repeat)).cell(r.goal_reached)
@@ -73,7 +73,7 @@ std::string benchCsv(const std::vector<nav::BenchRow>& rows) {
   return t.str();
 }
 
-std::vector<nav::BenchRow> parseBenchCsv(const std::string& text, const std::string& source) {
+std::vector<studies::BenchRow> parseBenchCsv(const std::string& text, const std::string& source) {
   const std::vector<CsvRecord> records = parseCsv(text, source);
   if (records.empty()) throw Error(source + ": empty file (expected a bench.csv header)");
   std::string header;
@@ -81,7 +81,7 @@ std::vector<nav::BenchRow> parseBenchCsv(const std::string& text, const std::str
   std::vector<std::string> got = records.front().fields;
   for (auto& name : got) name = trim(name);  // spaces around the names, a CRLF file's '\r'
   if (got != kColumns) throw Error(source + ":1: not a lightnav bench.csv header (expected " + header + ")");
-  std::vector<nav::BenchRow> rows;
+  std::vector<studies::BenchRow> rows;
   for (std::size_t k = 1; k < records.size(); ++k) {
     const auto& f = records[k].fields;
     if (f.size() == 1 && trim(f[0]).empty()) continue;  // a blank line
@@ -98,7 +98,7 @@ std::vector<nav::BenchRow> parseBenchCsv(const std::string& text, const std::str
       if (f[i] != "true" && f[i] != "false") throw Error(where + kColumns[i] + ": '" + f[i] + "' is not true or false");
       return f[i] == "true";
     };
-    nav::BenchRow r;
+    studies::BenchRow r;
     r.job = std::size_t(number(0));
     r.scenario = f[1];
     r.target = f[2];
@@ -120,7 +120,7 @@ std::vector<nav::BenchRow> parseBenchCsv(const std::string& text, const std::str
   return rows;
 }
 
-std::string benchMarkdown(const std::vector<nav::BenchRow>& rows) {
+std::string benchMarkdown(const std::vector<studies::BenchRow>& rows) {
   std::vector<std::string> planners, scenarios;
   for (const auto& r : rows) {
     if (std::find(planners.begin(), planners.end(), r.planner) == planners.end()) planners.push_back(r.planner);
@@ -130,13 +130,13 @@ std::string benchMarkdown(const std::vector<nav::BenchRow>& rows) {
                    " scenario(s). Success: goal reached without collision. Plan time: wall clock of the global plan.\n\n";
   md += "## Per planner\n\n| planner" + std::string(kHeader) + "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& p : planners) {
-    std::vector<const nav::BenchRow*> g;
+    std::vector<const studies::BenchRow*> g;
     for (const auto& r : rows)
       if (r.planner == p) g.push_back(&r);
     md += summaryLine(p, g);
   }
   // Per scenario, target and planner, when the study is small enough to read that way.
-  std::map<std::string, std::vector<const nav::BenchRow*>> groups;
+  std::map<std::string, std::vector<const studies::BenchRow*>> groups;
   std::vector<std::string> order;
   for (const auto& r : rows) {
     const std::string key = r.scenario + " | " + r.target + " | " + r.planner;

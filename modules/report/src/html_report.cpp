@@ -168,7 +168,7 @@ std::string effectiveScenarioIni(const world::Scenario& s) {
   return ini;
 }
 
-std::string runReportHtml(const world::Scenario& s, const nav::RunResult& r, const JsonObject& metrics,
+std::string runReportHtml(const world::Scenario& s, const rig::RunResult& r, const JsonObject& metrics,
                           const std::vector<HtmlFigure>& figures) {
   const std::string title = "lightnav run: " + r.scenario + ", target " + r.target;
   std::string o = pageStart(title);

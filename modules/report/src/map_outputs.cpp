@@ -18,7 +18,7 @@ mapping::MapExtent roomOf(const world::Scenario& s) {
   return {-s.room.size_x / 2, s.room.size_x / 2, -s.room.size_y / 2, s.room.size_y / 2};
 }
 
-std::string mapPng(const world::Scenario& s, const nav::MappingDriveResult& r,
+std::string mapPng(const world::Scenario& s, const studies::MappingDriveResult& r,
                    const std::vector<mapping::ExtractedObstacle>& found) {
   TopView view(s);
   view.drawTitle(s.name + "  mapping drive  " + r.reason);
@@ -39,7 +39,7 @@ std::string mapPng(const world::Scenario& s, const nav::MappingDriveResult& r,
 
 }  // namespace
 
-std::string mapMetricsJson(const world::Scenario& s, const nav::MappingDriveResult& r,
+std::string mapMetricsJson(const world::Scenario& s, const studies::MappingDriveResult& r,
                            const std::vector<mapping::ExtractedObstacle>& found, const mapping::MapEvaluation& e) {
   JsonObject j;
   j.add("scenario", s.name)
@@ -102,7 +102,7 @@ std::string obstaclesCsv(const std::vector<mapping::ExtractedObstacle>& found, c
   return t.str();
 }
 
-void writeMapOutputs(const std::string& dir, const world::Scenario& s, const nav::MappingDriveResult& r,
+void writeMapOutputs(const std::string& dir, const world::Scenario& s, const studies::MappingDriveResult& r,
                      const mapping::MappingOptions& options) {
   makeDirectories(dir);
   const auto found = mapping::extractObstacles(r.grid, options.extraction, roomOf(s));

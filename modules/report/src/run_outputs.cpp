@@ -9,9 +9,9 @@
 
 namespace lightnav::report {
 
-std::string metricsJson(const nav::RunResult& r, std::uint64_t seed) { return metricsObject(r, seed).str(); }
+std::string metricsJson(const rig::RunResult& r, std::uint64_t seed) { return metricsObject(r, seed).str(); }
 
-JsonObject metricsObject(const nav::RunResult& r, std::uint64_t seed) {
+JsonObject metricsObject(const rig::RunResult& r, std::uint64_t seed) {
   JsonObject j;
   j.add("scenario", r.scenario)
       .add("target", r.target)
@@ -53,7 +53,7 @@ JsonObject metricsObject(const nav::RunResult& r, std::uint64_t seed) {
   return j;
 }
 
-std::string trajectoryCsv(const nav::RunResult& r) { return trajectoryCsv(r.trajectory, r.localization == "vslam"); }
+std::string trajectoryCsv(const rig::RunResult& r) { return trajectoryCsv(r.trajectory, r.localization == "vslam"); }
 
 std::string trajectoryCsv(const std::vector<nav::RunSample>& samples, bool estimated) {
   std::vector<std::string> columns = {"t", "x", "y", "theta", "v", "omega", "min_h", "clearance"};
@@ -75,7 +75,7 @@ std::string planCsv(const planning::PlanResult& plan) {
 
 std::string trajectoryPng(const world::Scenario& s, const planning::PlanningProblem& problem,
                           const planning::PlanResult& plan, const std::vector<Circle>& srp,
-                          const nav::RunResult* run, const std::string& title) {
+                          const rig::RunResult* run, const std::string& title) {
   TopView view(s);
   view.drawTitle(title);
   view.drawObstacles(s);
@@ -95,7 +95,7 @@ std::string trajectoryPng(const world::Scenario& s, const planning::PlanningProb
   return view.encodePng();
 }
 
-void writeRunOutputs(const std::string& dir, const world::Scenario& s, const nav::RunResult& r) {
+void writeRunOutputs(const std::string& dir, const world::Scenario& s, const rig::RunResult& r) {
   makeDirectories(dir);
   const std::string title = s.name + "  target " + r.target + "  planner " + r.planner + "  reason " + r.reason;
   const std::string topView = trajectoryPng(s, r.problem, r.plan, r.srp_circles, &r, title);

@@ -110,7 +110,10 @@ Target readTarget(ConfigSection sec) {
 void readRun(ConfigSection sec, RunSpec& r) {
   r.localization = sec.choice("localization", r.localization, {"truth", "vslam"});
   r.planner = sec.choice("planner", r.planner, {"cbf", "apf", "voronoi"});
-  r.local_planner = sec.choice("local_planner", r.local_planner, {"teb", "none"});
+  // A name the local-planner registry (lightnav::nav, above this module) checks.
+  r.local_planner = sec.text("local_planner", r.local_planner);
+  if (r.local_planner.empty() || r.local_planner.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
+    sec.fail("local_planner", "'" + r.local_planner + "' is not a local planner's name (expected lower-case letters, digits, '_')");
   r.max_time = sec.number("max_time", r.max_time, NumberRule::positiveValue());
   r.control_rate_hz = sec.number("control_rate_hz", r.control_rate_hz, NumberRule::between(1, 1000));
   r.physics_rate_hz = sec.number("physics_rate_hz", r.physics_rate_hz, NumberRule::between(1, 10000));

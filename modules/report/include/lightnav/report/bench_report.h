@@ -5,24 +5,24 @@
 #include <string>
 #include <vector>
 
-#include "lightnav/nav/bench_runner.h"
+#include "lightnav/studies/bench_runner.h"
 #include "lightnav/world/scenario.h"
 
 namespace lightnav::report {
 
-std::string benchCsv(const std::vector<nav::BenchRow>& rows);
+std::string benchCsv(const std::vector<studies::BenchRow>& rows);
 // Parses a bench.csv written by benchCsv; throws lightnav::Error naming `source` and the line.
-std::vector<nav::BenchRow> parseBenchCsv(const std::string& text, const std::string& source);
+std::vector<studies::BenchRow> parseBenchCsv(const std::string& text, const std::string& source);
 
 // Median and 90th percentile (nearest rank) of a sample; NaN when empty.
 double percentile(std::vector<double> values, double p);
 
-std::string benchMarkdown(const std::vector<nav::BenchRow>& rows);
+std::string benchMarkdown(const std::vector<studies::BenchRow>& rows);
 
 // One panel per (planner, target) of one scenario: rows are planners, columns targets.
 struct ComparePanel {
   std::string planner, target;
-  nav::RunResult run;
+  rig::RunResult run;
 };
 std::string compareFigure(const world::Scenario& scenario, const std::vector<std::string>& planners,
                           const std::vector<std::string>& targets, const std::vector<ComparePanel>& panels);

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "lightnav/common/json_writer.h"
-#include "lightnav/nav/scenario_run.h"
+#include "lightnav/rig/scenario_run.h"
 #include "lightnav/world/scenario.h"
 
 namespace lightnav::report {
@@ -33,7 +33,7 @@ std::string effectiveScenarioIni(const world::Scenario& s);
 // The run report: title, outcome, a table of every field of `metrics` (the metrics.json object) with
 // units, the figures and the effective parameters. Same run, same bytes (but for the timing fields
 // that metrics.json already holds).
-std::string runReportHtml(const world::Scenario& s, const nav::RunResult& r, const JsonObject& metrics,
+std::string runReportHtml(const world::Scenario& s, const rig::RunResult& r, const JsonObject& metrics,
                           const std::vector<HtmlFigure>& figures);
 
 // The subset of Markdown that bench.md uses as HTML: "#"/"##" headings, paragraphs and pipe tables.

@@ -9,15 +9,15 @@
 
 #include "lightnav/mapping/map_evaluation.h"
 #include "lightnav/mapping/mapping_options.h"
-#include "lightnav/nav/mapping_drive.h"
+#include "lightnav/studies/mapping_drive.h"
 
 namespace lightnav::report {
 
-std::string mapMetricsJson(const world::Scenario& s, const nav::MappingDriveResult& r,
+std::string mapMetricsJson(const world::Scenario& s, const studies::MappingDriveResult& r,
                            const std::vector<mapping::ExtractedObstacle>& found, const mapping::MapEvaluation& e);
 std::string obstaclesCsv(const std::vector<mapping::ExtractedObstacle>& found, const mapping::CircleCoverOptions& circles);
 
-void writeMapOutputs(const std::string& dir, const world::Scenario& s, const nav::MappingDriveResult& r,
+void writeMapOutputs(const std::string& dir, const world::Scenario& s, const studies::MappingDriveResult& r,
                      const mapping::MappingOptions& options);
 
 }  // namespace lightnav::report

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "lightnav/common/json_writer.h"
-#include "lightnav/nav/scenario_run.h"
+#include "lightnav/rig/scenario_run.h"
 #include "lightnav/planning/problem.h"
 #include "lightnav/world/scenario.h"
 
@@ -13,18 +13,18 @@ namespace lightnav::report {
 
 // metrics.json. Timing fields (plan_time_ms, wall_time_s, real_time_factor) are the only ones that
 // differ between two runs of the same scenario and seed.
-std::string metricsJson(const nav::RunResult& r, std::uint64_t seed);
+std::string metricsJson(const rig::RunResult& r, std::uint64_t seed);
 // The same fields as an object (the HTML report's metrics table lists exactly these).
-JsonObject metricsObject(const nav::RunResult& r, std::uint64_t seed);
-std::string trajectoryCsv(const nav::RunResult& r);
+JsonObject metricsObject(const rig::RunResult& r, std::uint64_t seed);
+std::string trajectoryCsv(const rig::RunResult& r);
 // trajectory.csv rows; `estimated` adds est_x, est_y, est_theta (the pose the car drove on).
 std::string trajectoryCsv(const std::vector<nav::RunSample>& samples, bool estimated);
 std::string planCsv(const planning::PlanResult& plan);
 // The top-view figure of a run (plan and driven path), or of a plan alone when `run` is null.
 std::string trajectoryPng(const world::Scenario& s, const planning::PlanningProblem& problem,
                           const planning::PlanResult& plan, const std::vector<Circle>& srp,
-                          const nav::RunResult* run, const std::string& title);
+                          const rig::RunResult* run, const std::string& title);
 
-void writeRunOutputs(const std::string& dir, const world::Scenario& s, const nav::RunResult& r);
+void writeRunOutputs(const std::string& dir, const world::Scenario& s, const rig::RunResult& r);
 
 }  // namespace lightnav::report

@@ -74,7 +74,7 @@ struct Target {
 struct RunSpec {
   std::string localization = "truth";   // truth | vslam
   std::string planner = "cbf";          // cbf | apf | voronoi
-  std::string local_planner = "none";   // teb | none
+  std::string local_planner = "none";   // a registered local planner (lightnav::nav): teb | none
   double max_time = 120;                // simulated time limit (s)
   double control_rate_hz = 20;          // controller rate (Hz)
   double physics_rate_hz = 100;         // Box2D step rate (Hz), a multiple of the control rate

@@ -11,6 +11,10 @@
 #include "lightnav/world/scenario.h"
 
 namespace lightnav::nav {
+class LocalPlannerRegistry;
+}
+
+namespace lightnav::rig {
 
 struct RunResult {
   std::string scenario, target, planner, localization, local_planner;
@@ -21,7 +25,7 @@ struct RunResult {
   double path_length_m = 0;
   double min_clearance_m = 0;  // over every physics step
   double min_h = 0;            // over every control cycle and SRP circle
-  OmegaStats omega;
+  nav::OmegaStats omega;
   int fallback_cycles = 0;     // cycles where the controller's QP was infeasible
   std::size_t recorded_frames = 0;  // RGB-D frames written with --record
   // With localization = vslam (NaN / 0 otherwise): the tracker over the run's camera frames.
@@ -49,7 +53,7 @@ struct RunResult {
   planning::PlanningProblem problem;
   planning::PlanResult plan;
   std::vector<Circle> srp_circles;
-  std::vector<RunSample> trajectory;
+  std::vector<nav::RunSample> trajectory;
 };
 
 struct RunOptions {
@@ -58,10 +62,12 @@ struct RunOptions {
   // scenario's (mapped_obstacles.h) and, with localization = vslam, the car starts not knowing its
   // pose: it relocalises in the folder's atlas (turning in place to find a known view, bounded).
   std::string map_dir;
+  // The local planners [run] local_planner names; null: nav::LocalPlannerRegistry::builtin().
+  const nav::LocalPlannerRegistry* local_planners = nullptr;
 };
 
 // Runs `scenario` toward target `target_name` (which must exist). Throws lightnav::Error for bad
 // algorithm options, or an option combination this build cannot run.
 RunResult runScenario(const world::Scenario& scenario, const std::string& target_name, const RunOptions& options = {});
 
-}  // namespace lightnav::nav
+}  // namespace lightnav::rig

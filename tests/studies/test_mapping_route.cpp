@@ -6,7 +6,7 @@
 #include <map>
 
 #include "lightnav/common/error.h"
-#include "lightnav/nav/mapping_route.h"
+#include "lightnav/studies/mapping_route.h"
 #include "lightnav/world/scenario_loader.h"
 
 using namespace lightnav;
@@ -30,7 +30,7 @@ bool isLane(const Vec2& a, const Vec2& b) {
 TEST(MappingRoute, DefaultRouteIsFreeAndCoversTheLoopAndTheAisles) {
   const world::Scenario s = paperRoom();
   ConfigSection sec = s.config.section("mapping");
-  const auto route = nav::mappingRoute(s, nav::MappingRouteOptions::readFrom(sec, s));
+  const auto route = studies::mappingRoute(s, studies::MappingRouteOptions::readFrom(sec, s));
   ASSERT_GE(route.size(), 8u);
   for (const Vec2& p : route) {
     for (const world::Obstacle& o : s.obstacles) EXPECT_GT(pointRectDistance(p, o.footprintAt(0)), s.car.safe_radius);
@@ -49,12 +49,12 @@ TEST(MappingRoute, DefaultRouteIsFreeAndCoversTheLoopAndTheAisles) {
 TEST(MappingRoute, GivenRouteIsKeptAndCheckedAgainstTheObstacles) {
   const world::Scenario s = paperRoom({{"mapping", "route", "-1.5 -4 1.5 -4"}});
   ConfigSection sec = s.config.section("mapping");
-  const auto route = nav::mappingRoute(s, nav::MappingRouteOptions::readFrom(sec, s));
+  const auto route = studies::mappingRoute(s, studies::MappingRouteOptions::readFrom(sec, s));
   ASSERT_EQ(route.size(), 2u);
   EXPECT_DOUBLE_EQ(route[1].x, 1.5);
   const world::Scenario bad = paperRoom({{"mapping", "route", "0 0"}});
   ConfigSection badSec = bad.config.section("mapping");
-  EXPECT_THROW(nav::MappingRouteOptions::readFrom(badSec, bad), Error);
+  EXPECT_THROW(studies::MappingRouteOptions::readFrom(badSec, bad), Error);
 }
 
 // After every lane the car goes on along the wall it reached the way the loop went (counter-
@@ -64,7 +64,7 @@ TEST(MappingRoute, EveryLaneGoesOnAlongTheLoopTheWayTheLoopWent) {
   for (int passes : {1, 2}) {
     const world::Scenario s = paperRoom({{"mapping", "lane_passes", std::to_string(passes)}});
     ConfigSection sec = s.config.section("mapping");
-    const auto route = nav::mappingRoute(s, nav::MappingRouteOptions::readFrom(sec, s));
+    const auto route = studies::mappingRoute(s, studies::MappingRouteOptions::readFrom(sec, s));
     const double h = kLoopHalf;
     auto onWall = [&](const Vec2& p) {
       return std::abs(std::abs(p.x) - h) < 1e-9 || std::abs(std::abs(p.y) - h) < 1e-9;
@@ -100,7 +100,7 @@ TEST(MappingRoute, LanePassesDriveEachLaneOnceOrBothWays) {
   for (int passes : {1, 2}) {
     const world::Scenario s = paperRoom({{"mapping", "lane_passes", std::to_string(passes)}});
     ConfigSection sec = s.config.section("mapping");
-    const auto route = nav::mappingRoute(s, nav::MappingRouteOptions::readFrom(sec, s));
+    const auto route = studies::mappingRoute(s, studies::MappingRouteOptions::readFrom(sec, s));
     std::map<std::pair<long, long>, int> driven;  // (from, to) of each lane, in cm
     for (std::size_t i = 1; i < route.size(); ++i) {
       const Vec2 a = route[i - 1], b = route[i];
@@ -116,5 +116,5 @@ TEST(MappingRoute, LanePassesDriveEachLaneOnceOrBothWays) {
   }
   const world::Scenario bad = paperRoom({{"mapping", "lane_passes", "3"}});
   ConfigSection badSec = bad.config.section("mapping");
-  EXPECT_THROW(nav::MappingRouteOptions::readFrom(badSec, bad), Error);
+  EXPECT_THROW(studies::MappingRouteOptions::readFrom(badSec, bad), Error);
 }

@@ -1,4 +1,4 @@
-#include "lightnav/nav/tum_export.h"
+#include "lightnav/studies/tum_export.h"
 
 #include <mrpt/obs/CObservation3DRangeScan.h>
 #include <mrpt/obs/CObservationRobotPose.h>
@@ -9,13 +9,13 @@
 
 #include "lightnav/common/atomic_file.h"
 #include "lightnav/common/error.h"
-#include "lightnav/nav/run_recorder.h"
+#include "lightnav/rig/run_recorder.h"
 #include "lightnav/render/camera_model.h"
 #include "lightnav/render/frame_images.h"
 #include "lightnav/render/mrpt_observation.h"
 #include "lightnav/render/rawlog_reader.h"
 
-namespace lightnav::nav {
+namespace lightnav::studies {
 namespace {
 std::string stamp(double t) {
   char buf[40];
@@ -57,7 +57,7 @@ TumExportSummary exportInto(const std::string& rawlogPath, const std::string& di
       if (lastFrameTime < 0 || std::abs(t - lastFrameTime) > 1e-4) continue;
       const auto& m = gt->pose.mean;
       const Pose2 car{m.x(), m.y(), m.yaw()};
-      groundTruth += tumPoseLine(t, render::composeOnCar(car, lastSensorOnCar));
+      groundTruth += rig::tumPoseLine(t, render::composeOnCar(car, lastSensorOnCar));
       ++summary.ground_truth_poses;
     }
   }
@@ -85,4 +85,4 @@ TumExportSummary exportRawlogToTum(const std::string& rawlogPath, const std::str
   }
 }
 
-}  // namespace lightnav::nav
+}  // namespace lightnav::studies

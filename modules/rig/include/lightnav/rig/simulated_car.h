@@ -16,14 +16,14 @@ namespace lightnav::render {
 class Renderer;
 }
 
-namespace lightnav::nav {
+namespace lightnav::rig {
 
-class SimulatedCar : public RobotInterface {
+class SimulatedCar : public nav::RobotInterface {
  public:
   SimulatedCar(sim::Simulator& sim, double physics_dt);
   ~SimulatedCar() override;
 
-  RobotState state() override;
+  nav::RobotState state() override;
   void sendVelocityCommand(double v, double omega) override;
   void waitForNextCycle(double period) override;
   bool nextCameraFrame(render::RgbdFrame& out) override;
@@ -63,4 +63,4 @@ class SimulatedCar : public RobotInterface {
   std::deque<render::RgbdFrame> spare_;    // taken frames' buffers, reused
 };
 
-}  // namespace lightnav::nav
+}  // namespace lightnav::rig

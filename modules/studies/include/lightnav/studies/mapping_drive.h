@@ -20,7 +20,7 @@ namespace lightnav::vslam {
 class Atlas;
 }
 
-namespace lightnav::nav {
+namespace lightnav::studies {
 
 struct MappingDriveResult {
   std::vector<Vec2> route;
@@ -45,11 +45,11 @@ struct MappingDriveResult {
   std::shared_ptr<const vslam::Atlas> atlas;
   std::size_t atlas_keyframes = 0, atlas_points = 0;
   double ba_cost_before = 0, ba_cost_after = 0;  // robust reprojection cost of the full BA
-  std::vector<RunSample> trajectory;  // every control cycle: true pose, command, estimate
+  std::vector<nav::RunSample> trajectory;  // every control cycle: true pose, command, estimate
 };
 
 // Throws lightnav::Error for bad [mapping], [render], [vslam] or planner sections.
 MappingDriveResult runMappingDrive(const world::Scenario& scenario, const mapping::MappingOptions& options,
                                    const std::vector<Vec2>& route);
 
-}  // namespace lightnav::nav
+}  // namespace lightnav::studies

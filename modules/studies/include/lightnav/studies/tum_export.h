@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <string>
 
-namespace lightnav::nav {
+namespace lightnav::studies {
 
 struct TumExportSummary {
   std::size_t frames = 0;
@@ -18,4 +18,4 @@ struct TumExportSummary {
 // index files are written last (atomically), so an interrupted export has no index.
 TumExportSummary exportRawlogToTum(const std::string& rawlogPath, const std::string& dir);
 
-}  // namespace lightnav::nav
+}  // namespace lightnav::studies

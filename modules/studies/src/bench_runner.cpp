@@ -1,8 +1,8 @@
-#include "lightnav/nav/bench_runner.h"
+#include "lightnav/studies/bench_runner.h"
 
 #include "lightnav/common/error.h"
 
-namespace lightnav::nav {
+namespace lightnav::studies {
 
 std::vector<BenchJob> benchJobs(const std::vector<world::Scenario>& scenarios, const std::vector<std::string>& planners,
                                 const std::vector<std::string>& targets, int repeats) {
@@ -25,7 +25,7 @@ std::vector<BenchJob> benchJobs(const std::vector<world::Scenario>& scenarios, c
   return jobs;
 }
 
-BenchRow benchRow(const BenchJob& job, const RunResult& r) {
+BenchRow benchRow(const BenchJob& job, const rig::RunResult& r) {
   BenchRow b;
   b.job = job.index;
   b.scenario = r.scenario;
@@ -46,10 +46,10 @@ BenchRow benchRow(const BenchJob& job, const RunResult& r) {
   return b;
 }
 
-RunResult runBenchJob(const world::Scenario& scenario, const BenchJob& job) {
+rig::RunResult runBenchJob(const world::Scenario& scenario, const BenchJob& job) {
   world::Scenario s = scenario;
   s.run.planner = job.planner;
-  return runScenario(s, job.target);
+  return rig::runScenario(s, job.target);
 }
 
-}  // namespace lightnav::nav
+}  // namespace lightnav::studies

@@ -6,7 +6,7 @@
 #include <memory>
 #include <vector>
 
-#include "lightnav/nav/simulated_car.h"
+#include "lightnav/rig/simulated_car.h"
 #include "lightnav/render/render_options.h"
 #include "lightnav/render/renderer.h"
 #include "lightnav/sim/simulator.h"
@@ -17,7 +17,7 @@ using namespace lightnav;
 TEST(SimulatedCar, TheFirstFrameIsTakenAtTheStartBeforeTheCarMoves) {
   const world::Scenario s = world::loadScenario(std::string(LIGHTNAV_SOURCE_DIR) + "/scenarios/paper_room.ini");
   sim::Simulator sim(s);
-  nav::SimulatedCar car(sim, 0.01);
+  rig::SimulatedCar car(sim, 0.01);
   car.attachCamera(std::make_unique<render::Renderer>(s, render::RenderOptions::fromConfig(s.config)), 30.0);
   struct Seen {
     double t, dt;

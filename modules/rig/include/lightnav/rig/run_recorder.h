@@ -13,7 +13,7 @@
 #include "lightnav/sim/simulator.h"
 #include "lightnav/world/scenario.h"
 
-namespace lightnav::nav {
+namespace lightnav::rig {
 
 struct RecordingOptions {
   double odometry_speed_noise = 0.02;  // relative sigma of the integrated forward speed
@@ -41,4 +41,4 @@ class RunRecorder {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace lightnav::nav
+}  // namespace lightnav::rig

@@ -1,4 +1,4 @@
-#include "lightnav/nav/scenario_run.h"
+#include "lightnav/rig/scenario_run.h"
 
 #include <chrono>
 #include <cmath>
@@ -10,31 +10,30 @@
 #include "lightnav/nav/local_obstacle_layer.h"
 #include "lightnav/nav/mapped_obstacles.h"
 #include "lightnav/nav/navigator.h"
-#include "lightnav/nav/run_recorder.h"
-#include "lightnav/nav/teb_controller.h"
+#include "lightnav/rig/run_recorder.h"
+#include "lightnav/nav/local_planner.h"
 #include "lightnav/planning/planner_registry.h"
 #include "lightnav/planning/scenario_problem.h"
 #include "lightnav/planning/srp.h"
 #include "lightnav/render/camera_model.h"
-#include "simulated_rig.h"
+#include "lightnav/rig/simulated_rig.h"
 
-namespace lightnav::nav {
+namespace lightnav::rig {
 namespace {
 
-void requireSupported(const world::Scenario& s) {
+void requireSupported(const world::Scenario& s, const nav::LocalPlannerRegistry& localPlanners) {
   if (s.run.localization != "truth" && s.run.localization != "vslam")
     s.config.fail("run", "localization", "'" + s.run.localization + "' is not known (expected truth or vslam)");
-  if (s.run.local_planner != "none" && s.run.local_planner != "teb")
-    s.config.fail("run", "local_planner", "'" + s.run.local_planner + "' is not known (expected teb or none)");
+  localPlanners.requireKnown(s.config, s.run.local_planner);
 }
 
-const char* toString(NavStatus st) {
+const char* toString(nav::NavStatus st) {
   switch (st) {
-    case NavStatus::GoalReached: return "goal";
-    case NavStatus::Deadlock: return "deadlock";
-    case NavStatus::Timeout: return "timeout";
-    case NavStatus::Lost: return "lost";
-    case NavStatus::Running: break;
+    case nav::NavStatus::GoalReached: return "goal";
+    case nav::NavStatus::Deadlock: return "deadlock";
+    case nav::NavStatus::Timeout: return "timeout";
+    case nav::NavStatus::Lost: return "lost";
+    case nav::NavStatus::Running: break;
   }
   return "timeout";
 }
@@ -42,14 +41,14 @@ const char* toString(NavStatus st) {
 // The start-up search with an atlas: the car turns in place (at half its turn-rate limit, one full
 // turn at most) until a frame is found in the atlas. Appends the cycles to r.trajectory; false if no
 // frame was.
-bool relocalizeAtStart(RobotInterface& robot, sim::Simulator& simulator, const world::Scenario& s, RunResult& r) {
-  const TurnSearch search = turnSearch(s.car.omega_max);
+bool relocalizeAtStart(nav::RobotInterface& robot, sim::Simulator& simulator, const world::Scenario& s, RunResult& r) {
+  const nav::TurnSearch search = nav::turnSearch(s.car.omega_max);
   const double period = 1.0 / s.run.control_rate_hz, rate = search.turn_rate;
   const double limit = simulator.time() + search.max_time;
   for (;;) {
     throwIfInterrupted();
     const Pose2 truePose = simulator.carPose();
-    const RobotState st = robot.state();
+    const nav::RobotState st = robot.state();
     if (st.pose_valid) return true;
     if (st.t > limit || simulator.collisionCount() > 0) return false;
     robot.sendVelocityCommand(0.0, rate);
@@ -62,7 +61,9 @@ bool relocalizeAtStart(RobotInterface& robot, sim::Simulator& simulator, const w
 }  // namespace
 
 RunResult runScenario(const world::Scenario& s, const std::string& target_name, const RunOptions& options) {
-  requireSupported(s);
+  const nav::LocalPlannerRegistry& localPlanners =
+      options.local_planners ? *options.local_planners : nav::LocalPlannerRegistry::builtin();
+  requireSupported(s, localPlanners);
   const world::Target* target = s.findTarget(target_name);
   if (!target) throw Error(s.source + ": no target '" + target_name + "'");
 
@@ -73,17 +74,16 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
   r.localization = s.run.localization;
   r.local_planner = s.run.local_planner;
   r.problem = planning::problemFromScenario(s, *target);
-  if (!options.map_dir.empty()) r.problem.obstacles = mappedObstacles(options.map_dir, s);
+  if (!options.map_dir.empty()) r.problem.obstacles = nav::mappedObstacles(options.map_dir, s);
   r.srp_circles = planning::srpCircles(r.problem.obstacles, r.problem.vehicle.safe_radius);
   auto planner = planning::makePlanner(s.run.planner, s.config);
 
   const bool vslamLocalization = s.run.localization == "vslam";
-  const bool teb = s.run.local_planner == "teb";
-  std::optional<TebControllerOptions> tebOptions;
-  if (teb) tebOptions = TebControllerOptions::load(s.config);
+  const std::unique_ptr<nav::LocalPlanner> localPlanner = localPlanners.make(s.run.local_planner, s.config);
+  const bool useLayer = localPlanner->usesObstacleLayer();
   std::optional<vslam::Atlas> atlas;
   if (vslamLocalization && !options.map_dir.empty()) atlas = vslam::Atlas::load(options.map_dir);
-  detail::SimulatedRig rig(s, !options.record_dir.empty() || teb, vslamLocalization, atlas ? &*atlas : nullptr);
+  SimulatedRig rig(s, !options.record_dir.empty() || useLayer, vslamLocalization, atlas ? &*atlas : nullptr);
   sim::Simulator& simulator = rig.simulator();
   std::unique_ptr<RunRecorder> recorder;
   if (!options.record_dir.empty()) recorder = std::make_unique<RunRecorder>(s, options.record_dir);
@@ -92,12 +92,12 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
   // pose with the camera's known mount, not its full camera pose: the car drives on the floor, and
   // the tracker's small pitch, roll and height errors would lift the floor at 2-3 m range above the
   // layer's z_min (1 degree: 4-5 cm), phantom obstacles over the free floor (vslam + TEB soak).
-  std::unique_ptr<LocalObstacleLayer> layer;
-  if (teb) {
+  std::unique_ptr<nav::LocalObstacleLayer> layer;
+  if (useLayer) {
     const mapping::MapExtent room{s.room.minX(), s.room.maxX(), s.room.minY(), s.room.maxY()};
-    layer = std::make_unique<LocalObstacleLayer>(room, r.problem.obstacles, LocalObstacleLayerOptions::load(s.config));
-    if (LocalizedRobot* localized = rig.localized())
-      localized->setTrackedFrameObserver([&](const render::RgbdFrame& frame, const CameraPoseEstimate& e) {
+    layer = std::make_unique<nav::LocalObstacleLayer>(room, r.problem.obstacles, nav::LocalObstacleLayerOptions::load(s.config));
+    if (nav::LocalizedRobot* localized = rig.localized())
+      localized->setTrackedFrameObserver([&](const render::RgbdFrame& frame, const nav::CameraPoseEstimate& e) {
         if (e.ok) layer->addFrame(frame, render::composeOnCar(e.car, frame.sensor_on_car));
       });
   }
@@ -106,7 +106,7 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
       if (recorder) recorder->onPhysicsStep(sm, dt, frame);
       if (frame && layer && !vslamLocalization) layer->addFrame(*frame, frame->sensor_in_world);
     });
-  RobotInterface& robot = rig.robot();
+  nav::RobotInterface& robot = rig.robot();
   r.min_h = std::numeric_limits<double>::infinity();
   const auto t0 = std::chrono::steady_clock::now();
 
@@ -114,46 +114,42 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
   // global plan starts where it found itself.
   const bool located = !atlas || relocalizeAtStart(robot, simulator, s, r);
   if (atlas && located) r.problem.start = robot.state().pose;
-  NavStatus status = located ? NavStatus::Running : NavStatus::Lost;
+  nav::NavStatus status = located ? nav::NavStatus::Running : nav::NavStatus::Lost;
   bool collided = false;
   std::unique_ptr<planning::Controller> controller;
-  std::optional<Navigator> nav;
+  std::optional<nav::Navigator> navigator;
   if (located) {
     r.plan = planner->plan(r.problem);
     r.plan_time_ms = r.plan.plan_time_ms;
-    if (teb) {
-      const VisualLocalizer* loc = rig.localizer();
-      auto sigma = [loc]() { return loc && loc->hasEstimate() ? loc->latest().sigma_xy : 0.0; };
-      controller = std::make_unique<TebController>(r.problem, r.plan, *tebOptions, layer.get(), planner.get(), sigma);
-    } else {
-      controller = planner->makeController(r.problem, r.plan);
-    }
-    NavigatorOptions navOptions{1.0 / s.run.control_rate_hz, s.run.max_time};
+    const nav::VisualLocalizer* loc = rig.localizer();
+    auto sigma = [loc]() { return loc && loc->hasEstimate() ? loc->latest().sigma_xy : 0.0; };
+    controller = localPlanner->makeController({r.problem, r.plan, *planner, layer.get(), sigma});
+    nav::NavigatorOptions navOptions{1.0 / s.run.control_rate_hz, s.run.max_time};
     // With an atlas a car lost mid-run can find itself again: it searches as at the start.
     if (atlas) {
-      const TurnSearch search = turnSearch(s.car.omega_max);
+      const nav::TurnSearch search = nav::turnSearch(s.car.omega_max);
       navOptions.search_turn_rate = search.turn_rate;
       navOptions.search_time = search.max_time;
     }
-    nav.emplace(robot, *controller, r.problem, navOptions);
+    navigator.emplace(robot, *controller, r.problem, navOptions);
   }
-  while (status == NavStatus::Running) {
+  while (status == nav::NavStatus::Running) {
     throwIfInterrupted();
     const Pose2 truePose = simulator.carPose();  // at the cycle's start, where the robot's state is read
-    status = nav->cycle();
-    const CycleRecord& c = nav->last();
+    status = navigator->cycle();
+    const nav::CycleRecord& c = navigator->last();
     const double h = planning::minSrpBarrier(r.srp_circles, truePose.position());
     r.min_h = std::min(r.min_h, h);
     r.fallback_cycles += c.fallback ? 1 : 0;
     r.search_cycles += c.searching ? 1 : 0;
-    RunSample sample{c.state.t, truePose, c.v, c.omega, h, simulator.clearance(), false, {}};
+    nav::RunSample sample{c.state.t, truePose, c.v, c.omega, h, simulator.clearance(), false, {}};
     if (rig.localized()) {
       sample.has_estimate = true;
       sample.estimate = c.state.pose;
       r.max_pose_error_m = std::max(r.max_pose_error_m, (truePose.position() - c.state.pose.position()).norm());
     }
     r.trajectory.push_back(sample);
-    if (simulator.collisionCount() > 0 && s.run.stop_on_collision && status == NavStatus::Running) {
+    if (simulator.collisionCount() > 0 && s.run.stop_on_collision && status == nav::NavStatus::Running) {
       collided = true;
       robot.stop();
       const Pose2 p = simulator.carPose();
@@ -163,7 +159,7 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
       break;
     }
   }
-  for (const RunSample& p : r.trajectory) r.min_h = std::min(r.min_h, p.min_h);
+  for (const nav::RunSample& p : r.trajectory) r.min_h = std::min(r.min_h, p.min_h);
   if (recorder) {
     recorder->finish();
     r.recorded_frames = recorder->frames();
@@ -172,7 +168,7 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
   r.min_clearance_m = rig.minClearance();
   r.ate_rmse_m = rig.trackerAteRmse();
   rig.relocalizationError(r.reloc_error_m, r.reloc_error_deg, r.reloc_time_s);
-  if (const VisualLocalizer* loc = rig.localizer()) {
+  if (const nav::VisualLocalizer* loc = rig.localizer()) {
     r.lost_frames = loc->lostFrames();
     r.tracker_tum = loc->trackedTrajectoryTum();
     r.tracked_frames = loc->estimates().size() - r.lost_frames;
@@ -185,12 +181,12 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
   r.sim_time_s = simulator.time();
   r.real_time_factor = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
   r.collisions = simulator.collisionCount();
-  r.goal_reached = status == NavStatus::GoalReached && !collided;
+  r.goal_reached = status == nav::NavStatus::GoalReached && !collided;
   r.reason = collided ? "collision" : toString(status);
   r.time_to_goal_s = r.goal_reached ? simulator.time() : std::numeric_limits<double>::quiet_NaN();
-  r.path_length_m = drivenPathLength(r.trajectory);
-  r.omega = omegaStats(r.trajectory);
+  r.path_length_m = nav::drivenPathLength(r.trajectory);
+  r.omega = nav::omegaStats(r.trajectory);
   return r;
 }
 
-}  // namespace lightnav::nav
+}  // namespace lightnav::rig

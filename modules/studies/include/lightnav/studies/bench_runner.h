@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "lightnav/nav/scenario_run.h"
+#include "lightnav/rig/scenario_run.h"
 #include "lightnav/world/scenario.h"
 
-namespace lightnav::nav {
+namespace lightnav::studies {
 
 struct BenchJob {
   std::size_t index = 0;     // position in the full sweep
@@ -41,9 +41,9 @@ struct Shard {
   bool owns(const BenchJob& job) const { return int(job.index % std::size_t(count)) == index; }
 };
 
-BenchRow benchRow(const BenchJob& job, const RunResult& r);
+BenchRow benchRow(const BenchJob& job, const rig::RunResult& r);
 
 // Runs one job (the scenario with [run] planner replaced by the job's planner).
-RunResult runBenchJob(const world::Scenario& scenario, const BenchJob& job);
+rig::RunResult runBenchJob(const world::Scenario& scenario, const BenchJob& job);
 
-}  // namespace lightnav::nav
+}  // namespace lightnav::studies

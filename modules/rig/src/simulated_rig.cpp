@@ -1,4 +1,4 @@
-#include "simulated_rig.h"
+#include "lightnav/rig/simulated_rig.h"
 
 #include <limits>
 
@@ -6,7 +6,7 @@
 #include "lightnav/render/renderer.h"
 #include "lightnav/vslam/render_frames.h"
 
-namespace lightnav::nav::detail {
+namespace lightnav::rig {
 
 SimulatedRig::SimulatedRig(const world::Scenario& s, bool camera, bool localize, const vslam::Atlas* atlas)
     : simulator_(s), physics_dt_(1.0 / s.run.physics_rate_hz), car_(simulator_, physics_dt_),
@@ -14,11 +14,11 @@ SimulatedRig::SimulatedRig(const world::Scenario& s, bool camera, bool localize,
   if (camera || localize) {
     auto renderer = std::make_unique<render::Renderer>(s, render::RenderOptions::fromConfig(s.config));
     if (localize) {
-      localizer_ = atlas ? std::make_unique<VisualLocalizer>(s, renderer->intrinsics(), renderer->sensorOnCar(), *atlas)
-                         : std::make_unique<VisualLocalizer>(s, renderer->intrinsics(), renderer->sensorOnCar(), s.car.start);
+      localizer_ = atlas ? std::make_unique<nav::VisualLocalizer>(s, renderer->intrinsics(), renderer->sensorOnCar(), *atlas)
+                         : std::make_unique<nav::VisualLocalizer>(s, renderer->intrinsics(), renderer->sensorOnCar(), s.car.start);
       // Three camera periods without a frame (frames lost): the car stops, so that it has barely
       // moved from the view the tracker saw last when frames come back.
-      localized_ = std::make_unique<LocalizedRobot>(car_, *localizer_, s.car.start, 3.0 / s.camera.rate_hz);
+      localized_ = std::make_unique<nav::LocalizedRobot>(car_, *localizer_, s.car.start, 3.0 / s.camera.rate_hz);
     }
     car_.attachCamera(std::move(renderer), s.camera.rate_hz);
     car_.setQueueFrames(localize);
@@ -41,9 +41,9 @@ double SimulatedRig::trackerAteRmse() const {
   return localizer_ ? ateRmseOf(localizer_->estimates()) : std::numeric_limits<double>::quiet_NaN();
 }
 
-double SimulatedRig::ateRmseOf(const std::vector<CameraPoseEstimate>& estimates) const {
+double SimulatedRig::ateRmseOf(const std::vector<nav::CameraPoseEstimate>& estimates) const {
   std::vector<vslam::StampedPose> estimate;
-  for (const CameraPoseEstimate& e : estimates)
+  for (const nav::CameraPoseEstimate& e : estimates)
     if (e.ok) estimate.push_back({e.t, vslam::opticalPoseInWorld(e.camera)});
   return estimate.size() >= 3 ? vslam::evaluateTrajectory(estimate, camera_truth_).ate_rmse_m
                               : std::numeric_limits<double>::quiet_NaN();
@@ -54,11 +54,11 @@ void SimulatedRig::relocalizationError(double& position_m, double& angle_deg, do
   if (!localizer_ || localizer_->firstRelocalizedFrame() < 0) return;
   const std::size_t i = std::size_t(localizer_->firstRelocalizedFrame());
   if (i >= camera_truth_.size()) return;
-  const CameraPoseEstimate& e = localizer_->estimates()[i];
+  const nav::CameraPoseEstimate& e = localizer_->estimates()[i];
   const Eigen::Isometry3d est = vslam::opticalPoseInWorld(e.camera), truth = camera_truth_[i].T_wc;
   position_m = (est.translation() - truth.translation()).norm();
   angle_deg = rad2deg(Eigen::AngleAxisd(est.linear().transpose() * truth.linear()).angle());
   time_s = e.t;
 }
 
-}  // namespace lightnav::nav::detail
+}  // namespace lightnav::rig

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "lightnav/nav/localized_robot.h"
-#include "lightnav/nav/simulated_car.h"
+#include "lightnav/rig/simulated_car.h"
 #include "lightnav/nav/visual_localizer.h"
 #include "lightnav/sim/simulator.h"
 #include "lightnav/vslam/atlas.h"
@@ -16,7 +16,7 @@
 #include "lightnav/world/faults.h"
 #include "lightnav/world/scenario.h"
 
-namespace lightnav::nav::detail {
+namespace lightnav::rig {
 
 class SimulatedRig {
  public:
@@ -25,11 +25,11 @@ class SimulatedRig {
   SimulatedRig(const world::Scenario& s, bool camera, bool localize, const vslam::Atlas* atlas = nullptr);
 
   // What the navigator drives: the car itself, or the car seen through its camera localisation.
-  RobotInterface& robot() { return localized_ ? static_cast<RobotInterface&>(*localized_) : car_; }
+  nav::RobotInterface& robot() { return localized_ ? static_cast<nav::RobotInterface&>(*localized_) : car_; }
   sim::Simulator& simulator() { return simulator_; }
   SimulatedCar& car() { return car_; }
-  LocalizedRobot* localized() { return localized_.get(); }
-  const VisualLocalizer* localizer() const { return localizer_.get(); }
+  nav::LocalizedRobot* localized() { return localized_.get(); }
+  const nav::VisualLocalizer* localizer() const { return localizer_.get(); }
   double minClearance() const { return min_clearance_; }
   std::uint64_t droppedFrames() const { return car_.droppedFrames(); }
   bool kidnapped() const { return kidnapped_; }  // the [faults] kidnap has happened
@@ -41,7 +41,7 @@ class SimulatedRig {
   // (TUM ATE, NaN with fewer than 3).
   double trackerAteRmse() const;
   // The same for other poses of the tracked frames (one per frame, as the localizer's estimates).
-  double ateRmseOf(const std::vector<CameraPoseEstimate>& estimates) const;
+  double ateRmseOf(const std::vector<nav::CameraPoseEstimate>& estimates) const;
   // Error of the first pose relocalised in the atlas: position (m) and rotation angle (deg); NaN if
   // none was. `time_s`: when (simulated time).
   void relocalizationError(double& position_m, double& angle_deg, double& time_s) const;
@@ -52,11 +52,11 @@ class SimulatedRig {
   SimulatedCar car_;
   world::FaultSpec faults_;
   bool kidnapped_ = false;
-  std::unique_ptr<VisualLocalizer> localizer_;
-  std::unique_ptr<LocalizedRobot> localized_;
+  std::unique_ptr<nav::VisualLocalizer> localizer_;
+  std::unique_ptr<nav::LocalizedRobot> localized_;
   std::vector<vslam::StampedPose> camera_truth_;
   double min_clearance_;
   SimulatedCar::StepObserver hook_;
 };
 
-}  // namespace lightnav::nav::detail
+}  // namespace lightnav::rig

@@ -1,15 +1,15 @@
-#include "lightnav/nav/simulated_car.h"
+#include "lightnav/rig/simulated_car.h"
 
 #include <cmath>
 
 #include "lightnav/render/renderer.h"
 
-namespace lightnav::nav {
+namespace lightnav::rig {
 
 SimulatedCar::SimulatedCar(sim::Simulator& sim, double physics_dt) : sim_(sim), physics_dt_(physics_dt) {}
 SimulatedCar::~SimulatedCar() = default;
 
-RobotState SimulatedCar::state() {
+nav::RobotState SimulatedCar::state() {
   return {sim_.time(), sim_.carPose(), sim_.carSpeed(), sim_.carTurnRate(), true};
 }
 
@@ -71,4 +71,4 @@ bool SimulatedCar::nextCameraFrame(render::RgbdFrame& out) {
   return true;
 }
 
-}  // namespace lightnav::nav
+}  // namespace lightnav::rig

@@ -1,4 +1,4 @@
-#include "lightnav/nav/mapping_drive.h"
+#include "lightnav/studies/mapping_drive.h"
 
 #include <chrono>
 #include <limits>
@@ -11,9 +11,9 @@
 #include "lightnav/render/camera_model.h"
 #include "lightnav/vslam/atlas.h"
 #include "lightnav/vslam/tracker_options.h"
-#include "simulated_rig.h"
+#include "lightnav/rig/simulated_rig.h"
 
-namespace lightnav::nav {
+namespace lightnav::studies {
 namespace {
 
 mapping::MapExtent roomExtent(const world::Scenario& s, double margin) {
@@ -33,35 +33,35 @@ MappingDriveResult runMappingDrive(const world::Scenario& scenario, const mappin
   const world::Scenario s = withMappingDefaults(scenario);
   MappingDriveResult r;
   r.route = route;
-  detail::SimulatedRig rig(s, true, true);
+  rig::SimulatedRig rig(s, true, true);
   sim::Simulator& simulator = rig.simulator();
   // Every tracked frame's depth (the pixels the grid reads) and its estimate's index: the grid is
   // built after the drive, each frame at where the finished map puts it (below).
   std::vector<std::pair<render::RgbdFrame, std::size_t>> kept;
-  rig.localized()->setTrackedFrameObserver([&](const render::RgbdFrame& frame, const CameraPoseEstimate& e) {
+  rig.localized()->setTrackedFrameObserver([&](const render::RgbdFrame& frame, const nav::CameraPoseEstimate& e) {
     if (!e.ok) return;
     kept.emplace_back(mapping::subsampleDepth(frame, options.grid.pixel_stride), rig.localizer()->estimates().size() - 1);
   });
-  RobotInterface& robot = rig.robot();
+  nav::RobotInterface& robot = rig.robot();
   auto planner = planning::makePlanner(s.run.planner, s.config);
 
   const auto t0 = std::chrono::steady_clock::now();
   r.reason = "done";
   for (const Vec2& waypoint : route) {
-    const RobotState now = robot.state();
+    const nav::RobotState now = robot.state();
     planning::PlanningProblem problem = planning::problemFromScenario(s, world::Target{"waypoint", waypoint, {}});
     problem.start = now.pose;  // where the car believes it is
     const planning::PlanResult plan = planner->plan(problem);
     auto controller = planner->makeController(problem, plan);
     // Each leg gets the scenario's time budget.
-    Navigator nav(robot, *controller, problem, {1.0 / s.run.control_rate_hz, now.t + s.run.max_time});
-    NavStatus status = NavStatus::Running;
-    while (status == NavStatus::Running) {
+    nav::Navigator navigator(robot, *controller, problem, {1.0 / s.run.control_rate_hz, now.t + s.run.max_time});
+    nav::NavStatus status = nav::NavStatus::Running;
+    while (status == nav::NavStatus::Running) {
       throwIfInterrupted();
       const Pose2 truePose = simulator.carPose();
-      status = nav.cycle();
-      const CycleRecord& c = nav.last();
-      RunSample sample{c.state.t, truePose, c.v, c.omega, 0.0, simulator.clearance(), true, c.state.pose};
+      status = navigator.cycle();
+      const nav::CycleRecord& c = navigator.last();
+      nav::RunSample sample{c.state.t, truePose, c.v, c.omega, 0.0, simulator.clearance(), true, c.state.pose};
       r.max_pose_error_m = std::max(r.max_pose_error_m, (truePose.position() - c.state.pose.position()).norm());
       r.trajectory.push_back(sample);
       if (simulator.collisionCount() > 0 && s.run.stop_on_collision) {
@@ -71,11 +71,11 @@ MappingDriveResult runMappingDrive(const world::Scenario& scenario, const mappin
       }
     }
     if (r.reason != "done") break;
-    if (status == NavStatus::Lost) {
+    if (status == nav::NavStatus::Lost) {
       r.reason = "lost";
       break;
     }
-    (status == NavStatus::GoalReached ? r.waypoints_reached : r.waypoints_skipped) += 1;
+    (status == nav::NavStatus::GoalReached ? r.waypoints_reached : r.waypoints_skipped) += 1;
   }
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.sim_time_s = simulator.time();
@@ -85,7 +85,7 @@ MappingDriveResult runMappingDrive(const world::Scenario& scenario, const mappin
   r.frames = rig.localizer()->estimates().size();
   r.lost_frames = rig.localizer()->lostFrames();
   r.ate_rmse_m = rig.trackerAteRmse();
-  r.path_length_m = drivenPathLength(r.trajectory);
+  r.path_length_m = nav::drivenPathLength(r.trajectory);
   r.loops_detected = rig.localizer()->loopDetections();
   r.loop_closures = rig.localizer()->loopClosures();
   auto atlas = std::make_shared<vslam::Atlas>(rig.localizer()->atlas());
@@ -101,7 +101,7 @@ MappingDriveResult runMappingDrive(const world::Scenario& scenario, const mappin
   // known mount, not its full camera pose: the car drives on the floor, and the tracker's small
   // pitch, roll and height errors would lift the floor at 2-3 m range into the height band (1 degree:
   // 4-5 cm), a grid occupied wall to wall (as the local obstacle layer, scenario_run.cpp).
-  const std::vector<CameraPoseEstimate> anchored = rig.localizer()->reanchored(*atlas);
+  const std::vector<nav::CameraPoseEstimate> anchored = rig.localizer()->reanchored(*atlas);
   r.map_ate_rmse_m = rig.ateRmseOf(anchored);
   mapping::GridBuilderOptions gridOptions = options.grid;
   gridOptions.pixel_stride = 1;  // the kept frames hold every pixel_stride-th pixel only
@@ -119,4 +119,4 @@ MappingDriveResult runMappingDrive(const world::Scenario& scenario, const mappin
   return r;
 }
 
-}  // namespace lightnav::nav
+}  // namespace lightnav::studies

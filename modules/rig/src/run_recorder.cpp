@@ -1,4 +1,4 @@
-#include "lightnav/nav/run_recorder.h"
+#include "lightnav/rig/run_recorder.h"
 
 #include <cmath>
 #include <cstdio>
@@ -10,7 +10,7 @@
 #include "lightnav/render/rawlog_writer.h"
 #include "lightnav/render/recording_start.h"
 
-namespace lightnav::nav {
+namespace lightnav::rig {
 namespace {
 
 // The odometry stream's random draws: a stream of the scenario seed of its own.
@@ -75,4 +75,4 @@ void RunRecorder::finish() {
 
 std::size_t RunRecorder::frames() const { return impl_->frames; }
 
-}  // namespace lightnav::nav
+}  // namespace lightnav::rig

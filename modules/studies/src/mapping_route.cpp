@@ -1,4 +1,4 @@
-#include "lightnav/nav/mapping_route.h"
+#include "lightnav/studies/mapping_route.h"
 
 #include <algorithm>
 #include <array>
@@ -7,7 +7,7 @@
 
 #include "lightnav/common/text.h"
 
-namespace lightnav::nav {
+namespace lightnav::studies {
 namespace {
 
 // Inside an obstacle's footprint grown by `margin`, or closer than `margin` to a wall.
@@ -175,4 +175,4 @@ std::vector<Vec2> mappingRoute(const world::Scenario& s, const MappingRouteOptio
   return route;
 }
 
-}  // namespace lightnav::nav
+}  // namespace lightnav::studies

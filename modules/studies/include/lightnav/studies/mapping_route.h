@@ -14,7 +14,7 @@
 #include "lightnav/common/geometry.h"
 #include "lightnav/world/scenario.h"
 
-namespace lightnav::nav {
+namespace lightnav::studies {
 
 struct MappingRouteOptions {
   std::vector<Vec2> route;     // empty: the default route
@@ -32,4 +32,4 @@ struct MappingRouteOptions {
 // The waypoints, in driving order (the start pose not included).
 std::vector<Vec2> mappingRoute(const world::Scenario& scenario, const MappingRouteOptions& options);
 
-}  // namespace lightnav::nav
+}  // namespace lightnav::studies

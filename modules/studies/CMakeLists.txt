@@ -1,0 +1,7 @@
+# lightnav::studies — what drives the rig for more than one run: the bench runner (scenarios x
+# targets x planners, shards), the mapping drive and its route (`lightnav map`), and the export of a
+# recorded run to a TUM RGB-D folder.
+lightnav_add_module(studies
+  SOURCES src/bench_runner.cpp src/mapping_route.cpp src/mapping_drive.cpp src/tum_export.cpp
+  PUBLIC_DEPS lightnav::rig lightnav::mapping lightnav::world
+  PRIVATE_DEPS lightnav::nav lightnav::planning lightnav::render lightnav::vslam)

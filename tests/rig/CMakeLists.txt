@@ -1,0 +1,3 @@
+lightnav_add_test(test_rig
+  SOURCES test_simulated_car.cpp test_local_planner_registry.cpp
+  DEPS lightnav::rig lightnav::nav lightnav::world lightnav::sim)
