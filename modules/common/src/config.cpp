@@ -3,6 +3,7 @@
 #include <mrpt/config/CConfigFileMemory.h>
 
 #include <algorithm>
+#include <mutex>
 #include <sstream>
 
 #include "lightnav/common/atomic_file.h"
@@ -20,6 +21,13 @@ struct Config::Impl {
   };
   std::vector<Key> keyOrder;
   mrpt::config::CConfigFileMemory store;  // the values themselves
+  // What the readers used (effective()): (section, key, value) in the order first read. Readers may
+  // run on several threads (a shared Config), hence the lock.
+  struct Used {
+    std::string section, key, value;
+  };
+  std::mutex usedLock;
+  std::vector<Used> used;
 };
 
 namespace {
@@ -121,12 +129,36 @@ std::string Config::value(const std::string& section, const std::string& key) co
 void Config::set(const std::string& section, const std::string& key, const std::string& value) {
   if (!isName(section) || !isName(key))
     throw Error("--set " + section + "." + key + ": bad name (expected SECTION.KEY=VALUE in lower case)");
+  {  // the value changes: what a reader used before no longer holds
+    std::lock_guard<std::mutex> lock(impl_->usedLock);
+    auto& u = impl_->used;
+    u.erase(std::remove_if(u.begin(), u.end(), [&](const Impl::Used& e) { return e.section == section && e.key == key; }),
+            u.end());
+  }
   if (!hasSection(section)) impl_->sectionOrder.push_back(section);
   if (!has(section, key)) impl_->keyOrder.push_back({section, key, 0});
   impl_->store.write(section, key, trim(value));
 }
 
 ConfigSection Config::section(const std::string& name) const { return ConfigSection(*this, name); }
+
+Config Config::effective() const {
+  Config out;
+  out.impl_->source = source() + " (effective settings)";
+  std::lock_guard<std::mutex> lock(impl_->usedLock);
+  for (const auto& u : impl_->used) out.set(u.section, u.key, u.value);
+  return out;
+}
+
+std::string Config::toText(const std::vector<std::string>& header) const {
+  std::string o;
+  for (const auto& h : header) o += "; " + h + "\n";
+  for (const auto& sec : sections()) {
+    o += (o.empty() ? "[" : "\n[") + sec + "]\n";
+    for (const auto& k : keys(sec)) o += k + " = " + value(sec, k) + "\n";
+  }
+  return o;
+}
 
 void Config::rejectUnknownSections(const std::vector<std::string>& names,
                                    const std::vector<std::string>& prefixes) const {
@@ -180,10 +212,30 @@ void ConfigSection::checkRule(const std::string& key, double v, const NumberRule
     fail(key, formatNumber(v) + " is too large (expected <= " + formatNumber(*rule.max) + ")");
 }
 
+void ConfigSection::used(const std::string& key, const std::string& value) const {
+  Config::Impl& im = *cfg_.impl_;
+  std::lock_guard<std::mutex> lock(im.usedLock);
+  for (auto& u : im.used)
+    if (u.section == name_ && u.key == key) {
+      u.value = value;  // read again (a later reader's value is the one that holds)
+      return;
+    }
+  im.used.push_back({name_, key, value});
+}
+
+namespace {
+std::string joinExact(const std::vector<double>& values) {
+  std::string o;
+  for (double v : values) o += (o.empty() ? "" : " ") + formatNumberExact(v);
+  return o;
+}
+}  // namespace
+
 double ConfigSection::number(const std::string& key, double def, const NumberRule& rule) {
   read_.push_back(key);
-  if (!has(key)) return def;
-  return requiredNumber(key, rule);
+  const double v = has(key) ? requiredNumber(key, rule) : def;
+  used(key, formatNumberExact(v));
+  return v;
 }
 
 double ConfigSection::requiredNumber(const std::string& key, const NumberRule& rule) {
@@ -192,30 +244,41 @@ double ConfigSection::requiredNumber(const std::string& key, const NumberRule& r
 
 long long ConfigSection::integer(const std::string& key, long long def, long long min, long long max) {
   read_.push_back(key);
-  if (!has(key)) return def;
+  if (!has(key)) {
+    used(key, std::to_string(def));
+    return def;
+  }
   const std::string raw = cfg_.value(name_, key);
   const auto v = parseInteger(raw);
   if (!v) fail(key, "'" + raw + "' is not an integer (expected a whole number)");
   if (*v < min || *v > max)
     fail(key, std::to_string(*v) + " is out of range (expected " + std::to_string(min) + " to " +
                   std::to_string(max) + ")");
+  used(key, std::to_string(*v));
   return *v;
 }
 
 bool ConfigSection::flag(const std::string& key, bool def) {
   read_.push_back(key);
-  if (!has(key)) return def;
-  const std::string raw = cfg_.value(name_, key);
-  if (raw == "true" || raw == "1" || raw == "yes") return true;
-  if (raw == "false" || raw == "0" || raw == "no") return false;
-  fail(key, "'" + raw + "' is not a boolean (expected true or false)");
+  bool v = def;
+  if (has(key)) {
+    const std::string raw = cfg_.value(name_, key);
+    if (raw == "true" || raw == "1" || raw == "yes") v = true;
+    else if (raw == "false" || raw == "0" || raw == "no") v = false;
+    else fail(key, "'" + raw + "' is not a boolean (expected true or false)");
+  }
+  used(key, v ? "true" : "false");
+  return v;
 }
 
 std::string ConfigSection::text(const std::string& key, const std::string& def) {
   read_.push_back(key);
-  if (!has(key)) return def;
-  return cfg_.value(name_, key);
+  const std::string v = has(key) ? cfg_.value(name_, key) : def;
+  used(key, v);
+  return v;
 }
+
+void ConfigSection::accept(const std::string& key) { read_.push_back(key); }
 
 std::string ConfigSection::choice(const std::string& key, const std::string& def,
                                   const std::vector<std::string>& options) {
@@ -230,8 +293,10 @@ std::vector<double> ConfigSection::numbers(const std::string& key, const std::ve
                                            std::size_t minCount, std::size_t maxCount,
                                            const std::string& meaning, const NumberRule& rule) {
   read_.push_back(key);
-  if (!has(key)) return def;
-  return parseNumbers(key, cfg_.value(name_, key), minCount, maxCount, meaning, rule);
+  const std::vector<double> v =
+      has(key) ? parseNumbers(key, cfg_.value(name_, key), minCount, maxCount, meaning, rule) : def;
+  used(key, joinExact(v));
+  return v;
 }
 
 std::vector<double> ConfigSection::requiredNumbers(const std::string& key, std::size_t minCount,
@@ -245,7 +310,9 @@ std::vector<double> ConfigSection::requiredNumbers(const std::string& key, std::
         fail(k, "unknown key (did you mean '" + key + "'?)");
     fail(key, "missing (required: " + meaning + ")");
   }
-  return parseNumbers(key, cfg_.value(name_, key), minCount, maxCount, meaning, rule);
+  const std::vector<double> v = parseNumbers(key, cfg_.value(name_, key), minCount, maxCount, meaning, rule);
+  used(key, joinExact(v));
+  return v;
 }
 
 std::vector<double> ConfigSection::parseNumbers(const std::string& key, const std::string& raw,

@@ -107,4 +107,17 @@ std::string formatNumber(double value) {
   return buf;
 }
 
+std::string formatNumberExact(double value) {
+  if (std::isnan(value) || std::isinf(value)) return formatNumber(value);
+  // The integer digits are never written as an exponent ("120", not "1.2e+02") while they fit.
+  const double magnitude = std::abs(value);
+  const int integerDigits = magnitude >= 1 ? int(std::floor(std::log10(magnitude))) + 1 : 1;
+  char buf[64];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", integerDigits <= 17 ? std::max(digits, integerDigits) : digits, value);
+    if (std::strtod(buf, nullptr) == value) break;
+  }
+  return buf;
+}
+
 }  // namespace lightnav

@@ -42,6 +42,17 @@ class Config {
   void rejectUnknownSections(const std::vector<std::string>& names,
                              const std::vector<std::string>& prefixes) const;
 
+  // The effective settings: every key some reader asked for, with the value it used (the file's, or
+  // the reader's default), in the order first read, sections in the order first read. This is how
+  // every options struct writes itself back (MRPT's saveToConfigFile): load it from a Config, then
+  // effective() holds each of its keys with the value it took, and loading the struct from that
+  // text gives the same struct. A value set() after it was read is read anew. Numbers are written
+  // so that they read back as the same double.
+  Config effective() const;
+  // The INI text of this configuration (sections and keys in order; `header` lines come first,
+  // each written as a comment).
+  std::string toText(const std::vector<std::string>& header = {}) const;
+
   // Throws Error "SOURCE: [section] key: message".
   [[noreturn]] void fail(const std::string& section, const std::string& key,
                          const std::string& message) const;
@@ -85,6 +96,10 @@ class ConfigSection {
                                       std::size_t maxCount, const std::string& meaning,
                                       const NumberRule& rule = {});
 
+  // Marks `key` as one the section accepts without reading it (for the did-you-mean hint of
+  // rejectUnreadKeys, e.g. a key that only another variant of the section takes).
+  void accept(const std::string& key);
+
   void rejectUnreadKeys() const;
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
 
@@ -95,6 +110,8 @@ class ConfigSection {
                                    std::size_t minCount, std::size_t maxCount,
                                    const std::string& meaning, const NumberRule& rule) const;
   void checkRule(const std::string& key, double v, const NumberRule& rule) const;
+  // Records the value a reader used for `key` (Config::effective).
+  void used(const std::string& key, const std::string& value) const;
   Config cfg_;
   std::string name_;
   std::vector<std::string> read_;

@@ -33,5 +33,7 @@ std::string didYouMeanHint(const std::string& word, const std::vector<std::strin
 
 // Formats a double the same way on every run and platform (shortest round-trip, max 10 significant).
 std::string formatNumber(double value);
+// The shortest decimal text that reads back (strtod) as exactly `value` ("0.1", "1e-07", "nan").
+std::string formatNumberExact(double value);
 
 }  // namespace lightnav
