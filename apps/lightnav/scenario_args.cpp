@@ -2,13 +2,7 @@
 
 #include "lightnav/common/error.h"
 #include "lightnav/common/text.h"
-#include "lightnav/planning/planner_registry.h"
-#include "lightnav/render/render_options.h"
-#include "lightnav/mapping/mapping_options.h"
-#include "lightnav/nav/local_obstacle_layer.h"
-#include "lightnav/studies/mapping_route.h"
-#include "lightnav/nav/local_planner.h"
-#include "lightnav/vslam/tracker_options.h"
+#include "lightnav/studies/scenario_sections.h"
 #include "lightnav/world/scenario_loader.h"
 #include "lightnav/world/scenario_writer.h"
 
@@ -16,7 +10,7 @@ namespace lightnav::cli {
 
 std::vector<OptionSpec> scenarioOptionSpecs() {
   return {
-      {"target", true, false, "target name, or 'all' (default: the first [target.NAME])"},
+      {"target", true, false, "target name, or 'all' (default: [run] target, else the first [target.NAME])"},
       {"planner", true, false, "cbf | apf | voronoi (overrides [run] planner)"},
       {"localization", true, false, "truth | vslam (overrides [run] localization)"},
       {"local-planner", true, false, "teb | none (overrides [run] local_planner)"},
@@ -25,22 +19,6 @@ std::vector<OptionSpec> scenarioOptionSpecs() {
   };
 }
 
-namespace {
-// Validates the algorithm sections of a loaded scenario.
-void validateAlgorithmSections(const world::Scenario& s) {
-  nav::LocalPlannerRegistry::builtin().requireKnown(s.config, s.run.local_planner);
-  planning::validatePlannerSections(s.config);
-  render::RenderOptions::fromConfig(s.config);
-  vslam::TrackerOptions::load(s.config);
-  {  // [mapping]: the drive's route keys, then every mapping algorithm's (unknown keys rejected)
-    ConfigSection mappingSection = s.config.section("mapping");
-    studies::MappingRouteOptions::readFrom(mappingSection, s);
-    mapping::MappingOptions::loadFrom(mappingSection);
-  }
-  nav::LocalPlannerRegistry::builtin().validateSections(s.config);  // [teb] and [teb_controller]
-  nav::LocalObstacleLayerOptions::load(s.config);
-}
-}  // namespace
 
 world::Scenario withOverrides(const world::Scenario& s, const Args& args) {
   if (args.values("set").empty()) return s;
@@ -49,9 +27,7 @@ world::Scenario withOverrides(const world::Scenario& s, const Args& args) {
     const auto ov = world::parseOverride(o);
     cfg.set(ov.section, ov.key, ov.value);
   }
-  world::Scenario out = world::scenarioFromConfig(cfg);
-  validateAlgorithmSections(out);
-  return out;
+  return world::scenarioFromConfig(cfg, studies::scenarioSchema());
 }
 
 world::Scenario loadScenarioFromArgs(const std::string& path, const Args& args, bool shorthands) {
@@ -70,16 +46,14 @@ world::Scenario loadScenarioFromArgs(const std::string& path, const Args& args, 
       overrides.push_back(o);
     }
   }
-  world::Scenario s = world::loadScenario(path, overrides);
-  validateAlgorithmSections(s);
-  return s;
+  return studies::loadScenario(path, overrides);
 }
 
 std::vector<std::string> selectTargets(const world::Scenario& s, const Args& args) {
   const auto t = args.value("target");
   std::vector<std::string> names;
   for (const auto& target : s.targets) names.push_back(target.name);
-  if (!t) return {names.front()};
+  if (!t) return {s.run.target.empty() ? names.front() : s.run.target};
   if (*t == "all") return names;
   if (!s.findTarget(*t)) {
     std::string list;

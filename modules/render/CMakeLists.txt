@@ -10,7 +10,7 @@ find_package(Threads REQUIRED)
 
 lightnav_add_module(render
   SOURCES
-    src/camera_model.cpp src/render_options.cpp src/scene_geometry.cpp
+    src/camera_model.cpp src/render_options.cpp src/scenario_sections.cpp src/scene_geometry.cpp
     src/texture.cpp src/gaussian_table.cpp src/decoration.cpp src/scene.cpp
     src/ray_caster.cpp src/surface_shading.cpp src/sensor_model.cpp src/renderer.cpp
     src/frame_images.cpp src/mrpt_observation.cpp src/frame_faults.cpp

@@ -7,6 +7,7 @@
 #include "lightnav/common/config.h"
 #include "lightnav/common/json_writer.h"
 #include "lightnav/report/html_report.h"
+#include "lightnav/studies/scenario_sections.h"
 #include "lightnav/world/scenario_loader.h"
 
 using namespace lightnav;
@@ -28,7 +29,10 @@ world::Scenario hostileScenario() {
       "[car]\nstart = -2 -2 0\n"
       "[target.t1]\npose = 2 2\n"
       "[planner.cbf]\nnote = <script>alert('x')</script>\n";
-  return world::scenarioFromConfig(Config::fromText(ini, "hostile.ini"));
+  // [planner.cbf] accepted unread: no real key takes free text, but the page must escape whatever a
+  // configuration holds.
+  const world::ScenarioSchema unread{{{"planner.cbf", "test", [](const world::Scenario&) {}}}, {}, {}};
+  return world::scenarioFromConfig(Config::fromText(ini, "hostile.ini"), unread);
 }
 
 rig::RunResult runOf(const world::Scenario& s) {
@@ -109,7 +113,7 @@ TEST(RunReportHtml, EscapesInputEverywhereAndListsEveryMetric) {
 }
 
 TEST(RunReportHtml, ShowsTheParametersWithOverridesApplied) {
-  world::Scenario s = world::loadScenario(std::string(LIGHTNAV_SOURCE_DIR) + "/scenarios/paper_room.ini",
+  world::Scenario s = studies::loadScenario(std::string(LIGHTNAV_SOURCE_DIR) + "/scenarios/paper_room.ini",
                                           {{"run", "max_time", "42"}, {"planner.apf", "k_att", "3.5"}});
   const std::string ini = effectiveScenarioIni(s);
   EXPECT_NE(ini.find("[run]"), std::string::npos);
@@ -117,7 +121,7 @@ TEST(RunReportHtml, ShowsTheParametersWithOverridesApplied) {
   EXPECT_NE(ini.find("[planner.apf]\nk_att = 3.5\n"), std::string::npos);
   EXPECT_NE(ini.find("[target.t0]"), std::string::npos);
   // The text reads back into the same scenario (comments and all).
-  const world::Scenario back = world::scenarioFromConfig(Config::fromText(ini, "report"));
+  const world::Scenario back = world::scenarioFromConfig(Config::fromText(ini, "report"), studies::scenarioSchema());
   EXPECT_EQ(back.run.max_time, 42);
   EXPECT_EQ(back.obstacles.size(), s.obstacles.size());
   EXPECT_EQ(back.config.value("planner.apf", "k_att"), "3.5");

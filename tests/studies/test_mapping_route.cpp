@@ -7,13 +7,14 @@
 
 #include "lightnav/common/error.h"
 #include "lightnav/studies/mapping_route.h"
+#include "lightnav/studies/scenario_sections.h"
 #include "lightnav/world/scenario_loader.h"
 
 using namespace lightnav;
 
 namespace {
 world::Scenario paperRoom(const std::vector<world::ConfigOverride>& o = {}) {
-  return world::loadScenario(std::string(LIGHTNAV_SOURCE_DIR) + "/scenarios/paper_room.ini", o);
+  return studies::loadScenario(std::string(LIGHTNAV_SOURCE_DIR) + "/scenarios/paper_room.ini", o);
 }
 
 constexpr double kLoopHalf = 4.25;  // the default loop's half size: 5 m - route_margin 0.75
@@ -52,9 +53,7 @@ TEST(MappingRoute, GivenRouteIsKeptAndCheckedAgainstTheObstacles) {
   const auto route = studies::mappingRoute(s, studies::MappingRouteOptions::readFrom(sec, s));
   ASSERT_EQ(route.size(), 2u);
   EXPECT_DOUBLE_EQ(route[1].x, 1.5);
-  const world::Scenario bad = paperRoom({{"mapping", "route", "0 0"}});
-  ConfigSection badSec = bad.config.section("mapping");
-  EXPECT_THROW(studies::MappingRouteOptions::readFrom(badSec, bad), Error);
+  EXPECT_THROW(paperRoom({{"mapping", "route", "0 0"}}), Error);  // the loader asks the route's reader
 }
 
 // After every lane the car goes on along the wall it reached the way the loop went (counter-
@@ -114,7 +113,5 @@ TEST(MappingRoute, LanePassesDriveEachLaneOnceOrBothWays) {
       EXPECT_EQ(driven.count({lane.second, lane.first}), std::size_t(passes - 1)) << passes << " pass(es)";
     }
   }
-  const world::Scenario bad = paperRoom({{"mapping", "lane_passes", "3"}});
-  ConfigSection badSec = bad.config.section("mapping");
-  EXPECT_THROW(studies::MappingRouteOptions::readFrom(badSec, bad), Error);
+  EXPECT_THROW(paperRoom({{"mapping", "lane_passes", "3"}}), Error);  // the loader asks the route's reader
 }

@@ -73,12 +73,31 @@ TEST(ScenarioLoader, MovingObstacleShuttlesBackAndForth) {
 
 // `run --set` rewrites the scenario (scenarioToIni) before applying the overrides: every section the
 // model does not own must come through as given (the [render] and [faults] keys used to be dropped).
+TEST(ScenarioLoader, SectionsNoModuleOwnsAreUnknown) {
+  // Without a schema only world's own sections are known; a schema adds its owners' sections and
+  // asks each owner to validate its own.
+  const std::string text = kMinimal + "[vslam]\nfeatures = 800\n";
+  EXPECT_THROW(world::scenarioFromConfig(Config::fromText(text, "t.ini")), Error);
+  int asked = 0;
+  world::ScenarioSchema schema;
+  schema.sections.push_back({"vslam", "test", [&](const world::Scenario& sc) {
+                               ++asked;
+                               EXPECT_EQ(sc.config.value("vslam", "features"), "800");
+                             }});
+  world::scenarioFromConfig(Config::fromText(text, "t.ini"), schema);
+  EXPECT_EQ(asked, 1);
+}
+
 TEST(ScenarioLoader, WritingKeepsEveryAlgorithmSection) {
   const std::string text = kMinimal +
                            "[render]\nnoise = false\n[faults]\ndrop_probability = 0.1\n[vslam]\nfeatures = 800\n"
                            "[teb]\ndt_ref = 0.25\n[planner.cbf]\ndt = 0.05\n";
-  const world::Scenario s = world::scenarioFromConfig(Config::fromText(text, "t.ini"));
-  const world::Scenario back = world::scenarioFromConfig(Config::fromText(world::scenarioToIni(s), "t.ini"));
+  // The algorithm sections belong to modules above world: here they are accepted unread.
+  world::ScenarioSchema schema;
+  for (const char* sec : {"render", "vslam", "teb", "planner.cbf"})
+    schema.sections.push_back({sec, "test", [](const world::Scenario&) {}});
+  const world::Scenario s = world::scenarioFromConfig(Config::fromText(text, "t.ini"), schema);
+  const world::Scenario back = world::scenarioFromConfig(Config::fromText(world::scenarioToIni(s), "t.ini"), schema);
   for (const auto& [section, key] : std::vector<std::pair<std::string, std::string>>{
            {"render", "noise"}, {"faults", "drop_probability"}, {"vslam", "features"}, {"teb", "dt_ref"},
            {"planner.cbf", "dt"}})

@@ -28,7 +28,8 @@ FaultSpec FaultSpec::load(const Config& config) {
   f.depth_hole_radius_px = sec.number("depth_hole_radius_px", f.depth_hole_radius_px, NumberRule::between(1, 1000));
   f.depth_holes_from = sec.number("depth_holes_from", f.depth_holes_from, NumberRule::atLeast(0));
   f.blur_length_px = int(sec.integer("blur_length_px", f.blur_length_px, 0, 201));
-  f.blur_window = readWindow(sec, "blur_window", f.blur_window);
+  // Absent: always (a window with no end, which no INI number spells).
+  if (sec.has("blur_window")) f.blur_window = readWindow(sec, "blur_window", f.blur_window);
   f.light_gain = sec.number("light_gain", f.light_gain, NumberRule::between(0, 10));
   f.light_offset = sec.number("light_offset", f.light_offset, NumberRule::between(-255, 255));
   f.light_from = sec.number("light_from", f.light_from, NumberRule::atLeast(0));

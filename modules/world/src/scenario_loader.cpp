@@ -90,7 +90,7 @@ Obstacle readObstacle(ConfigSection sec) {
     o.center = {c[0], c[1]};
   } else {
     if (sec.has("center")) sec.fail("center", "set for a moving obstacle (expected no center: it starts at the first path point)");
-    sec.text("center", "");
+    sec.accept("center");
     o.center = o.path.front();
   }
   sec.rejectUnreadKeys();
@@ -107,13 +107,20 @@ Target readTarget(ConfigSection sec) {
   return t;
 }
 
-void readRun(ConfigSection sec, RunSpec& r) {
+// A planner's name: one of `known` (the registry above this module) or, with none known, any name.
+std::string readPlannerName(ConfigSection& sec, const std::string& key, const std::string& def,
+                            const std::vector<std::string>& known) {
+  if (!known.empty()) return sec.choice(key, def, known);
+  const std::string v = sec.text(key, def);
+  if (v.empty() || v.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
+    sec.fail(key, "'" + v + "' is not a planner's name (expected lower-case letters, digits, '_')");
+  return v;
+}
+
+void readRun(ConfigSection sec, RunSpec& r, const ScenarioSchema& schema) {
   r.localization = sec.choice("localization", r.localization, {"truth", "vslam"});
-  r.planner = sec.choice("planner", r.planner, {"cbf", "apf", "voronoi"});
-  // A name the local-planner registry (lightnav::nav, above this module) checks.
-  r.local_planner = sec.text("local_planner", r.local_planner);
-  if (r.local_planner.empty() || r.local_planner.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
-    sec.fail("local_planner", "'" + r.local_planner + "' is not a local planner's name (expected lower-case letters, digits, '_')");
+  r.planner = readPlannerName(sec, "planner", r.planner, schema.planners);
+  r.local_planner = readPlannerName(sec, "local_planner", r.local_planner, schema.local_planners);
   r.max_time = sec.number("max_time", r.max_time, NumberRule::positiveValue());
   r.control_rate_hz = sec.number("control_rate_hz", r.control_rate_hz, NumberRule::between(1, 1000));
   r.physics_rate_hz = sec.number("physics_rate_hz", r.physics_rate_hz, NumberRule::between(1, 10000));
@@ -127,6 +134,7 @@ void readRun(ConfigSection sec, RunSpec& r) {
                                             NumberRule::between(0.1, 180)));
   r.stop_on_collision = sec.flag("stop_on_collision", r.stop_on_collision);
   r.deadlock_time = sec.number("deadlock_time", r.deadlock_time, NumberRule::positiveValue());
+  r.target = sec.text("target", "");  // checked, and defaulted to the first target, once those are read
   sec.rejectUnreadKeys();
 }
 
@@ -163,16 +171,16 @@ ConfigOverride parseOverride(const std::string& text) {
   return {trim(lhs.substr(0, dot)), trim(lhs.substr(dot + 1)), trim(text.substr(eq + 1))};
 }
 
-const std::vector<std::string>& knownScenarioSections() {
-  static const std::vector<std::string> names = {"scenario", "room", "car", "camera", "run",
-                                                 "planner.cbf", "planner.apf", "planner.voronoi",
-                                                 "render", "vslam", "teb", "teb_controller", "local_layer",
-                                                 "mapping", "faults"};
+const std::vector<std::string>& worldScenarioSections() {
+  static const std::vector<std::string> names = {"scenario", "room", "car", "camera", "run", "faults"};
   return names;
 }
 
-Scenario scenarioFromConfig(const Config& cfg) {
-  cfg.rejectUnknownSections(knownScenarioSections(), {kObstaclePrefix, kTargetPrefix});
+Scenario scenarioFromConfig(const Config& cfg, const ScenarioSchema& schema) {
+  std::vector<std::string> names = worldScenarioSections();
+  std::vector<std::string> prefixes = {kObstaclePrefix, kTargetPrefix};
+  for (const SectionOwner& o : schema.sections) (o.section.back() == '.' ? prefixes : names).push_back(o.section);
+  cfg.rejectUnknownSections(names, prefixes);
   Scenario s;
   s.source = cfg.source();
   s.config = cfg;
@@ -180,15 +188,25 @@ Scenario scenarioFromConfig(const Config& cfg) {
   readRoom(cfg.section("room"), s.room);
   readCar(cfg.section("car"), s.car);
   readCamera(cfg.section("camera"), s.camera);
-  readRun(cfg.section("run"), s.run);
+  readRun(cfg.section("run"), s.run, schema);
   for (const auto& name : cfg.sections()) {
     if (name.rfind(kObstaclePrefix, 0) == 0) s.obstacles.push_back(readObstacle(cfg.section(name)));
     if (name.rfind(kTargetPrefix, 0) == 0) s.targets.push_back(readTarget(cfg.section(name)));
   }
   validateScenario(s);
+  if (s.run.target.empty()) {
+    s.run.target = s.targets.front().name;
+    cfg.section("run").text("target", s.run.target);  // the effective value (Config::effective)
+  } else if (!s.findTarget(s.run.target)) {
+    std::vector<std::string> names;
+    for (const auto& t : s.targets) names.push_back(t.name);
+    cfg.fail("run", "target", "'" + s.run.target + "' is not a [target.NAME] of the scenario" +
+                                  didYouMeanHint(s.run.target, names));
+  }
   // The faults are the simulated rig's to apply; read here too so that a bad [faults] is bad input.
   const FaultSpec faults = FaultSpec::load(cfg);
   if (faults.kidnap_time) checkPoseIsFree(s, "faults", "kidnap_pose", faults.kidnap_pose.position());
+  for (const SectionOwner& o : schema.sections) o.validate(s);
   return s;
 }
 
@@ -214,10 +232,11 @@ void validateScenario(const Scenario& s) {
   for (const auto& t : s.targets) checkPoseIsFree(s, kTargetPrefix + t.name, "pose", t.position);
 }
 
-Scenario loadScenario(const std::string& path, const std::vector<ConfigOverride>& overrides) {
+Scenario loadScenario(const std::string& path, const std::vector<ConfigOverride>& overrides,
+                      const ScenarioSchema& schema) {
   Config cfg = Config::fromFile(path);
   for (const auto& o : overrides) cfg.set(o.section, o.key, o.value);
-  return scenarioFromConfig(cfg);
+  return scenarioFromConfig(cfg, schema);
 }
 
 }  // namespace lightnav::world

@@ -58,10 +58,11 @@ std::string scenarioToIni(const Scenario& s, const std::string& header_comment) 
        num(r.physics_rate_hz) + "\ngoal_tolerance = " + num(r.goal_tolerance) + "\ngoal_yaw_tolerance_deg = " +
        num(rad2deg(r.goal_yaw_tolerance)) + "\nstop_on_collision = " + (r.stop_on_collision ? "true" : "false") +
        "\ndeadlock_time = " + num(r.deadlock_time) + "\n";
+  if (!r.target.empty()) o += "target = " + r.target + "\n";
   // Every other section ([planner.cbf], [render], [vslam], [teb], [mapping], [faults], ...) as it was
   // given: the model above owns only these, so a section added to the format is never dropped here.
   const auto writtenAbove = [](const std::string& sec) {
-    static const char* const kModel[] = {"scenario", "room", "car", "camera", "run"};
+    static const char* const kModel[] = {"scenario", "room", "car", "camera", "run"};  // [faults] is copied
     for (const char* m : kModel)
       if (sec == m) return true;
     return sec.rfind("obstacle.", 0) == 0 || sec.rfind("target.", 0) == 0;

@@ -82,6 +82,7 @@ struct RunSpec {
   double goal_yaw_tolerance = deg2rad(10);  // heading tolerance when the target has a yaw (rad)
   bool stop_on_collision = true;        // end the run at the first contact
   double deadlock_time = 5.0;           // no progress for this long counts as a deadlock (s)
+  std::string target;                   // the target a run drives to unless told otherwise (default: the first)
 };
 
 struct Scenario {

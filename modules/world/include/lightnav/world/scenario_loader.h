@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "lightnav/world/scenario.h"
+#include "lightnav/world/scenario_schema.h"
 
 namespace lightnav::world {
 
@@ -17,12 +18,15 @@ struct ConfigOverride {
 // Parses "SECTION.KEY=VALUE" (the section may contain dots: the key is after the last one).
 ConfigOverride parseOverride(const std::string& text);
 
-// The sections a scenario may hold besides [obstacle.NAME] and [target.NAME]; algorithm sections are
-// read by their modules' options structs.
-const std::vector<std::string>& knownScenarioSections();
+// The sections world itself reads besides [obstacle.NAME] and [target.NAME].
+const std::vector<std::string>& worldScenarioSections();
 
-Scenario loadScenario(const std::string& path, const std::vector<ConfigOverride>& overrides = {});
-Scenario scenarioFromConfig(const Config& config);
+// Reads world's sections, then asks each of `schema`'s owners to validate its section; any other
+// section is an error. With the empty schema only world's sections are allowed (modules that load a
+// scenario for their own tests); the `lightnav` program's is studies::scenarioSchema().
+Scenario loadScenario(const std::string& path, const std::vector<ConfigOverride>& overrides = {},
+                      const ScenarioSchema& schema = {});
+Scenario scenarioFromConfig(const Config& config, const ScenarioSchema& schema = {});
 
 // Semantic checks (called by the loaders; public for generators of scenarios).
 void validateScenario(const Scenario& s);
