@@ -35,8 +35,8 @@ std::string withoutTimingRows(const std::string& html) {
 TEST(RunReportFiles, FolderHoldsTheDocumentedFilesOnly) {
   const std::string dir = scratchDir("report_files") + "/run";
   ASSERT_EQ(runLightnav("run " + kRoom + " --target t0 --out " + dir).exit_code, 0);
-  EXPECT_EQ(filesIn(dir), (std::set<std::string>{"metrics.json", "plan.csv", "report.html", "timeseries.png", "trajectory.csv",
-                                                 "trajectory.png"}));
+  EXPECT_EQ(filesIn(dir), (std::set<std::string>{"metrics.json", "plan.csv", "report.html", "settings.ini", "timeseries.png",
+                                                 "trajectory.csv", "trajectory.png"}));
   EXPECT_EQ(readFile(dir + "/timeseries.png").substr(1, 3), "PNG");
   const std::string html = readFile(dir + "/report.html");
   EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);

@@ -95,6 +95,14 @@ std::string trajectoryPng(const world::Scenario& s, const planning::PlanningProb
   return view.encodePng();
 }
 
+std::string runSettingsIni(const world::Scenario& s, const rig::RunResult& r) {
+  Config settings = s.config.effective();
+  settings.set("run", "target", r.target);
+  return settings.toText({"lightnav run " + s.name + ", target " + r.target + ": the effective settings, every key with the",
+                          "value the run used (defaults included). `lightnav run settings.ini` repeats the run",
+                          "(give it the same --atlas DIR and --record, if the run had them)."});
+}
+
 void writeRunOutputs(const std::string& dir, const world::Scenario& s, const rig::RunResult& r) {
   makeDirectories(dir);
   const std::string title = s.name + "  target " + r.target + "  planner " + r.planner + "  reason " + r.reason;
@@ -111,6 +119,7 @@ void writeRunOutputs(const std::string& dir, const world::Scenario& s, const rig
       {"trajectory.png", "top view: obstacles, SRP safety circles, global plan (dashed), driven path", topView},
       {"timeseries.png", "min h, omega and the pose over time (the paper's Fig. 9)", timeSeries}};
   writeFileAtomically(joinPath(dir, "report.html"), runReportHtml(s, r, metrics, figures));
+  writeFileAtomically(joinPath(dir, "settings.ini"), runSettingsIni(s, r));
   if (!r.tracker_tum.empty())
     writeFileAtomically(joinPath(dir, "tracker.txt"), "# lightnav run " + s.name + ": tracker camera poses, timestamp tx ty tz qx qy qz qw\n" + r.tracker_tum);
   writeFileAtomically(joinPath(dir, "metrics.json"), metrics.str());

@@ -1,5 +1,5 @@
 #pragma once
-// The files of one run (DESIGN.md "Command line"): metrics.json, trajectory.csv, plan.csv,
+// The files of one run (docs/architecture.md): metrics.json, trajectory.csv, plan.csv, settings.ini,
 // trajectory.png, timeseries.png and report.html, each written atomically (temporary name, then
 // rename), metrics.json last.
 #include <string>
@@ -24,6 +24,10 @@ std::string planCsv(const planning::PlanResult& plan);
 std::string trajectoryPng(const world::Scenario& s, const planning::PlanningProblem& problem,
                           const planning::PlanResult& plan, const std::vector<Circle>& srp,
                           const rig::RunResult* run, const std::string& title);
+
+// settings.ini: every setting the run used (Config::effective), its target as [run] target; loading
+// it gives the same scenario, so `lightnav run settings.ini` repeats the run.
+std::string runSettingsIni(const world::Scenario& s, const rig::RunResult& r);
 
 void writeRunOutputs(const std::string& dir, const world::Scenario& s, const rig::RunResult& r);
 
