@@ -113,6 +113,33 @@ if(CMAKE_VERSION VERSION_LESS 3.19)
 endif()
 cmake_language(DEFER CALL lightnav_install_package)
 
+# Writes <build>/module_graph.txt, one line per module: "name: its direct lightnav dependencies"
+# (public and private, sorted), as the targets declare them. tests/architecture checks it against
+# docs/architecture.md and against what each module's sources include.
+function(lightnav_write_module_graph)
+  get_property(modules GLOBAL PROPERTY LIGHTNAV_MODULES)
+  set(text "")
+  foreach(m IN LISTS modules)
+    get_target_property(direct lightnav_${m} LINK_LIBRARIES)
+    set(deps "")
+    foreach(dep IN LISTS direct)
+      if(dep MATCHES "^lightnav(::|_)(.+)$")
+        set(d "${CMAKE_MATCH_2}")
+        if(d STREQUAL "ipopt_ldl")  # the ldl module's Ipopt plug-in library
+          set(d ldl)
+        endif()
+        list(APPEND deps ${d})
+      endif()
+    endforeach()
+    list(REMOVE_DUPLICATES deps)
+    list(SORT deps)
+    list(JOIN deps " " joined)
+    string(APPEND text "${m}: ${joined}\n")
+  endforeach()
+  file(WRITE ${PROJECT_BINARY_DIR}/module_graph.txt "${text}")
+endfunction()
+cmake_language(DEFER CALL lightnav_write_module_graph)
+
 # lightnav_add_test(NAME SOURCES src... DEPS targets...): a gtest executable registered with CTest.
 # Tests may use the modules' public headers only.
 function(lightnav_add_test NAME)
