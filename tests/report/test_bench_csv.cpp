@@ -14,8 +14,8 @@ using namespace lightnav::report;
 
 namespace {
 
-nav::BenchRow row(std::size_t job, const std::string& scenario, const std::string& reason) {
-  nav::BenchRow r;
+studies::BenchRow row(std::size_t job, const std::string& scenario, const std::string& reason) {
+  studies::BenchRow r;
   r.job = job;
   r.scenario = scenario;
   r.target = "t1";
@@ -35,7 +35,7 @@ nav::BenchRow row(std::size_t job, const std::string& scenario, const std::strin
   return r;
 }
 
-void expectSameRows(const std::vector<nav::BenchRow>& a, const std::vector<nav::BenchRow>& b) {
+void expectSameRows(const std::vector<studies::BenchRow>& a, const std::vector<studies::BenchRow>& b) {
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i].job, b[i].job);
@@ -69,7 +69,7 @@ std::string errorOf(const std::string& text) {
 }  // namespace
 
 TEST(BenchCsv, NamesAndReasonsWithCommasAndQuotesSurviveTheRoundTrip) {
-  const std::vector<nav::BenchRow> rows = {
+  const std::vector<studies::BenchRow> rows = {
       row(0, "lab, \"west\" wing", "collision at (1.5, 2), \"wall\""),
       row(1, "plain", "stuck: \"no path\",\nthen gave up"),  // a newline: the record spans two lines
       row(2, " spaced ", ""),
