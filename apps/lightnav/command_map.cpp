@@ -35,8 +35,8 @@ int mapCommand(const std::vector<std::string>& argv) {
                  "room, each left onto the loop the way the loop went, so loops close) on the camera tracker's pose\n"
                  "and builds the map from the camera's depth at the estimated poses: grid.pgm + grid.yaml (ROS\n"
                  "map_server), grid.gridmap (MRPT), costmap.png, obstacles.csv, route.csv, trajectory.csv, map.png,\n"
-                 "metrics.json. Exit 0: route done; 3: stopped (collision or lost: see metrics.json reason); 2: bad\n"
-                 "input.\n\n"
+                 "metrics.json. Exit 0: route done and the map complete (coverage >= [mapping] min_coverage); 3: not\n"
+                 "(reason incomplete, collision or lost in metrics.json; the files are written all the same); 2: bad input.\n\n"
               << optionsHelp(specs);
     return 0;
   }
@@ -50,13 +50,18 @@ int mapCommand(const std::vector<std::string>& argv) {
   const std::string dir = args.value("out").value_or("runs/" + s.name + "-map");
   checkOutputDirUsable(dir);
 
-  const studies::MappingDriveResult r = studies::runMappingDrive(s, options, route);
-  report::writeMapOutputs(dir, s, r, options);
+  studies::MappingDriveResult r = studies::runMappingDrive(s, options, route);
+  const report::MapResult m = report::evaluateMapDrive(s, r, options);
+  // Only a complete map is a success: a drive that kept its tracker but left too much of the free
+  // floor unseen ends as incomplete (exit 3), its files written all the same.
+  if (r.reason == "done" && m.evaluation.coverage < routeOptions.min_coverage) r.reason = "incomplete";
+  report::writeMapOutputs(dir, s, r, options, m);
   char line[400];
   std::snprintf(line, sizeof line,
-                "lightnav: %s map: %s, %d of %zu waypoints, %zu frames (%zu lost), tracker ATE %.2f cm, %d collision(s) -> %s\n",
-                s.name.c_str(), r.reason.c_str(), r.waypoints_reached, route.size(), r.frames, r.lost_frames,
-                r.ate_rmse_m * 100, r.collisions, dir.c_str());
+                "lightnav: %s map: %s, %d of %zu waypoints, coverage %.3f, %zu frames (%zu lost), tracker ATE %.2f cm, "
+                "%d collision(s) -> %s\n",
+                s.name.c_str(), r.reason.c_str(), r.waypoints_reached, route.size(), m.evaluation.coverage, r.frames,
+                r.lost_frames, r.ate_rmse_m * 100, r.collisions, dir.c_str());
   std::cerr << line;
   return r.reason == "done" ? 0 : 3;
 }

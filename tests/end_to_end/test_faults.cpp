@@ -126,7 +126,7 @@ TEST(Faults, KidnapWithoutAnAtlasEndsAsLostNotInATable) {
 TEST(Faults, KidnapWithAnAtlasIsNoticedAndRelocalised) {
   const std::string map = scratchDir("faults_map") + "/m";
   // Up the aisle at x = -1.5: the atlas sees the start and the aisle heading north.
-  const CliResult m = runLightnav("map " + kRoom + " --set \"mapping.route=-1.5 -4.25 -1.5 -2.5\" --out " + map);
+  const CliResult m = runLightnav("map " + kRoom + " --set \"mapping.route=-1.5 -4.25 -1.5 -2.5\" --set mapping.min_coverage=0 --out " + map);
   ASSERT_EQ(m.exit_code, 0) << m.err;
   // At 2 s the car is moved into the aisle facing north-east, 45 deg off every view the atlas has:
   // it stands still, then turns in place until it finds itself, and drives on to the target.

@@ -49,14 +49,16 @@ void expectTableMapped(const std::vector<Rect>& found, double tx, double ty, dou
   EXPECT_NEAR(nearest.width, 1.0, size) << "table at " << tx << ", " << ty;
 }
 
-// Runs `lightnav map` on the paper room with `args` into `dir`: the metrics of a drive that
-// completed (route done, no collision, no frame lost), empty (and a failure recorded) otherwise.
-std::map<std::string, std::string> completedMapDrive(const std::string& args, const std::string& dir) {
+// Runs `lightnav map` on the paper room with `args` into `dir`: the metrics of a drive that drove
+// its route (no collision, no frame lost) and ended with `reason` (done: exit 0; incomplete, the map
+// below [mapping] min_coverage: exit 3), empty (and a failure recorded) otherwise.
+std::map<std::string, std::string> completedMapDrive(const std::string& args, const std::string& dir,
+                                                     const std::string& reason = "done") {
   const CliResult r = runLightnav("map " + kRoom + args + " --out " + dir);
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  if (r.exit_code != 0) return {};
+  EXPECT_EQ(r.exit_code, reason == "done" ? 0 : 3) << r.err;
+  if (r.exit_code != (reason == "done" ? 0 : 3)) return {};
   auto m = readFlatJson(dir + "/metrics.json");
-  EXPECT_EQ(m["reason"], "done");
+  EXPECT_EQ(m["reason"], reason);
   EXPECT_EQ(m["collisions"], "0");
   EXPECT_EQ(m["lost_frames"], "0");
   return m;
@@ -67,9 +69,12 @@ std::map<std::string, std::string> completedMapDrive(const std::string& args, co
 TEST(MapCommand, ShortDriveMapsTheTablesItPasses) {
   const std::string dir = scratchDir("map_short") + "/m";
   // Up the aisle at x = -1.5, then along y = -1.5 to the west wall: the four tables at (-3|0, -3|0).
-  auto m = completedMapDrive(" --set \"mapping.route=-1.5 -4.25 -1.5 -1.5 -4.25 -1.5\"", dir);
+  // A quarter of the room: the map is incomplete (exit 3), its files written all the same.
+  auto m = completedMapDrive(" --set \"mapping.route=-1.5 -4.25 -1.5 -1.5 -4.25 -1.5\"", dir, "incomplete");
   ASSERT_FALSE(m.empty());
   EXPECT_EQ(m["waypoints_reached"], "3");
+  EXPECT_GT(std::stod(m["coverage"]), 0.2);
+  EXPECT_LT(std::stod(m["coverage"]), 0.95);
   EXPECT_EQ(m["frames_mapped"], m["frames"]);
   EXPECT_LT(std::stod(m["ate_rmse_m"]), 0.03);
   // The grid's poses (the frames at their keyframe anchors after the full BA) are as good.
@@ -144,6 +149,7 @@ TEST(MapCommand, DefaultRouteMapsTheWholeRoomWithinTheBounds) {
   ASSERT_FALSE(m.empty());
   EXPECT_EQ(m["obstacles_found"], "9");
   EXPECT_GE(std::stod(m["occupied_iou"]), 0.9);
+  EXPECT_GE(std::stod(m["coverage"]), 0.95);  // a complete map (exit 0)
   EXPECT_LE(std::stod(m["max_centre_error_m"]), 0.05);
   EXPECT_LE(std::stod(m["max_size_error_m"]), 0.10);
   // The same from the obstacles file: one rectangle per table, where the table is.

@@ -62,6 +62,7 @@ std::string mapMetricsJson(const world::Scenario& s, const studies::MappingDrive
       .add("grid_resolution_m", r.grid.resolution)
       .add("obstacles_found", (long long)found.size())
       .add("occupied_iou", e.occupied_iou)
+      .add("coverage", e.coverage)
       .add("max_centre_error_m", e.max_centre_error_m)
       .add("max_size_error_m", e.max_size_error_m)
       .add("loops_detected", (long long)r.loops_detected)
@@ -102,11 +103,19 @@ std::string obstaclesCsv(const std::vector<mapping::ExtractedObstacle>& found, c
   return t.str();
 }
 
+MapResult evaluateMapDrive(const world::Scenario& s, const studies::MappingDriveResult& r,
+                           const mapping::MappingOptions& options) {
+  MapResult m;
+  m.found = mapping::extractObstacles(r.grid, options.extraction, roomOf(s));
+  m.evaluation = mapping::evaluateMap(r.grid, m.found, s, options.extraction.wall_margin);
+  return m;
+}
+
 void writeMapOutputs(const std::string& dir, const world::Scenario& s, const studies::MappingDriveResult& r,
-                     const mapping::MappingOptions& options) {
+                     const mapping::MappingOptions& options, const MapResult& m) {
   makeDirectories(dir);
-  const auto found = mapping::extractObstacles(r.grid, options.extraction, roomOf(s));
-  const mapping::MapEvaluation e = mapping::evaluateMap(r.grid, found, s, options.extraction.wall_margin);
+  const auto& found = m.found;
+  const mapping::MapEvaluation& e = m.evaluation;
   mapping::saveGrid(dir, r.grid);
   if (r.atlas) r.atlas->save(dir);
   mapping::writeCostmapImage(joinPath(dir, "costmap.png"), mapping::inflate(r.grid, options.costmap));

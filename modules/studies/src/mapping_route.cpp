@@ -119,6 +119,7 @@ MappingRouteOptions MappingRouteOptions::readFrom(ConfigSection& sec, const worl
   o.lane_spacing = sec.number("lane_spacing", o.lane_spacing, NumberRule::positiveValue());
   o.closing_length = sec.number("closing_length", o.closing_length, NumberRule::between(0, 100));
   o.lane_passes = int(sec.integer("lane_passes", o.lane_passes, 1, 2));
+  o.min_coverage = sec.number("min_coverage", o.min_coverage, NumberRule::between(0, 1));
   const std::vector<double> xy = sec.numbers("route", {}, 0, 2000, "x1 y1 x2 y2 ... (m)");
   if (xy.size() % 2 != 0) sec.fail("route", "needs pairs of numbers (x y), got " + std::to_string(xy.size()) + " numbers");
   for (std::size_t i = 0; i + 1 < xy.size(); i += 2) {

@@ -17,7 +17,16 @@ std::string mapMetricsJson(const world::Scenario& s, const studies::MappingDrive
                            const std::vector<mapping::ExtractedObstacle>& found, const mapping::MapEvaluation& e);
 std::string obstaclesCsv(const std::vector<mapping::ExtractedObstacle>& found, const mapping::CircleCoverOptions& circles);
 
+// The map a drive built, against the scenario's truth: the obstacles extracted from its grid and the
+// evaluation (occupied IoU, coverage, obstacle errors).
+struct MapResult {
+  std::vector<mapping::ExtractedObstacle> found;
+  mapping::MapEvaluation evaluation;
+};
+MapResult evaluateMapDrive(const world::Scenario& s, const studies::MappingDriveResult& r,
+                           const mapping::MappingOptions& options);
+
 void writeMapOutputs(const std::string& dir, const world::Scenario& s, const studies::MappingDriveResult& r,
-                     const mapping::MappingOptions& options);
+                     const mapping::MappingOptions& options, const MapResult& m);
 
 }  // namespace lightnav::report

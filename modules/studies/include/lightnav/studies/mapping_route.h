@@ -23,6 +23,9 @@ struct MappingRouteOptions {
   double closing_length = 5.0; // (m) the default route goes on along the loop at least this far after
                                // each lane and past the start at the end (views seen before: loops close)
   int lane_passes = 2;         // default lanes driven 2: both ways (more viewpoints to relocalise from), 1: once
+  // `lightnav map` succeeds only when the map observed at least this share of the free floor the car
+  // can reach (mapping::MapEvaluation::coverage); below it the drive ends as `incomplete`.
+  double min_coverage = 0.95;
 
   // Reads route, route_margin, lane_spacing, closing_length from `section` ([mapping]; other keys are left to
   // mapping::MappingOptions). Throws lightnav::Error naming the key for a bad value.
