@@ -9,6 +9,7 @@
 #include "lightnav/studies/mapping_route.h"
 #include "lightnav/report/map_outputs.h"
 #include "output_dir.h"
+#include "progress_bar.h"
 #include "scenario_args.h"
 
 namespace lightnav::cli {
@@ -50,7 +51,15 @@ int mapCommand(const std::vector<std::string>& argv) {
   const std::string dir = args.value("out").value_or("runs/" + s.name + "-map");
   checkOutputDirUsable(dir);
 
-  studies::MappingDriveResult r = studies::runMappingDrive(s, options, route);
+  studies::MappingDriveResult r;
+  {
+    ProgressBar bar(route.size());  // on a terminal only; its line ends before the summary
+    r = studies::runMappingDrive(s, options, route, [&](const studies::MappingProgress& p) {
+      char label[160];  // the bar shows the waypoints reached
+      std::snprintf(label, sizeof label, "%.0f s simulated, %zu frames, %zu lost", p.sim_time_s, p.frames, p.lost_frames);
+      bar.update(p.waypoint, label);
+    });
+  }
   const report::MapResult m = report::evaluateMapDrive(s, r, options);
   // Only a complete map is a success: a drive that kept its tracker but left too much of the free
   // floor unseen ends as incomplete (exit 3), its files written all the same.

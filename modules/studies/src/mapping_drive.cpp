@@ -29,7 +29,8 @@ world::Scenario withMappingDefaults(world::Scenario s) {
 }  // namespace
 
 MappingDriveResult runMappingDrive(const world::Scenario& scenario, const mapping::MappingOptions& options,
-                                   const std::vector<Vec2>& route) {
+                                   const std::vector<Vec2>& route,
+                                   const std::function<void(const MappingProgress&)>& progress) {
   const world::Scenario s = withMappingDefaults(scenario);
   MappingDriveResult r;
   r.route = route;
@@ -47,7 +48,9 @@ MappingDriveResult runMappingDrive(const world::Scenario& scenario, const mappin
 
   const auto t0 = std::chrono::steady_clock::now();
   r.reason = "done";
-  for (const Vec2& waypoint : route) {
+  double reportedAt = -1;
+  for (std::size_t k = 0; k < route.size(); ++k) {
+    const Vec2& waypoint = route[k];
     const nav::RobotState now = robot.state();
     planning::PlanningProblem problem = planning::problemFromScenario(s, world::Target{"waypoint", waypoint, {}});
     problem.start = now.pose;  // where the car believes it is
@@ -64,6 +67,10 @@ MappingDriveResult runMappingDrive(const world::Scenario& scenario, const mappin
       nav::RunSample sample{c.state.t, truePose, c.v, c.omega, 0.0, simulator.clearance(), true, c.state.pose};
       r.max_pose_error_m = std::max(r.max_pose_error_m, (truePose.position() - c.state.pose.position()).norm());
       r.trajectory.push_back(sample);
+      if (progress && simulator.time() >= reportedAt + 1.0) {
+        reportedAt = simulator.time();
+        progress({k, route.size(), reportedAt, rig.localizer()->estimates().size(), rig.localizer()->lostFrames()});
+      }
       if (simulator.collisionCount() > 0 && s.run.stop_on_collision) {
         robot.stop();
         r.reason = "collision";

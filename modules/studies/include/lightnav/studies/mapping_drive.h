@@ -7,6 +7,7 @@
 // waypoints the scenario's planner plans on the scenario's obstacles: the route stands for an
 // operator who knows the room and steers the car through it, as in the paper's mapping run; what the
 // map contains comes only from the camera.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -48,8 +49,17 @@ struct MappingDriveResult {
   std::vector<nav::RunSample> trajectory;  // every control cycle: true pose, command, estimate
 };
 
-// Throws lightnav::Error for bad [mapping], [render], [vslam] or planner sections.
+// Where a drive is, for a progress display: reported once per simulated second.
+struct MappingProgress {
+  std::size_t waypoint = 0, waypoints = 0;  // the waypoint driven to (0-based), of how many
+  double sim_time_s = 0;
+  std::size_t frames = 0, lost_frames = 0;  // camera frames tracked so far, and lost
+};
+
+// Throws lightnav::Error for bad [mapping], [render], [vslam] or planner sections. `progress` (may be
+// empty) is told where the drive is.
 MappingDriveResult runMappingDrive(const world::Scenario& scenario, const mapping::MappingOptions& options,
-                                   const std::vector<Vec2>& route);
+                                   const std::vector<Vec2>& route,
+                                   const std::function<void(const MappingProgress&)>& progress = {});
 
 }  // namespace lightnav::studies
