@@ -1,6 +1,8 @@
 // The Box2D simulator: unicycle kinematics (the paper's eq. 1), contacts and exact clearance.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "lightnav/common/config.h"
 #include "lightnav/sim/simulator.h"
 #include "lightnav/world/scenario_loader.h"
@@ -99,4 +101,59 @@ TEST(Simulator, TeleportedCarGoesOnFromItsNewPose) {
   EXPECT_NEAR(p.y, 0.5, 2e-3);
   EXPECT_EQ(s.collisionCount(), 0);
   EXPECT_NEAR(s.clearance(), sim::carClearance(scenarioFrom("[obstacle.b]\nshape = box\ncenter = 2 0\nsize = 1 1 0.5\n"), p, s.time()), 1e-9);
+}
+
+TEST(Simulator, CarDrivenIntoAWallCollidesWhileMoving) {
+  sim::Simulator s(scenarioFrom("", "4 0 0"));  // 1 m from the east wall, heading east
+  drive(s, 0.3, 0.0, 5.0);                      // reaches it after 2.8 s, then keeps pushing
+  EXPECT_EQ(s.collisionCount(), 1);
+  EXPECT_EQ(s.collisionsWhileMovingCount(), 1);
+  EXPECT_TRUE(s.inContact());
+}
+
+TEST(Simulator, BoxMovingIntoAStandingCarIsNotACollisionWhileMoving) {
+  // The box's near edge starts 1.65 m ahead of the car's front and closes at 0.5 m/s.
+  sim::Simulator s(scenarioFrom("[obstacle.m]\nshape = box\nsize = 0.4 0.4 0.5\npath = 2 0 -4 0\nspeed = 0.5\n"));
+  drive(s, 0.0, 0.0, 3.0);
+  EXPECT_EQ(s.collisionCount(), 0);
+  EXPECT_NEAR(s.timeToCollision(), (1.65 - 0.5 * 3.0) / 0.5, 2e-3);  // the car stands, the box comes
+  drive(s, 0.0, 0.0, 0.32);  // the box has just reached the car (at 3.3 s)
+  EXPECT_EQ(s.collisionCount(), 1);
+  EXPECT_EQ(s.collisionsWhileMovingCount(), 0);
+  EXPECT_TRUE(s.inContact());
+  // Pushed along, the car only moves with the box: Box2D may end the contact for a step and begin it
+  // again, one more collision, still not one the car drove into.
+  drive(s, 0.0, 0.0, 1.5);
+  EXPECT_GE(s.collisionCount(), 1);
+  EXPECT_EQ(s.collisionsWhileMovingCount(), 0);
+  EXPECT_LT(s.carPose().x, -0.5);
+}
+
+TEST(Simulator, TimeToCollisionOfACarDrivingAtAWall) {
+  const double d = 1.0, v = 0.3, dt = 0.01;  // car midpoint d from the east wall
+  sim::Simulator s(scenarioFrom("", "4 0 0"));
+  EXPECT_EQ(s.timeToCollision(), std::numeric_limits<double>::infinity());  // standing
+  drive(s, v, 0.0, dt, dt);  // one step: the car has its speed and has moved v dt
+  EXPECT_NEAR(s.timeToCollision(), (d - 0.15) / v - dt, 1e-3);
+  // Beyond the horizon nothing is hit; closer, the time shrinks with the distance left.
+  EXPECT_EQ(s.timeToCollision(1.0), std::numeric_limits<double>::infinity());
+  drive(s, v, 0.0, 2.0, dt);
+  EXPECT_NEAR(s.timeToCollision(), (d - 0.15) / v - 2.0 - dt, 1e-3);
+  drive(s, v, 0.0, 1.5, dt);  // against the wall
+  EXPECT_EQ(s.timeToCollision(), 0.0);
+}
+
+TEST(Simulator, TimeToCollisionWithObstacles) {
+  const auto table = scenarioFrom("[obstacle.t]\nshape = table\ncenter = 2 0\nsize = 1 1 0.75\n");
+  EXPECT_NEAR(sim::carTimeToCollision(table, {0, 0, 0}, {0.5, 0}, 0, 5), (2 - 0.5 - 0.15) / 0.5, 3e-3);
+  EXPECT_EQ(sim::carTimeToCollision(table, {0, 0, 0}, {-0.5, 0}, 0, 1), std::numeric_limits<double>::infinity());
+  // Moving sideways past the table's corner with 0.05 m to spare: no hit; into it: a hit.
+  EXPECT_EQ(sim::carTimeToCollision(table, {1.3, -2, 0}, {0, 0.5}, 0, 5), std::numeric_limits<double>::infinity());
+  EXPECT_NEAR(sim::carTimeToCollision(table, {1.4, -2, 0}, {0, 0.5}, 0, 5), (2 - 0.5 - 0.1) / 0.5, 3e-3);
+  const auto disc = scenarioFrom("[obstacle.c]\nshape = cylinder\ncenter = 0 2\nsize = 0.6 0.6 1\n");
+  EXPECT_NEAR(sim::carTimeToCollision(disc, {0, 0, kPi / 2}, {0, 0.4}, 0, 5), (2 - 0.3 - 0.15) / 0.4, 3e-3);
+  // A box moving toward a standing car, along its path at its speed.
+  const auto mover = scenarioFrom("[obstacle.m]\nshape = box\nsize = 0.4 0.4 0.5\npath = 2 0 -4 0\nspeed = 0.5\n");
+  EXPECT_NEAR(sim::carTimeToCollision(mover, {0, 0, 0}, {0, 0}, 0, 5), (2 - 0.2 - 0.15) / 0.5, 3e-3);
+  EXPECT_NEAR(sim::carTimeToCollision(mover, {0, 0, 0}, {0.3, 0}, 0, 5), (2 - 0.2 - 0.15) / 0.8, 3e-3);
 }

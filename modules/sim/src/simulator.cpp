@@ -24,13 +24,18 @@ class ContactCounter : public b2ContactListener {
     if (involvesCar(c)) {
       ++begun;
       ++touching;
+      if (speed_before_step > Simulator::kMovingSpeed) ++begun_moving;
     }
   }
   void EndContact(b2Contact* c) override {
     if (involvesCar(c) && touching > 0) --touching;
   }
   int begun = 0;
+  int begun_moving = 0;  // of `begun`: the car was moving as it came into the contact
   int touching = 0;
+  // The car body's speed (m/s) as the previous step left it, before the next command overwrites it:
+  // how fast the car really moved into a contact the next step begins.
+  double speed_before_step = 0;
 
  private:
   bool involvesCar(b2Contact* c) const {
@@ -124,6 +129,7 @@ void Simulator::setCommand(double v, double omega) {
 
 void Simulator::step(double dt) {
   Impl& im = *impl_;
+  im.contacts->speed_before_step = double(im.car->GetLinearVelocity().Length());
   const float theta = im.car->GetAngle();
   im.car->SetLinearVelocity(b2Vec2(float(im.v * std::cos(theta)), float(im.v * std::sin(theta))));
   im.car->SetAngularVelocity(float(im.omega));
@@ -153,8 +159,15 @@ double Simulator::carSpeed() const {
 
 double Simulator::carTurnRate() const { return impl_->car->GetAngularVelocity(); }
 int Simulator::collisionCount() const { return impl_->contacts->begun; }
+int Simulator::collisionsWhileMovingCount() const { return impl_->contacts->begun_moving; }
 bool Simulator::inContact() const { return impl_->contacts->touching > 0; }
 double Simulator::clearance() const { return carClearance(impl_->scenario, carPose(), impl_->t); }
+
+double Simulator::timeToCollision(double horizon_s) const {
+  const Pose2 p = carPose();
+  const double v = carSpeed();
+  return carTimeToCollision(impl_->scenario, p, Vec2{v * std::cos(p.theta), v * std::sin(p.theta)}, impl_->t, horizon_s);
+}
 
 std::vector<OrientedRect> Simulator::obstacleFootprints() const {
   std::vector<OrientedRect> out;
