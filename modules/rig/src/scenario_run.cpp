@@ -166,6 +166,7 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
   }
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.min_clearance_m = rig.minClearance();
+  r.min_time_to_collision_s = rig.minTimeToCollision();
   r.ate_rmse_m = rig.trackerAteRmse();
   rig.relocalizationError(r.reloc_error_m, r.reloc_error_deg, r.reloc_time_s);
   if (const nav::VisualLocalizer* loc = rig.localizer()) {
@@ -181,6 +182,7 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
   r.sim_time_s = simulator.time();
   r.real_time_factor = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
   r.collisions = simulator.collisionCount();
+  r.collisions_while_moving = simulator.collisionsWhileMovingCount();
   r.goal_reached = status == nav::NavStatus::GoalReached && !collided;
   r.reason = collided ? "collision" : toString(status);
   r.time_to_goal_s = r.goal_reached ? simulator.time() : std::numeric_limits<double>::quiet_NaN();

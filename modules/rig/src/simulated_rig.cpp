@@ -10,7 +10,7 @@ namespace lightnav::rig {
 
 SimulatedRig::SimulatedRig(const world::Scenario& s, bool camera, bool localize, const vslam::Atlas* atlas)
     : simulator_(s), physics_dt_(1.0 / s.run.physics_rate_hz), car_(simulator_, physics_dt_),
-      faults_(world::FaultSpec::load(s.config)), min_clearance_(simulator_.clearance()) {
+      faults_(world::FaultSpec::load(s.config)), min_clearance_(simulator_.clearance()), min_time_to_collision_(simulator_.timeToCollision()) {
   if (camera || localize) {
     auto renderer = std::make_unique<render::Renderer>(s, render::RenderOptions::fromConfig(s.config));
     if (localize) {
@@ -27,6 +27,9 @@ SimulatedRig::SimulatedRig(const world::Scenario& s, bool camera, bool localize,
   }
   car_.setStepObserver([this](const sim::Simulator& sm, double dt, const render::RgbdFrame* frame) {
     min_clearance_ = std::min(min_clearance_, sm.clearance());
+    // Looking no further ahead than the smallest time so far is enough for the minimum, and cheap.
+    min_time_to_collision_ = std::min(min_time_to_collision_,
+                                      sm.timeToCollision(std::min(min_time_to_collision_, sim::Simulator::kTimeToCollisionHorizon)));
     if (frame && localizer_) camera_truth_.push_back({frame->timestamp, vslam::opticalPoseInWorld(frame->sensor_in_world)});
     if (hook_) hook_(sm, dt, frame);
     // The tracker is not told: it sees the move only in the next frames.

@@ -20,10 +20,14 @@ struct RunResult {
   std::string scenario, target, planner, localization, local_planner;
   bool goal_reached = false;
   std::string reason;          // goal | collision | timeout | deadlock | lost
-  int collisions = 0;
+  int collisions = 0;          // contacts begun, each one
+  int collisions_while_moving = 0;  // of those, begun while the car's measured speed was above 0.05 m/s
   double time_to_goal_s = 0;   // NaN when the goal was not reached
   double path_length_m = 0;
   double min_clearance_m = 0;  // over every physics step
+  // Smallest time to collision over every physics step (sim::Simulator::timeToCollision: the car's
+  // measured velocity and the moving obstacles' held; +infinity if nothing was ever within 5 s).
+  double min_time_to_collision_s = 0;
   double min_h = 0;            // over every control cycle and SRP circle
   nav::OmegaStats omega;
   int fallback_cycles = 0;     // cycles where the controller's QP was infeasible

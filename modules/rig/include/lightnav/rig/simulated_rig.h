@@ -1,8 +1,9 @@
 #pragma once
 // (internal) The simulated car a drive needs: the Box2D world, the car with its camera when one is
 // wanted, and with `localize` the camera localisation the navigator drives on. It watches every
-// physics step for the ground truth of the metrics (clearance, the camera's true poses), and applies
-// the scenario's [faults]: camera faults to every rendered frame, the kidnap to the simulator.
+// physics step for the ground truth of the metrics (clearance, time to collision, the camera's true
+// poses), and applies the scenario's [faults]: camera faults to every rendered frame, the kidnap to
+// the simulator.
 #include <functional>
 #include <memory>
 #include <vector>
@@ -31,6 +32,8 @@ class SimulatedRig {
   nav::LocalizedRobot* localized() { return localized_.get(); }
   const nav::VisualLocalizer* localizer() const { return localizer_.get(); }
   double minClearance() const { return min_clearance_; }
+  // The smallest sim::Simulator::timeToCollision() over the start and every physics step (s).
+  double minTimeToCollision() const { return min_time_to_collision_; }
   std::uint64_t droppedFrames() const { return car_.droppedFrames(); }
   bool kidnapped() const { return kidnapped_; }  // the [faults] kidnap has happened
 
@@ -56,6 +59,7 @@ class SimulatedRig {
   std::unique_ptr<nav::LocalizedRobot> localized_;
   std::vector<vslam::StampedPose> camera_truth_;
   double min_clearance_;
+  double min_time_to_collision_;
   SimulatedCar::StepObserver hook_;
 };
 
