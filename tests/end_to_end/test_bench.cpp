@@ -33,10 +33,10 @@ TEST(Bench, PaperRoomStudyWritesItsFiles) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto csv = lines(readFile(dir + "/bench.csv"));
   ASSERT_EQ(csv.size(), 1u + 4 * 2);
-  EXPECT_EQ(csv[0].rfind("job,scenario,target,planner,repeat,goal_reached,reason,collisions,", 0), 0u);
+  EXPECT_EQ(csv[0].rfind("job,scenario,target,planner,repeat,goal_reached,reason,collisions,collisions_while_moving,", 0), 0u);
   for (std::size_t i = 1; i < csv.size(); ++i) EXPECT_NE(csv[i].find(",cbf,"), std::string::npos);
   const std::string md = readFile(dir + "/bench.md");
-  for (const char* t : {"| paper_room | t0 | cbf | 2/2 | 0 |", "| paper_room | t3 | cbf | 2/2 | 0 |", "| cbf | 8/8 | 0 |"})
+  for (const char* t : {"| paper_room | t0 | cbf | 2/2 | 0 | 0 |", "| paper_room | t3 | cbf | 2/2 | 0 | 0 |", "| cbf | 8/8 | 0 | 0 |"})
     EXPECT_NE(md.find(t), std::string::npos) << t << "\n" << md;
   EXPECT_EQ(readFile(dir + "/compare.png").substr(1, 3), "PNG");
 }

@@ -23,7 +23,8 @@ studies::BenchRow row(std::size_t job, const std::string& scenario, const std::s
   r.repeat = 2;
   r.goal_reached = job % 2 == 0;
   r.reason = reason;
-  r.collisions = 1;
+  r.collisions = 3;
+  r.collisions_while_moving = 2;
   r.time_to_goal_s = 12.5;
   r.path_length_m = 3.25;
   r.omega_sign_changes = 4;
@@ -46,6 +47,7 @@ void expectSameRows(const std::vector<studies::BenchRow>& a, const std::vector<s
     EXPECT_EQ(a[i].goal_reached, b[i].goal_reached);
     EXPECT_EQ(a[i].reason, b[i].reason);
     EXPECT_EQ(a[i].collisions, b[i].collisions);
+    EXPECT_EQ(a[i].collisions_while_moving, b[i].collisions_while_moving);
     EXPECT_EQ(a[i].time_to_goal_s, b[i].time_to_goal_s);
     EXPECT_EQ(a[i].path_length_m, b[i].path_length_m);
     EXPECT_EQ(a[i].omega_sign_changes, b[i].omega_sign_changes);
@@ -87,8 +89,8 @@ TEST(BenchCsv, MalformedShardsNameTheFileAndLine) {
   // One field too many on line 3 (an unquoted comma, as a hand edit would leave).
   std::string extra = csv;
   extra.insert(extra.rfind(",cbf,"), ",x");
-  EXPECT_EQ(errorOf(extra), "shard/bench.csv:3: expected 16 fields, got 17");
-  EXPECT_EQ(errorOf(header + "0,a,t1\n"), "shard/bench.csv:2: expected 16 fields, got 3");
+  EXPECT_EQ(errorOf(extra), "shard/bench.csv:3: expected 17 fields, got 18");
+  EXPECT_EQ(errorOf(header + "0,a,t1\n"), "shard/bench.csv:2: expected 17 fields, got 3");
   EXPECT_EQ(errorOf(header + second + "2,\"open,t1,cbf\n"),
             "shard/bench.csv:4: field 2: the quote opened here is never closed");
   EXPECT_EQ(errorOf(""), "shard/bench.csv: empty file (expected a bench.csv header)");

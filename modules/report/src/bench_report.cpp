@@ -19,7 +19,7 @@ namespace lightnav::report {
 namespace {
 
 const std::vector<std::string> kColumns = {"job", "scenario", "target", "planner", "repeat", "goal_reached", "reason",
-                                           "collisions", "time_to_goal_s", "path_length_m", "omega_sign_changes",
+                                           "collisions", "collisions_while_moving", "time_to_goal_s", "path_length_m", "omega_sign_changes",
                                            "max_abs_omega", "rms_omega_rate", "min_clearance_m", "min_h", "plan_time_ms"};
 
 std::string fmt(double v, int decimals) {
@@ -33,12 +33,13 @@ double median(std::vector<double> v) { return percentile(std::move(v), 0.5); }
 
 // The summary of a group of rows (one table line).
 std::string summaryLine(const std::string& label, const std::vector<const studies::BenchRow*>& rows) {
-  int ok = 0, collisions = 0;
+  int ok = 0, collisions = 0, whileMoving = 0;
   std::vector<double> len, osc, rms, plan;
   double minClear = INFINITY;
   for (const auto* r : rows) {
     ok += r->goal_reached ? 1 : 0;
     collisions += r->collisions;
+    whileMoving += r->collisions_while_moving;
     if (r->goal_reached) len.push_back(r->path_length_m);
     osc.push_back(r->omega_sign_changes);
     rms.push_back(r->rms_omega_rate);
@@ -46,12 +47,12 @@ std::string summaryLine(const std::string& label, const std::vector<const studie
     minClear = std::min(minClear, r->min_clearance_m);
   }
   return "| " + label + " | " + std::to_string(ok) + "/" + std::to_string(rows.size()) + " | " + std::to_string(collisions) +
-         " | " + fmt(median(len), 2) + " | " + fmt(median(osc), 0) + " | " + fmt(median(rms), 2) + " | " + fmt(minClear, 3) +
+         " | " + std::to_string(whileMoving) + " | " + fmt(median(len), 2) + " | " + fmt(median(osc), 0) + " | " + fmt(median(rms), 2) + " | " + fmt(minClear, 3) +
          " | " + fmt(median(plan), 2) + " | " + fmt(percentile(plan, 0.9), 2) + " |\n";
 }
 
 const char* kHeader =
-    " | success | collisions | path length (m, median of successes) | omega sign changes (median) | "
+    " | success | collisions | collisions while moving | path length (m, median of successes) | omega sign changes (median) | "
     "rms d omega/dt (rad/s^2, median) | min clearance (m) | plan time median (ms) | plan time p90 (ms) |\n";
 
 }  // namespace
@@ -67,7 +68,7 @@ std::string benchCsv(const std::vector<studies::BenchRow>& rows) {
   CsvTable t(kColumns);
   for (const auto& r : rows) {
     t.row().cell(double(r.job)).cell(r.scenario).cell(r.target).cell(r.planner).cell(double(r.repeat)).cell(r.goal_reached)
-        .cell(r.reason).cell(double(r.collisions)).cell(r.time_to_goal_s).cell(r.path_length_m).cell(double(r.omega_sign_changes))
+        .cell(r.reason).cell(double(r.collisions)).cell(double(r.collisions_while_moving)).cell(r.time_to_goal_s).cell(r.path_length_m).cell(double(r.omega_sign_changes))
         .cell(r.max_abs_omega).cell(r.rms_omega_rate).cell(r.min_clearance_m).cell(r.min_h).cell(r.plan_time_ms);
   }
   return t.str();
@@ -107,14 +108,15 @@ std::vector<studies::BenchRow> parseBenchCsv(const std::string& text, const std:
     r.goal_reached = boolean(5);
     r.reason = f[6];
     r.collisions = int(number(7));
-    r.time_to_goal_s = number(8);
-    r.path_length_m = number(9);
-    r.omega_sign_changes = int(number(10));
-    r.max_abs_omega = number(11);
-    r.rms_omega_rate = number(12);
-    r.min_clearance_m = number(13);
-    r.min_h = number(14);
-    r.plan_time_ms = number(15);
+    r.collisions_while_moving = int(number(8));
+    r.time_to_goal_s = number(9);
+    r.path_length_m = number(10);
+    r.omega_sign_changes = int(number(11));
+    r.max_abs_omega = number(12);
+    r.rms_omega_rate = number(13);
+    r.min_clearance_m = number(14);
+    r.min_h = number(15);
+    r.plan_time_ms = number(16);
     rows.push_back(r);
   }
   return rows;
@@ -128,7 +130,7 @@ std::string benchMarkdown(const std::vector<studies::BenchRow>& rows) {
   }
   std::string md = "# lightnav bench\n\n" + std::to_string(rows.size()) + " runs over " + std::to_string(scenarios.size()) +
                    " scenario(s). Success: goal reached without collision. Plan time: wall clock of the global plan.\n\n";
-  md += "## Per planner\n\n| planner" + std::string(kHeader) + "|---|---|---|---|---|---|---|---|---|\n";
+  md += "## Per planner\n\n| planner" + std::string(kHeader) + "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& p : planners) {
     std::vector<const studies::BenchRow*> g;
     for (const auto& r : rows)
@@ -145,7 +147,7 @@ std::string benchMarkdown(const std::vector<studies::BenchRow>& rows) {
   }
   if (order.size() <= 60) {
     md += "\n## Per scenario, target and planner\n\n| scenario | target | planner" + std::string(kHeader) +
-          "|---|---|---|---|---|---|---|---|---|---|---|\n";
+          "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& k : order) md += summaryLine(k, groups[k]);
   }
   return md;

@@ -35,6 +35,7 @@ BenchRow benchRow(const BenchJob& job, const rig::RunResult& r) {
   b.goal_reached = r.goal_reached;
   b.reason = r.reason;
   b.collisions = r.collisions;
+  b.collisions_while_moving = r.collisions_while_moving;
   b.time_to_goal_s = r.time_to_goal_s;
   b.path_length_m = r.path_length_m;
   b.omega_sign_changes = r.omega.sign_changes;

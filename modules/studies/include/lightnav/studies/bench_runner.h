@@ -25,7 +25,7 @@ struct BenchRow {
   int repeat = 0;
   bool goal_reached = false;
   std::string reason;
-  int collisions = 0;
+  int collisions = 0, collisions_while_moving = 0;
   double time_to_goal_s = 0, path_length_m = 0;
   int omega_sign_changes = 0;
   double max_abs_omega = 0, rms_omega_rate = 0, min_clearance_m = 0, min_h = 0;
