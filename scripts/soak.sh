@@ -36,12 +36,13 @@ mkdir -p "$out/runs"
 
 # One room: exit code, reason, collisions, and whether any number written is NaN/inf (metrics.json
 # may hold null only where metrics.json documents it: time_to_goal_s off the goal, the tracker's
-# figures without a tracker or a relocalisation).
+# figures without a tracker or a relocalisation, min_time_to_collision_s when nothing was ever near).
 check_outputs() {
   python3 - "$1" <<'EOF'
 import json, math, os, sys
 d = sys.argv[1]
-allowed_null = {"time_to_goal_s", "ate_rmse_m", "reloc_error_m", "reloc_error_deg", "reloc_time_s"}
+allowed_null = {"time_to_goal_s", "ate_rmse_m", "reloc_error_m", "reloc_error_deg", "reloc_time_s",
+                "min_time_to_collision_s"}
 m = json.load(open(os.path.join(d, "metrics.json")))
 bad = [k for k, v in m.items()
        if (v is None and k not in allowed_null) or (isinstance(v, float) and not math.isfinite(v))]
