@@ -1,5 +1,5 @@
 // The paper's planning study end to end through the CLI: every target reached with no collision,
-// h_i > 0 and positive clearance throughout, a path within 10% of the exact shortest path around the
+// h_i > 0, positive clearance and time to collision throughout, a path within 10% of the exact shortest path around the
 // SRP circles, and byte-identical outputs for the same scenario and seed.
 #include <gtest/gtest.h>
 
@@ -59,6 +59,9 @@ TEST(PaperRoom, AllFourTargetsWithTrueLocalisation) {
     EXPECT_EQ(m["goal_reached"], "true") << t;
     EXPECT_EQ(m["reason"], "goal") << t;
     EXPECT_EQ(m["collisions"], "0") << t;
+    EXPECT_EQ(m["collisions_while_moving"], "0") << t;
+    ASSERT_TRUE(m.count("min_time_to_collision_s")) << t;
+    EXPECT_GT(std::stod(m["min_time_to_collision_s"]), 0.0) << t;  // never touching, always something ahead
     EXPECT_GT(std::stod(m["min_h"]), 0.0) << t;
     EXPECT_GT(std::stod(m["min_clearance_m"]), 0.0) << t;
     const auto problem = planning::problemFromScenario(s, *s.findTarget(t));

@@ -1,6 +1,7 @@
 // A local planner added to a registry by name drives a scenario run, as the built-in ones do.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <memory>
 
 #include "lightnav/common/error.h"
@@ -86,6 +87,9 @@ TEST(LocalPlannerRegistry, APlannerThatNeverMovesEndsTheRunWithoutProgress) {
   EXPECT_FALSE(r.goal_reached);
   EXPECT_EQ(r.reason, "deadlock");
   EXPECT_EQ(r.path_length_m, 0.0);
+  // Standing in a still room: nothing is ever on a collision course.
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_EQ(r.min_time_to_collision_s, std::numeric_limits<double>::infinity());
 }
 
 TEST(LocalPlannerRegistry, AnUnknownNameIsBadInputNamingTheKey) {
