@@ -70,10 +70,10 @@ TEST(Bench, GeneratedRoomRunsTheSameFromItsFile) {
   auto m = readFlatJson(dir + "/run/metrics.json");
   const auto rows = lines(readFile(dir + "/b/bench.csv"));
   ASSERT_EQ(rows.size(), 3u);
-  // Row of room 1: path_length_m is column 10.
+  // Row of room 1: path_length_m is column 11.
   std::vector<std::string> f;
   std::istringstream in(rows[2]);
   for (std::string c; std::getline(in, c, ',');) f.push_back(c);
   EXPECT_EQ(f[1], "random_9_1");
-  EXPECT_NEAR(std::stod(f[9]), std::stod(m["path_length_m"]), 1e-6);
+  EXPECT_NEAR(std::stod(f[10]), std::stod(m["path_length_m"]), 1e-6);
 }
