@@ -1,0 +1,183 @@
+#!/usr/bin/env bash
+# Reruns every experiment whose figures docs/RESULTS.md and docs/PERFORMANCE.md state in tables and
+# rewrites those tables in place, between their markers
+#   <!-- results:NAME begin --> ... <!-- results:NAME end -->
+# so each figure in them comes from this one command (the command of each experiment is shown above
+# its table in the docs). History lives in git, not in the docs.
+#
+#   bash scripts/results.sh          quick (about 10 minutes on 2 cores): the paper-room comparison,
+#                                    the camera-tracker runs, the TEB runs on the quadrant atlas, the
+#                                    TUM tracking, and the micro benchmarks at short min_time
+#   bash scripts/results.sh --full   adds the long sweeps: 200 random rooms, the scaling study, the
+#                                    whole-room mapping drive (loop closing on and off) with the TEB
+#                                    runs and the relocalisation benchmark on its atlas, all TEB cycle
+#                                    variants, and the benchmarks' full repetitions
+#
+# Outputs of the experiments land in build/results/ (RESULTS_DIR); tables a mode does not run keep
+# their previous text. Builds build/ with the benchmarks first if a program is missing.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+full=0
+for a in "$@"; do
+  case "$a" in
+    --full) full=1 ;;
+    -h|--help) sed -n 2,17p "$0"; exit 0 ;;
+    *) echo "results.sh: unknown option $a (expected --full)" >&2; exit 2 ;;
+  esac
+done
+
+L=build/apps/lightnav/lightnav
+B=build/bench
+if [[ ! -x $L || ! -x $B/planning/bench_planning || ! -x $B/local/bench_teb ]]; then
+  bash scripts/build.sh build -DLIGHTNAV_BUILD_BENCH=ON
+fi
+
+out="${RESULTS_DIR:-build/results}"
+rm -rf "$out"
+mkdir -p "$out/tables"
+tables="$out/tables"
+py() { python3 scripts/results_tables.py "$@"; }
+step() { echo "results.sh: $(date +%T) $*" >&2; }
+started=$(date +%s)
+
+if ((full)); then
+  reps=(--benchmark_repetitions=10 --benchmark_report_aggregates_only=true)
+  reps5=(--benchmark_repetitions=5 --benchmark_report_aggregates_only=true)
+else
+  reps=(--benchmark_repetitions=3 --benchmark_report_aggregates_only=true --benchmark_min_time=0.05)
+  reps5=("${reps[@]}")
+fi
+gb() {  # gb NAME PROGRAM ARGS...: a Google Benchmark program's JSON into $out/NAME.json
+  local name=$1; shift
+  step "benchmark $name"
+  "$@" --benchmark_format=json --benchmark_out_format=json --benchmark_out="$out/$name.json" >"$out/$name.log" 2>&1
+}
+
+# --- docs/RESULTS.md ------------------------------------------------------------------------------
+
+step "paper room: cbf, apf, voronoi x t0..t3 x 10"
+$L bench scenarios/paper_room.ini --planners cbf,apf,voronoi --targets all --repeat 10 --out "$out/study_paper" 2>"$out/study_paper.log"
+py table "$tables/paper-planners.md" bench-planners "$out/study_paper/bench.md"
+py table "$tables/paper-targets.md" bench-targets "$out/study_paper/bench.md"
+
+if ((full)); then
+  step "200 random rooms"
+  $L bench --random 200 --seed 1 --tables 9 --planners cbf,apf,voronoi --out "$out/study_random" 2>"$out/study_random.log"
+  py table "$tables/random-rooms.md" bench-planners "$out/study_random/bench.md"
+  $L bench --random 200 --seed 1 --tables 9 --planners cbf --set planner.cbf.guide=none --out "$out/study_random_noguide" 2>"$out/study_random_noguide.log"
+  py table "$tables/random-rooms-noguide.md" bench-planners "$out/study_random_noguide/bench.md"
+
+  step "scaling study"
+  $B/scaling/scaling_study --rooms 5 --png "$out/scaling.png" >"$out/scaling.txt"
+  py table "$tables/scaling.md" scaling "$out/scaling.txt"
+fi
+
+step "tracker on the TUM folders, culling on (seeds 1-8) and off"
+for s in 1 2 3 4 5 6 7 8; do
+  $L track --tum ../shared/data/tum_fr1_rpy_head120 --seed $s --out "$out/track/fr1-on-$s" 2>>"$out/track.log"
+done
+$L track --tum ../shared/data/tum_fr1_rpy_head120 --no-epipolar-culling --out "$out/track/fr1-off-1" 2>>"$out/track.log"
+$L track --tum ../shared/data/tum_fr3_cabinet_kf58 --out "$out/track/fr3-on-1" 2>>"$out/track.log"
+$L track --tum ../shared/data/tum_fr3_cabinet_kf58 --no-epipolar-culling --out "$out/track/fr3-off-1" 2>>"$out/track.log"
+
+step "rendered drives recorded by run --record, tracked with and without culling"
+mover="$out/paper_room_mover.ini"
+{ cat scenarios/paper_room.ini; printf '\n[obstacle.mover]\nshape = box\nsize = 0.4 0.4 0.8\nmapped = false\npath = 1.5 -4.6 1.5 -3.4\nspeed = 0.4\n'; } >"$mover"
+$L run scenarios/paper_room.ini --target t1 --local-planner none --record --out "$out/rec-static" 2>>"$out/track.log"
+$L run "$mover" --target t1 --local-planner none --record --out "$out/rec-mover" 2>>"$out/track.log" || true
+for r in static mover; do
+  for s in 1 2 3; do
+    $L track --rawlog "$out/rec-$r/run.rawlog" --seed $s --out "$out/track/rec-$r-on-$s" 2>>"$out/track.log"
+  done
+  $L track --rawlog "$out/rec-$r/run.rawlog" --no-epipolar-culling --out "$out/track/rec-$r-off-1" 2>>"$out/track.log"
+  rm -f "$out/rec-$r/run.rawlog"  # about 0.4 GB each
+done
+py table "$tables/track-culling.md" track \
+  "TUM fr1_rpy_head120 (real Kinect)=$out/track/fr1-on-*" "TUM fr1_rpy_head120 (real Kinect)=$out/track/fr1-off-*" \
+  "TUM fr3_cabinet_kf58 (real, keyframes 0.67 s apart)=$out/track/fr3-on-*" "TUM fr3_cabinet_kf58 (real, keyframes 0.67 s apart)=$out/track/fr3-off-*" \
+  "paper room t1 drive (run --record, noise on)=$out/track/rec-static-on-*" "paper room t1 drive (run --record, noise on)=$out/track/rec-static-off-*" \
+  "the same with a box shuttling across the view=$out/track/rec-mover-on-*" "the same with a box shuttling across the view=$out/track/rec-mover-off-*"
+
+step "true localisation: t0..t3"
+$L run scenarios/paper_room.ini --target all --out "$out/truth" >"$out/truth.txt" 2>"$out/truth.log"
+py table "$tables/truth-loop.md" truth-loop "$out/truth/*"
+
+step "TEB with true localisation, t1, LDL' and MUMPS"
+$L run scenarios/paper_room.ini --target t1 --local-planner teb --out "$out/teb-truth-ldl" 2>"$out/teb-truth.log" || true
+$L run scenarios/paper_room.ini --target t1 --local-planner teb --set teb.linear_solver=mumps --out "$out/teb-truth-mumps" 2>>"$out/teb-truth.log" || true
+py table "$tables/teb-truth.md" teb-truth "truth, lightnav's LDL' (default)=$out/teb-truth-ldl" "truth, MUMPS=$out/teb-truth-mumps"
+
+step "camera tracker in the loop: t0..t3 x seeds 1-3"
+for t in t0 t1 t2 t3; do
+  for s in 1 2 3; do
+    $L run scenarios/paper_room.ini --target $t --seed $s --localization vslam --local-planner none \
+      --out "$out/vslam/$t-seed$s" 2>>"$out/vslam.log" || true
+  done
+done
+py table "$tables/vslam-loop.md" vslam-loop "$out/vslam/*"
+
+step "quadrant atlas, then TEB on the camera's pose"
+$L map scenarios/paper_room.ini --set "mapping.route=-1.5 -4.25 -1.5 -1.5 -4.25 -1.5" --out "$out/atlas-quadrant" 2>"$out/atlas-quadrant.log"
+teb_runs() {  # teb_runs ATLAS OUTDIR
+  local k=0
+  for t in t0 t1 t2 t3; do
+    $L run scenarios/paper_room.ini --target $t --atlas "$1" --localization vslam --local-planner teb \
+      --out "$2/$k-paper_room-$t" 2>>"$2.log" || true
+    k=$((k + 1))
+  done
+  for sc in paper_room_unmapped paper_room_moving; do
+    $L run scenarios/$sc.ini --target t1 --atlas "$1" --localization vslam --local-planner teb \
+      --out "$2/$k-$sc-t1" 2>>"$2.log" || true
+    k=$((k + 1))
+  done
+}
+teb_runs "$out/atlas-quadrant" "$out/teb-quadrant"
+py table "$tables/teb-quadrant.md" teb-loop "$out/teb-quadrant/*"
+py table "$tables/atlas-quadrant.md" mapping "quadrant route=$out/atlas-quadrant"
+
+if ((full)); then
+  step "whole-room mapping drive, loop closing on (default) and off"
+  /usr/bin/time -v $L map scenarios/paper_room.ini --out "$out/atlas-room" 2>"$out/atlas-room.log"
+  $L map scenarios/paper_room.ini --set vslam.loop_closing=false --out "$out/atlas-room-noloop" 2>"$out/atlas-room-noloop.log" || true
+  py table "$tables/mapping-room.md" mapping "default route, loop closing on (default)=$out/atlas-room" \
+    "default route, loop closing off=$out/atlas-room-noloop"
+  grep -E "Maximum resident|Elapsed" "$out/atlas-room.log" >"$out/atlas-room-time.txt" || true
+
+  step "TEB on the camera's pose in the whole-room atlas"
+  teb_runs "$out/atlas-room" "$out/teb-room"
+  py table "$tables/teb-room.md" teb-loop "$out/teb-room/*"
+
+  LIGHTNAV_ATLAS_CACHE="$out/atlas-room" gb reloc $B/vslam/bench_reloc --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+  py table "$tables/reloc-bench.md" reloc-bench "$out/reloc.json"
+  step "relocalisation with the turn search"
+  $B/vslam/reloc_study "$out/atlas-room" turn_step=1 >"$out/reloc_study-7.txt" 2>&1
+  $B/vslam/reloc_study "$out/atlas-room" turn_step=1 seed=11 >"$out/reloc_study-11.txt" 2>&1
+  py table "$tables/reloc-study.md" reloc-study "100 random free poses, seed 7 (default)=$out/reloc_study-7.txt" \
+    "another 100, seed 11=$out/reloc_study-11.txt"
+fi
+
+# --- docs/PERFORMANCE.md --------------------------------------------------------------------------
+
+gb planning $B/planning/bench_planning "${reps[@]}"
+gb baselines $B/planning/bench_baselines "${reps[@]}"
+py table "$tables/planning-bench.md" planning "$out/planning.json" "$out/baselines.json"
+
+gb render $B/render/bench_render --benchmark_filter='_Noise/|Exact|SceneBuild' "${reps[@]}"
+py table "$tables/render-bench.md" render "$out/render.json"
+
+gb vslam $B/vslam/bench_vslam --benchmark_enable_random_interleaving=true "${reps5[@]}"
+py table "$tables/tracker-bench.md" tracker "$out/vslam.json"
+
+gb mapping $B/mapping/bench_mapping "${reps5[@]}"
+py table "$tables/mapping-bench.md" mapping-bench "$out/mapping.json"
+
+if ((full)); then
+  gb teb $B/local/bench_teb --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+else
+  gb teb $B/local/bench_teb --benchmark_filter='exact_hessian_ldl|Courses'
+fi
+py table "$tables/teb-bench.md" teb-bench "$out/teb.json"
+
+py apply "$tables" docs/RESULTS.md docs/PERFORMANCE.md
+step "done in $(( ($(date +%s) - started) / 60 )) min $(( ($(date +%s) - started) % 60 )) s ($([[ $full == 1 ]] && echo full || echo quick)); outputs in $out"

@@ -1,0 +1,365 @@
+#!/usr/bin/env python3
+"""Turns the outputs of scripts/results.sh's experiments into the markdown tables of docs/RESULTS.md
+and docs/PERFORMANCE.md, and writes them between the docs' markers.
+
+  results_tables.py TABLE NAME KIND ARGS...   write the table NAME (KIND: see MAKERS) to TABLE
+  results_tables.py apply TABLE_DIR DOC...    replace, in each DOC, the text between
+                                              <!-- results:NAME begin --> and <!-- results:NAME end -->
+                                              by TABLE_DIR/NAME.md where that file exists
+
+Only the standard library: python3 is on every Debian machine, no pip packages needed.
+"""
+import glob
+import json
+import os
+import re
+import statistics
+import sys
+
+
+def load(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def table(header, rows):
+    out = "| " + " | ".join(header) + " |\n|" + "---|" * len(header) + "\n"
+    for r in rows:
+        out += "| " + " | ".join(str(c) for c in r) + " |\n"
+    return out
+
+
+def cm(m):
+    return "n/a" if m is None else f"{100 * m:.2f}"
+
+
+# --- lightnav bench: the sections of bench.md ---------------------------------------------------
+
+def bench_section(bench_md, heading):
+    """The table under '## heading' in a bench.md."""
+    text = open(bench_md).read()
+    m = re.search(r"^## " + re.escape(heading) + r"\n\n((?:\|.*\n)+)", text, re.M)
+    if not m:
+        sys.exit(f"results_tables: {bench_md}: no '## {heading}' table")
+    return m.group(1)
+
+
+def make_bench_planners(bench_md):
+    return bench_section(bench_md, "Per planner")
+
+
+def make_bench_targets(bench_md):
+    return bench_section(bench_md, "Per scenario, target and planner")
+
+
+# --- scaling_study: its printed table ------------------------------------------------------------
+
+def make_scaling(stdout_file):
+    return "".join(l for l in open(stdout_file) if l.startswith("|"))
+
+
+# --- lightnav track: metrics.json per run ---------------------------------------------------------
+
+def make_track(*groups):
+    """groups: LABEL=GLOB of track output folders (one per seed); one row per label."""
+    rows = []
+    for g in groups:
+        label, pattern = g.split("=", 1)
+        ms = [load(os.path.join(d, "metrics.json")) for d in sorted(glob.glob(pattern))]
+        if not ms:
+            sys.exit(f"results_tables: no track output for {pattern}")
+        ates = [m.get("ate_rmse_m") for m in ms]
+        seeds = ", ".join(str(m["seed"]) for m in ms)
+        if any(a is None for a in ates):
+            ate = "n/a (no ground truth)"
+        elif len(ates) == 1:
+            ate = cm(ates[0])
+        else:
+            ate = f"{cm(statistics.mean(ates))} ({cm(min(ates))}-{cm(max(ates))})"
+        lost = "/".join(str(m["lost_frames"]) for m in ms)
+        rows.append([label, "on" if ms[0]["epipolar_culling"] else "off", seeds, ms[0]["frames"], lost,
+                     ate, f"{statistics.median(m['frames_per_s'] for m in ms):.1f}"])
+    return table(["sequence", "culling", "seeds", "frames", "lost frames", "ATE RMSE (cm, mean (min-max) over the seeds)",
+                  "frames/s (median)"], rows)
+
+
+# --- lightnav run: metrics.json per run ------------------------------------------------------------
+
+def run_rows(pattern):
+    ms = [load(f) for f in sorted(glob.glob(os.path.join(pattern, "metrics.json")))]
+    if not ms:
+        sys.exit(f"results_tables: no run output for {pattern}")
+    return ms
+
+
+def make_vslam_loop(pattern):
+    rows = []
+    for m in run_rows(pattern):
+        rows.append([m["target"], m["seed"], m["reason"], m["collisions"], m["lost_frames"], f"{m['time_to_goal_s']:.2f}",
+                     cm(m["ate_rmse_m"]), cm(m["max_pose_error_m"]), f"{m['real_time_factor']:.2f}"])
+    return table(["target", "seed", "reason", "collisions", "lost frames", "time (s)", "tracker ATE (cm)",
+                  "max pose error (cm)", "real-time factor"], rows)
+
+
+def make_teb_loop(pattern):
+    rows = []
+    for m in run_rows(pattern):
+        reloc = "n/a"
+        if m.get("reloc_error_m") is not None:
+            reloc = f"{1000 * m['reloc_error_m']:.1f} / {m['reloc_error_deg']:.2f}"
+        rows.append([m["scenario"], m["target"], m["reason"], m["collisions"], f"{m['time_to_goal_s']:.2f}",
+                     f"{m['min_clearance_m']:.3f}", cm(m["ate_rmse_m"]), reloc, f"{m['wall_time_s']:.1f}",
+                     f"{m['real_time_factor']:.2f}"])
+    return table(["scenario", "target", "reason", "collisions", "time (s)", "min clearance (m)", "tracker ATE (cm)",
+                  "relocalisation error (mm / deg)", "wall (s)", "real-time factor"], rows)
+
+
+# --- lightnav map: metrics.json per drive ------------------------------------------------------------
+
+def make_mapping(*runs):
+    """runs: LABEL=DIR of lightnav map outputs."""
+    rows = []
+    for r in runs:
+        label, d = r.split("=", 1)
+        m = load(os.path.join(d, "metrics.json"))
+        g = lambda k, f="{:.3f}": "n/a" if m.get(k) is None else f.format(m[k])
+        rows.append([label, m["reason"], f"{m['waypoints_reached']} of {m['waypoints']}", m["collisions"], m["frames"],
+                     m["lost_frames"], m["atlas_keyframes"], g("path_length_m", "{:.1f}"), cm(m["ate_rmse_m"]),
+                     cm(m["map_ate_rmse_m"]), cm(m["max_pose_error_m"]), g("occupied_iou"), m["obstacles_found"],
+                     cm(m["max_centre_error_m"]), cm(m["max_size_error_m"]), m["loop_closures"], g("wall_time_s", "{:.0f}"),
+                     g("real_time_factor", "{:.2f}")])
+    return table(["drive", "reason", "waypoints", "collisions", "frames", "lost frames", "atlas keyframes", "path (m)",
+                  "tracker ATE (cm)", "frames at anchors ATE (cm)", "max pose error (cm)", "occupied IoU", "rectangles",
+                  "max centre error (cm)", "max size error (cm)", "loop closures", "wall (s)", "real-time factor"], rows)
+
+
+# --- Google Benchmark JSON ------------------------------------------------------------------------
+
+def gbench(files):
+    """name -> the benchmark's median aggregate (or its only run, without repetitions)."""
+    out = {}
+    for f in files:
+        for b in load(f)["benchmarks"]:
+            name = re.sub(r"/(iterations|min_time|real_time|repeats)(:[^/]*)?", "", b.get("run_name", b["name"]))
+            if b.get("run_type") == "aggregate":
+                if b.get("aggregate_name") == "median":
+                    out[name] = b
+            elif name not in out:
+                out[name] = b
+    return out
+
+
+def ms(b, which="real_time"):
+    scale = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[b["time_unit"]]
+    return b[which] * scale
+
+
+def fmt_ms(v):
+    return f"{v:.3g}" if v < 100 else f"{v:.0f}"
+
+
+def make_gbench_rows(spec, *files):
+    """spec: [[label, benchmark name, value kind, note], ...]; kinds: 'ms' (wall, CPU in
+    brackets), 'us', 'ms+fps' (per item and items/s), or 'counter:NAME'."""
+    bs = gbench(files)
+    rows = []
+    for label, name, kind, note in spec:
+        b = bs.get(name)
+        if b is None:
+            rows.append([label, "not run", "", note])
+            continue
+        steps = ""
+        for c in ("qp_steps", "rollout_steps", "skeleton_cells"):
+            if c in b:
+                steps = f"{b[c]:.0f}"
+        if kind == "us":
+            val = f"{fmt_ms(1000 * ms(b))} µs"
+        elif kind == "ms+fps":
+            val = f"{fmt_ms(ms(b))} ms | {b['items_per_second']:.0f}" if "items_per_second" in b else f"{fmt_ms(ms(b))} ms |"
+        else:
+            val = f"{fmt_ms(ms(b))} ms ({fmt_ms(ms(b, 'cpu_time'))})"
+        rows.append([label, val, steps, note])
+    return rows
+
+
+PLANNING = [
+    ["cbf plan t0, active-set QP (default)", "BM_CbfPlan/active_set_t0", "ms", "includes the A* guide route"],
+    ["cbf plan t1, active-set QP", "BM_CbfPlan/active_set_t1", "ms", ""],
+    ["cbf plan t2, active-set QP", "BM_CbfPlan/active_set_t2", "ms", ""],
+    ["cbf plan t3, active-set QP", "BM_CbfPlan/active_set_t3", "ms", ""],
+    ["cbf plan t1, Ipopt QP", "BM_CbfPlan/ipopt_t1", "ms", ""],
+    ["one CLF-CBF-QP solve, active set", "BM_ClfCbfQpSolve/active_set", "us", "a state next to a table, 9 circles"],
+    ["one CLF-CBF-QP solve, Ipopt", "BM_ClfCbfQpSolve/ipopt", "us", "the same QP"],
+    ["apf plan t1", "BM_BaselinePlan/apf_t1", "ms", ""],
+    ["apf plan t2", "BM_BaselinePlan/apf_t2", "ms", ""],
+    ["voronoi plan t1", "BM_BaselinePlan/voronoi_t1", "ms", ""],
+    ["voronoi plan t2", "BM_BaselinePlan/voronoi_t2", "ms", ""],
+    ["voronoi grid + diagram (part of its plan)", "BM_VoronoiDiagram", "ms", "skeleton cells"],
+]
+
+RENDER = [
+    ["paper room, 640x480, default sensor model (noise on), one core", "BM_PaperRoom_640x480_Noise", "a drive of 164 poses through the corridors"],
+    ["paper room, 640x480, exact depth (no noise)", "BM_PaperRoom_640x480_Exact", ""],
+    ["building one Renderer (scene + decoration textures)", "BM_PaperRoom_SceneBuild", "once per scenario"],
+]
+
+TRACKER = [
+    ["`BM_TrackerFr1Rpy120`", "BM_TrackerFr1Rpy120", "the tracker on frames decoded beforehand (as a live camera delivers them), culling on"],
+    ["`BM_TrackerFr1Rpy120NoCulling`", "BM_TrackerFr1Rpy120NoCulling", "the same without the epipolar culling"],
+    ["`BM_TrackerFr1Rpy120FromFiles`", "BM_TrackerFr1Rpy120FromFiles", "**everything included**: read both PNGs, decode, track (what `lightnav track --tum` does per frame)"],
+    ["`BM_FeatureExtraction`", "BM_FeatureExtraction", "ORB over the grid alone"],
+    ["`BM_DecodeTumFrame`", "BM_DecodeTumFrame", "reading and decoding one frame's two PNGs (`TumSequence::loadInto`, buffers reused)"],
+    ["`BM_DecodeTumFrameOpenCv`", "BM_DecodeTumFrameOpenCv", "the same two files through `cv::imread` (libpng + zlib)"],
+]
+
+MAPPING_BENCH = [
+    ["inserting one frame, every 4th pixel (default)", "BM_InsertFrame/4", ""],
+    ["inserting one frame, every 2nd pixel", "BM_InsertFrame/2", ""],
+    ["MRPT's own scan insertion", "BM_InsertFrameMrptScan", ""],
+    ["building the grid", "BM_GridFromBuilder", ""],
+    ["costmap inflation", "BM_Inflate", ""],
+    ["obstacle extraction", "BM_ExtractObstacles", ""],
+    ["saving the three grid files", "BM_SaveGrid", ""],
+]
+
+
+def make_planning(*files):
+    return table(["benchmark", "median wall (CPU)", "steps / cells", "note"], make_gbench_rows(PLANNING, *files))
+
+
+def make_gbench_fps(spec, *files):
+    bs = gbench(files)
+    rows = []
+    for label, name, note in spec:
+        b = bs.get(name)
+        if b is None:
+            rows.append([label, "not run", "", note])
+            continue
+        per = ms(b)
+        fps = ""
+        if "items_per_second" in b:
+            fps = f"{b['items_per_second']:.1f}"
+            per = 1000.0 / b["items_per_second"]
+        rows.append([label, f"{per:.2f} ms", fps, note])
+    return table(["benchmark", "median per frame / call", "frames/s", "note"], rows)
+
+
+def make_render(*files):
+    return make_gbench_fps(RENDER, *files)
+
+
+def make_tracker(*files):
+    return make_gbench_fps(TRACKER, *files)
+
+
+def make_mapping_bench(*files):
+    return make_gbench_fps(MAPPING_BENCH, *files)
+
+
+def make_teb_bench(*files):
+    bs = gbench(files)
+    rows = []
+    for name, b in sorted(bs.items(), key=lambda kv: kv[0]):
+        rows.append([f"`{name}`", f"{b['median_cpu_ms']:.2f} ms", f"{ms(b, 'cpu_time'):.2f} ms", f"{b['p90_cpu_ms']:.2f} ms",
+                     f"{b['iterations']:.2f}", f"{100 * b['ok_fraction']:.0f} %", f"{b['driven_m']:.2f} m"])
+    return table(["benchmark", "median cycle (`median_cpu_ms`)", "mean cycle (CPU)", "90th percentile", "Ipopt iterations",
+                  "cycles Ok", "driven"], rows)
+
+
+def make_reloc_bench(*files):
+    bs = gbench(files)
+    rows = []
+    for name, b in bs.items():
+        rows.append([f"`{name}`", f"{ms(b):.1f} ms", f"{100 * b['relocalized']:.0f} %", f"{100 * b['within_5cm_2deg']:.0f} %"])
+    return table(["benchmark", "median per query", "relocalised (one frame)", "within 5 cm and 2 deg (one frame)"], rows)
+
+
+def make_truth_loop(pattern):
+    rows = []
+    for m in run_rows(pattern):
+        rows.append([m["target"], m["planner"], m["reason"], m["collisions"], f"{m['sim_time_s']:.2f}",
+                     f"{1000 * m['wall_time_s']:.1f}", f"{m['real_time_factor']:.0f}"])
+    return table(["target", "planner", "reason", "collisions", "simulated (s)", "wall (ms)", "real-time factor"], rows)
+
+
+def make_teb_truth(*runs):
+    """runs: LABEL=DIR of lightnav run outputs."""
+    rows = []
+    for r in runs:
+        label, d = r.split("=", 1)
+        m = load(os.path.join(d, "metrics.json"))
+        rows.append([label, m["target"], m["reason"], m["collisions"], f"{m['time_to_goal_s']:.2f}",
+                     f"{m['min_clearance_m']:.3f}", f"{m['wall_time_s']:.1f}", f"{m['real_time_factor']:.2f}"])
+    return table(["run", "target", "reason", "collisions", "time (s)", "min clearance (m)", "wall (s)", "real-time factor"], rows)
+
+
+def make_reloc_study(*runs):
+    """runs: LABEL=FILE of reloc_study's standard output."""
+    rows = []
+    for r in runs:
+        label, f = r.split("=", 1)
+        text = open(f).read()
+        one = re.search(r"^relocalised (\d+)/(\d+), within 5 cm and 2 deg (\d+); track\(\) median ([\d.]+) ms", text, re.M)
+        turn = re.search(r"^with the turn search \(([\d.]+) deg steps\): relocalised (\d+)/(\d+), within 5 cm and 2 deg (\d+); median turn ([\d.]+) deg", text, re.M)
+        if not one:
+            sys.exit(f"results_tables: {f}: no reloc_study summary")
+        row = [label, f"{one.group(1)} of {one.group(2)}", one.group(3)]
+        row += [f"{turn.group(2)} of {turn.group(3)}", turn.group(4), f"{turn.group(5)} deg"] if turn else ["n/a", "n/a", "n/a"]
+        row.append(f"{one.group(4)} ms")
+        rows.append(row)
+    return table(["queries", "relocalised (one frame)", "within 5 cm and 2 deg (one frame)", "relocalised (turn search)",
+                  "within 5 cm and 2 deg (turn search)", "median turn", "track() median"], rows)
+
+
+MAKERS = {
+    "bench-planners": make_bench_planners,
+    "bench-targets": make_bench_targets,
+    "scaling": make_scaling,
+    "track": make_track,
+    "vslam-loop": make_vslam_loop,
+    "teb-loop": make_teb_loop,
+    "mapping": make_mapping,
+    "planning": make_planning,
+    "render": make_render,
+    "tracker": make_tracker,
+    "mapping-bench": make_mapping_bench,
+    "teb-bench": make_teb_bench,
+    "reloc-bench": make_reloc_bench,
+    "truth-loop": make_truth_loop,
+    "teb-truth": make_teb_truth,
+    "reloc-study": make_reloc_study,
+}
+
+
+def apply(table_dir, docs):
+    for doc in docs:
+        text = open(doc).read()
+        names = re.findall(r"<!-- results:([\w-]+) begin -->", text)
+        for name in names:
+            path = os.path.join(table_dir, name + ".md")
+            if not os.path.exists(path):
+                continue
+            body = open(path).read()
+            pat = re.compile(r"(<!-- results:" + re.escape(name) + r" begin -->\n).*?(<!-- results:" + re.escape(name) + r" end -->)", re.S)
+            if not pat.search(text):
+                sys.exit(f"results_tables: {doc}: results:{name} has no end marker")
+            text = pat.sub(lambda m: m.group(1) + body + m.group(2), text)
+            print(f"results_tables: {doc}: {name}")
+        with open(doc, "w") as f:
+            f.write(text)
+
+
+def main(argv):
+    if len(argv) >= 3 and argv[0] == "apply":
+        apply(argv[1], argv[2:])
+    elif len(argv) >= 3 and argv[0] == "table":
+        out, kind, args = argv[1], argv[2], argv[3:]
+        text = MAKERS[kind](*args)
+        with open(out, "w") as f:
+            f.write(text)
+    else:
+        sys.exit(__doc__)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
