@@ -177,7 +177,8 @@ if ((full)); then
 else
   gb teb $B/local/bench_teb --benchmark_filter='exact_hessian_ldl|Courses'
 fi
-py table "$tables/teb-bench.md" teb-bench "$out/teb.json"
+py table "$tables/teb-bench.md" teb-bench 'exact_hessian_ldl|Courses' "$out/teb.json"
+((full)) && py table "$tables/teb-variants.md" teb-bench 'mumps|limited_memory' "$out/teb.json"
 
 py apply "$tables" docs/RESULTS.md docs/PERFORMANCE.md
 step "done in $(( ($(date +%s) - started) / 60 )) min $(( ($(date +%s) - started) % 60 )) s ($([[ $full == 1 ]] && echo full || echo quick)); outputs in $out"

@@ -256,10 +256,13 @@ def make_mapping_bench(*files):
     return make_gbench_fps(MAPPING_BENCH, *files)
 
 
-def make_teb_bench(*files):
+def make_teb_bench(only, *files):
+    """only: a regular expression the benchmark names must match."""
     bs = gbench(files)
     rows = []
     for name, b in sorted(bs.items(), key=lambda kv: kv[0]):
+        if not re.search(only, name):
+            continue
         rows.append([f"`{name}`", f"{b['median_cpu_ms']:.2f} ms", f"{ms(b, 'cpu_time'):.2f} ms", f"{b['p90_cpu_ms']:.2f} ms",
                      f"{b['iterations']:.2f}", f"{100 * b['ok_fraction']:.0f} %", f"{b['driven_m']:.2f} m"])
     return table(["benchmark", "median cycle (`median_cpu_ms`)", "mean cycle (CPU)", "90th percentile", "Ipopt iterations",
