@@ -118,7 +118,9 @@ done
 py table "$tables/vslam-loop.md" vslam-loop "$out/vslam/*"
 
 step "quadrant atlas, then TEB on the camera's pose"
-$L map scenarios/paper_room.ini --set "mapping.route=-1.5 -4.25 -1.5 -1.5 -4.25 -1.5" --out "$out/atlas-quadrant" 2>"$out/atlas-quadrant.log"
+# a quarter of the room: an incomplete map (exit 3) that the TEB runs below relocalise and plan in
+$L map scenarios/paper_room.ini --set "mapping.route=-1.5 -4.25 -1.5 -1.5 -4.25 -1.5" --out "$out/atlas-quadrant" \
+  2>"$out/atlas-quadrant.log" || [ $? -eq 3 ]
 teb_runs() {  # teb_runs ATLAS OUTDIR
   local k=0
   for t in t0 t1 t2 t3; do

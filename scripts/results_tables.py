@@ -125,11 +125,11 @@ def make_mapping(*runs):
         g = lambda k, f="{:.3f}": "n/a" if m.get(k) is None else f.format(m[k])
         rows.append([label, m["reason"], f"{m['waypoints_reached']} of {m['waypoints']}", m["collisions"], m["frames"],
                      m["lost_frames"], m["atlas_keyframes"], g("path_length_m", "{:.1f}"), cm(m["ate_rmse_m"]),
-                     cm(m["map_ate_rmse_m"]), cm(m["max_pose_error_m"]), g("occupied_iou"), m["obstacles_found"],
+                     cm(m["map_ate_rmse_m"]), cm(m["max_pose_error_m"]), g("occupied_iou"), g("coverage"), m["obstacles_found"],
                      cm(m["max_centre_error_m"]), cm(m["max_size_error_m"]), m["loop_closures"], g("wall_time_s", "{:.0f}"),
                      g("real_time_factor", "{:.2f}")])
     return table(["drive", "reason", "waypoints", "collisions", "frames", "lost frames", "atlas keyframes", "path (m)",
-                  "tracker ATE (cm)", "frames at anchors ATE (cm)", "max pose error (cm)", "occupied IoU", "rectangles",
+                  "tracker ATE (cm)", "frames at anchors ATE (cm)", "max pose error (cm)", "occupied IoU", "coverage", "rectangles",
                   "max centre error (cm)", "max size error (cm)", "loop closures", "wall (s)", "real-time factor"], rows)
 
 
