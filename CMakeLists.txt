@@ -36,7 +36,7 @@ pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # vslam: TUM 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(LightnavModule)
 
-# Modules, in the one direction their dependencies point (DESIGN.md).
+# Modules, in the one direction their dependencies point (docs/architecture.md).
 add_subdirectory(modules/common)
 add_subdirectory(modules/world)
 add_subdirectory(modules/sim)

@@ -1,6 +1,6 @@
 // Renderer throughput: RGB-D frames per second at 640x480 on one core in the paper room, along a
 // drive that snakes through the corridors between the tables (so tables are seen near and far),
-// with the default sensor model (noise on). Target (DESIGN.md): >= 200 frames/s.
+// with the default sensor model (noise on). Target: >= 200 frames/s.
 //   bench_render --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 

@@ -1,7 +1,7 @@
 // Tracker throughput on real Kinect frames (TUM fr1_rpy, first 120 frames, 640x480, 1000 ORB
 // features): the whole tracker per frame, everything included (ORB over the grid, grid matching,
 // LK + RANSAC epipolar culling, motion-only BA twice, local map, keyframes, local BA), one thread.
-// Target (DESIGN.md): >= 60 frames/s. BM_TrackerFr1Rpy120FromFiles reads and decodes each frame's
+// Target: >= 60 frames/s. BM_TrackerFr1Rpy120FromFiles reads and decodes each frame's
 // PNGs in the timed loop (what `lightnav track --tum` does); the others decode before timing.
 //   taskset -c 0 bench_vslam --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true
 //     --benchmark_report_aggregates_only=true

@@ -135,7 +135,7 @@ TEST(MapCommand, BadRoutesAreBadInput) {
   EXPECT_FALSE(pathExists(dir + "/c"));
 }
 
-// Issue 6's mapping figures on the default route (the whole room, every lane both ways: 173 m,
+// The mapping targets on the default route (the whole room, every lane both ways: 173 m,
 // 11700 frames; the tracker's poses only): all nine tables, each within 5 cm (centre) and 10 cm
 // (size) of the truth, the occupied cells' IoU with the true footprints at least 0.9. Measured
 // 2026-12-21: IoU 0.944, 2.0 cm, 6.0 cm (docs/mapping.md).

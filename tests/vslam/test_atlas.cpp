@@ -161,7 +161,7 @@ TEST(Atlas, DamagedFilesAreOneLineErrors) {
 
 // Relocalisation near the mapped route (offsets up to 0.3 m and 20 degrees from random route
 // frames): the relocaliser's own accuracy, in the atlas's frame (the truth carried into it by the
-// tracker's estimate at that route frame, which removes the mapping drift). Issue 6's must-show
+// tracker's estimate at that route frame, which removes the mapping drift). The relocalisation target
 // (100 random free poses, errors against the truth) is measured by bench_reloc (docs/tracker.md).
 TEST(Relocalization, NearTheRouteInTheAtlasFrame) {
   Shared& s = shared();

@@ -1,4 +1,4 @@
-// Scenario loading: the paper room as DESIGN.md describes it, defaults, overrides and the checks.
+// Scenario loading: the paper room as scenarios/paper_room.ini describes it, defaults, overrides and the checks.
 #include <gtest/gtest.h>
 
 #include "error_message.h"

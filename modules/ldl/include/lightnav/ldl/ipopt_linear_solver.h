@@ -23,7 +23,7 @@ void selectIpoptLinearSolver(IpoptOptionsList& options, const std::string& solve
     options.SetStringValue("linear_system_scaling", "none");
   } else {
     options.SetStringValue("linear_solver", "mumps");
-    options.SetIntegerValue("mumps_mem_percent", 5);  // a small work-space reserve: less per-call cost (platform-facts.md)
+    options.SetIntegerValue("mumps_mem_percent", 5);  // a small work-space reserve: less per-call cost
   }
 }
 

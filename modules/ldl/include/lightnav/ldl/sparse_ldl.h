@@ -2,7 +2,7 @@
 // Sparse symmetric indefinite LDL' factorization with 1x1 pivots, for the KKT systems of Ipopt.
 //
 // Why: Ipopt's only linear solver in Debian is MUMPS, whose fixed cost per factorization (about 2 ms
-// here, platform-facts.md) dominates the TEB cycle, whose KKT systems have a few hundred to a few
+// here) dominates the TEB cycle, whose KKT systems have a few hundred to a few
 // thousand rows and a banded structure. This factorization costs microseconds on those.
 //
 // How: the pivot order is chosen on the numbers (minimum degree among the pivots that pass a

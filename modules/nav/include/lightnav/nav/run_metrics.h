@@ -1,5 +1,5 @@
 #pragma once
-// Measures of one run (metrics.json, DESIGN.md "Command line"), from the ground truth the run
+// Measures of one run (metrics.json, README.md), from the ground truth the run
 // recorder saw. Smoothness measures are over the commanded turn rate.
 #include <string>
 #include <vector>

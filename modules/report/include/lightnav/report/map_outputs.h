@@ -1,5 +1,5 @@
 #pragma once
-// The files of `lightnav map` (DESIGN.md "Command line"): the grid (grid.pgm + grid.yaml, the ROS
+// The files of `lightnav map` (docs/mapping.md): the grid (grid.pgm + grid.yaml, the ROS
 // map_server pair, and MRPT's grid.gridmap), costmap.png, obstacles.csv (the extracted rectangles
 // and their SRP circles), route.csv, trajectory.csv (true and estimated poses), map.png (the
 // estimated drive over the true room) and metrics.json, last: its presence marks a complete folder.

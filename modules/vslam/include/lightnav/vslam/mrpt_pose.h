@@ -1,5 +1,5 @@
 #pragma once
-// The tracker's poses as MRPT types (DESIGN.md: MRPT poses at module boundaries). Kept apart from
+// The tracker's poses as MRPT types (MRPT poses at module boundaries). Kept apart from
 // tracker.h because the MRPT pose headers are heavy; include this where the MRPT types are needed.
 #include <mrpt/poses/CPose3D.h>
 #include <mrpt/poses/CPose3DPDFGaussian.h>

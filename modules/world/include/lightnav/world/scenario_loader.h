@@ -1,5 +1,5 @@
 #pragma once
-// Loads a scenario INI file strictly (DESIGN.md "Scenario INI"): unknown sections or keys are errors
+// Loads a scenario INI file strictly (docs/scenario-format.md): unknown sections or keys are errors
 // with a did-you-mean hint; values are type-, count- and range-checked; the scene is checked for sense
 // (start and targets inside the room and clear of obstacles by the car's safe radius, obstacles inside
 // the room). Every failure throws lightnav::Error "FILE: [section] key: what (expected ...)".
