@@ -40,19 +40,21 @@ bool LocalPlannerRegistry::has(const std::string& name) const {
   return false;
 }
 
+// " (did you mean 'x'?) (expected a | b)": what an unknown name's message ends with.
+std::string LocalPlannerRegistry::unknownNameHint(const std::string& name) const {
+  std::string list;
+  for (const auto& n : names()) list += (list.empty() ? "" : " | ") + n;
+  return didYouMeanHint(name, names()) + " (expected " + list + ")";
+}
+
 std::unique_ptr<LocalPlanner> LocalPlannerRegistry::make(const std::string& name, const Config& config) const {
   for (const auto& e : entries_)
     if (e.first == name) return e.second(config);
-  std::string list;
-  for (const auto& n : names()) list += (list.empty() ? "" : " | ") + n;
-  throw Error("local planner '" + name + "' is not available" + didYouMeanHint(name, names()) + " (expected " + list + ")");
+  throw Error("local planner '" + name + "' is not available" + unknownNameHint(name));
 }
 
 void LocalPlannerRegistry::requireKnown(const Config& config, const std::string& name) const {
-  if (has(name)) return;
-  std::string list;
-  for (const auto& n : names()) list += (list.empty() ? "" : " | ") + n;
-  config.fail("run", "local_planner", "'" + name + "' is not a valid choice" + didYouMeanHint(name, names()) + " (expected " + list + ")");
+  if (!has(name)) config.fail("run", "local_planner", "'" + name + "' is not a valid choice" + unknownNameHint(name));
 }
 
 void LocalPlannerRegistry::validateSections(const Config& config) const {

@@ -54,6 +54,7 @@ class LocalPlannerRegistry {
   void validateSections(const Config& config) const;
 
  private:
+  std::string unknownNameHint(const std::string& name) const;
   std::vector<std::pair<std::string, LocalPlannerFactory>> entries_;
 };
 
