@@ -14,7 +14,7 @@ lightnav_add_module(mapping
     src/occupancy_grid.cpp src/mapping_options.cpp src/grid_builder.cpp src/mrpt_grid.cpp
     src/enclosed_holes.cpp src/map_server_files.cpp src/gridmap_file.cpp
     src/costmap.cpp src/costmap_image.cpp src/obstacle_extraction.cpp src/circle_cover.cpp
-    src/map_evaluation.cpp
+    src/map_evaluation.cpp src/frontiers.cpp src/costmap_paths.cpp
   PUBLIC_DEPS lightnav::render
   PRIVATE_DEPS mrpt::maps mrpt::obs mrpt::io mrpt::serialization opencv_core opencv_imgproc opencv_imgcodecs ZLIB::ZLIB)
 # The per-pixel back-projection loop never reads errno or floating-point flags.
