@@ -42,9 +42,26 @@ std::optional<LoopCloser::Detection> LoopCloser::detect(const Map& map, int kf, 
     if (c > newestOld || map.keyframes[std::size_t(c)].bad || K.covisibility.count(c)) continue;
     ++tried;
     RelocResult r = database.verify(map, K.features, c, newestOld, lo.min_inliers, rng);
-    if (r.ok) return detection(K, std::move(r));
+    if (!r.ok) continue;
+    Detection d = detection(K, std::move(r));
+    if (plausible(map, d)) return d;
   }
   return std::nullopt;
+}
+
+bool LoopCloser::plausible(const Map& map, const Detection& d) const {
+  // The camera's path between the two keyframes, along the chain of keyframes in between.
+  double path = 0;
+  const KeyFrame* last = nullptr;
+  for (int k = d.loop.keyframe; k <= d.keyframe; ++k) {
+    const KeyFrame& K = map.keyframes[std::size_t(k)];
+    if (K.bad) continue;
+    if (last) path += (K.T_cw.inverse().translation() - last->T_cw.inverse().translation()).norm();
+    last = &K;
+  }
+  const LoopClosingOptions& lo = opt_.loop;
+  return d.correction.translation().norm() <= lo.max_correction + lo.max_drift_rate * path &&
+         angleDeg(d.correction) <= lo.max_correction_deg + lo.max_drift_rate_deg * path;
 }
 
 LoopCloser::Detection LoopCloser::detection(const KeyFrame& K, RelocResult loop) {
@@ -164,7 +181,9 @@ RevisitReport LoopCloser::closeRevisits(Map& map, const Relocalizer& check, std:
     for (int c : revisitCandidates(map, K)) {
       RelocResult r = check.verify(map, K.features, c, K.id - lo.min_gap, lo.min_inliers, rng);
       if (!r.ok) continue;
-      found.push_back(detection(K, std::move(r)));
+      Detection d = detection(K, std::move(r));
+      if (!plausible(map, d)) continue;
+      found.push_back(std::move(d));
       break;
     }
   }

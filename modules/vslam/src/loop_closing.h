@@ -65,6 +65,10 @@ class LoopCloser {
   // The revisit pass's candidates for K, nearest first (see closeRevisits).
   std::vector<int> revisitCandidates(const Map& map, const KeyFrame& K) const;
   bool agree(const Detection& a, const Detection& b) const;
+  // A correction no larger than the drift the camera's path since the old keyframe can explain
+  // (loop_max_correction + loop_max_drift_rate * path, and the same for the angle): a match that
+  // would move the map by more is an aliased place (repeated tables, a similar wall), not a loop.
+  bool plausible(const Map& map, const Detection& d) const;
   // Pose graph and point correction; returns the graph's cost before and after.
   std::pair<double, double> correct(Map& map, const std::vector<Detection>& loops) const;
   // Merges the detection keyframe's points into the old points it matched; returns how many.

@@ -68,6 +68,7 @@ FrameResult Tracker::Impl::track(const RgbdInput& in) {
 
   // Match and optimise again: the local map (the covisible keyframes' points) with all matches.
   if (!trackLocalMap(cur, temporary, res)) return lostFrame(res, pred, "too few inliers", t0);
+  if (implausibleJump(cur, pred.T_cw)) return lostFrame(res, pred, "implausible jump", t0);
 
   updateMotionModel(cur, omega);
   if (needKeyFrame(cur, res.inliers)) insertKeyFrame(cur, res);
@@ -95,6 +96,16 @@ FrameResult Tracker::Impl::trackedFrame(Frame& cur, FrameResult& res, Clock::tim
   last = std::move(cur);
   res.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   return res;
+}
+
+bool Tracker::Impl::implausibleJump(const detail::Frame& cur, const Eigen::Isometry3d& predicted) const {
+  // The time since the last tracked frame; a sequence without usable stamps counts 30 Hz frames.
+  double dt = cur.t - last.t;
+  if (!(dt > 0)) dt = double(lostInRow + 1) / 30.0;
+  const Eigen::Isometry3d D = predicted * cur.T_cw.inverse();
+  const double deg = Eigen::AngleAxisd(D.linear()).angle() * 180.0 / 3.14159265358979323846;
+  const double metres = (cur.T_cw.inverse().translation() - predicted.inverse().translation()).norm();
+  return (opt.max_jump_rate > 0 && metres > opt.max_jump_rate * dt) || (opt.max_jump_rate_deg > 0 && deg > opt.max_jump_rate_deg * dt);
 }
 
 // A lost frame reports the prediction; the last frame stays the reference, the motion model is

@@ -108,7 +108,25 @@ void Tracker::Impl::localBundleAdjustment(Frame& cur, int kf) {
   lo.iterations = opt.local_ba_iterations;
   lo.chi2_mono = opt.pose.chi2_mono;
   lo.chi2_stereo = opt.pose.chi2_stereo;
+  // What the BA may move, to put back if it diverges: the keyframes' poses and the points.
+  std::vector<Eigen::Isometry3d> poses;
+  poses.reserve(map.keyframes.size());
+  for (const KeyFrame& k : map.keyframes) poses.push_back(k.T_cw);
+  std::vector<Eigen::Vector3d> points;
+  points.reserve(map.points.size());
+  for (const MapPoint& p : map.points) points.push_back(p.X);
   detail::localBundleAdjustment(map, kf, cam, invSigma2, opt.extractor.scale, opt.extractor.levels, lo);
+  // A local BA refines by millimetres; one that moves the new keyframe farther than a frame's
+  // plausible jump (max_jump_rate over one 30 Hz frame) has diverged on a weak configuration (few
+  // points, most of them far): its result is dropped.
+  const Eigen::Isometry3d D = poses[std::size_t(kf)] * map.keyframes[std::size_t(kf)].T_cw.inverse();
+  const double moved = (map.keyframes[std::size_t(kf)].T_cw.inverse().translation() - poses[std::size_t(kf)].inverse().translation()).norm();
+  const double turned = Eigen::AngleAxisd(D.linear()).angle() * 180.0 / 3.14159265358979323846;
+  if ((opt.max_jump_rate > 0 && moved > opt.max_jump_rate / 30.0) || (opt.max_jump_rate_deg > 0 && turned > opt.max_jump_rate_deg / 30.0)) {
+    for (std::size_t k = 0; k < poses.size(); ++k) map.keyframes[k].T_cw = poses[k];
+    for (std::size_t i = 0; i < points.size(); ++i) map.points[i].X = points[i];
+    ++stats.local_ba_dropped;
+  }
   stats.local_ba_ms_total += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - b0).count();
   ++stats.local_ba_runs;
   // The frame is the keyframe: it takes the corrected pose (the motion model keeps its step).
@@ -153,6 +171,11 @@ void Tracker::Impl::closeLoop(Frame& f, int kf, FrameResult& res) {
   const detail::LoopReport r = loopCloser.process(map, kf, *reloc, detail::mix(seed ^ detail::mix(std::uint64_t(kf) + 0x4C4F4F50ull)));
   stats.loops_detected += r.detected;
   res.loop_detected = r.detected;
+  if (r.detected) {
+    res.loop_keyframe = r.match;
+    res.loop_correction_m = r.correction_m;
+    res.loop_correction_deg = r.correction_deg;
+  }
   if (r.closed || r.fused > 0) {
     const KeyFrame& k = map.keyframes[std::size_t(kf)];
     f.T_cw = k.T_cw;
@@ -164,9 +187,6 @@ void Tracker::Impl::closeLoop(Frame& f, int kf, FrameResult& res) {
   if (r.closed) {
     ++stats.loop_closures;
     res.loop_closed = true;
-    res.loop_keyframe = r.match;
-    res.loop_correction_m = r.correction_m;
-    res.loop_correction_deg = r.correction_deg;
   }
   stats.loop_ms_total += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }

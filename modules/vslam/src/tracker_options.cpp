@@ -89,6 +89,8 @@ TrackerOptions TrackerOptions::loadFrom(ConfigSection& s) {
   o.local_ba_keyframes = int(s.integer("local_ba_keyframes", o.local_ba_keyframes, 1, 1000));
   o.local_ba_iterations = int(s.integer("local_ba_iterations", o.local_ba_iterations, 1, 100));
   o.map_point_culling = s.flag("map_point_culling", o.map_point_culling);
+  o.max_jump_rate = s.number("max_jump_rate", o.max_jump_rate, NumberRule::atLeast(0));
+  o.max_jump_rate_deg = s.number("max_jump_rate_deg", o.max_jump_rate_deg, NumberRule::atLeast(0));
   o.lost_reset_frames = int(s.integer("lost_reset_frames", o.lost_reset_frames, 1, 100000));
   RelocalizationOptions& r = o.reloc;
   r.vocabulary = int(s.integer("reloc_vocabulary", r.vocabulary, 16, 65536));
@@ -108,6 +110,10 @@ TrackerOptions TrackerOptions::loadFrom(ConfigSection& s) {
   c.consistency_window = int(s.integer("loop_consistency_window", c.consistency_window, 1, 100));
   c.consistency_distance = s.number("loop_consistency_distance", c.consistency_distance, pos);
   c.consistency_angle_deg = s.number("loop_consistency_angle_deg", c.consistency_angle_deg, NumberRule::between(0.01, 180));
+  c.max_correction = s.number("loop_max_correction", c.max_correction, NumberRule::atLeast(0));
+  c.max_drift_rate = s.number("loop_max_drift_rate", c.max_drift_rate, NumberRule::atLeast(0));
+  c.max_correction_deg = s.number("loop_max_correction_deg", c.max_correction_deg, NumberRule::between(0, 180));
+  c.max_drift_rate_deg = s.number("loop_max_drift_rate_deg", c.max_drift_rate_deg, NumberRule::atLeast(0));
   c.edge_min_shared = int(s.integer("loop_edge_min_shared", c.edge_min_shared, 1, 100000));
   c.loop_edge_weight = s.number("loop_edge_weight", c.loop_edge_weight, pos);
   c.pose_graph_iterations = int(s.integer("loop_pose_graph_iterations", c.pose_graph_iterations, 1, 1000));

@@ -67,9 +67,9 @@ struct FrameResult {
   bool initialized_map = false;           // this frame started a (new) map
   bool relocalized = false;               // this frame was relocalised in the atlas (state ok)
   int reloc_candidates = 0;               // keyframes tried by the relocalisation this frame
-  // Loop closing (this frame's keyframe; docs/tracker.md "Loop closing"): a verified loop candidate,
-  // and whether the map was corrected (then T_wc is the corrected pose), the old keyframe matched
-  // and the size of the correction.
+  // Loop closing (this frame's keyframe; docs/tracker.md "Loop closing"): a verified loop candidate
+  // (the old keyframe matched and the size of the correction it implies), and whether the map was
+  // corrected (then T_wc is the corrected pose).
   bool loop_detected = false, loop_closed = false;
   int loop_keyframe = -1;
   double loop_correction_m = 0, loop_correction_deg = 0;
@@ -88,6 +88,7 @@ struct TrackerStats {
   std::size_t keyframes = 0, map_points = 0, maps_started = 0;
   double local_ba_ms_total = 0;
   std::size_t local_ba_runs = 0;
+  std::size_t local_ba_dropped = 0;       // local BAs whose result was dropped (diverged: moved the new keyframe too far)
   std::size_t relocalizations = 0;        // frames relocalised in the atlas
   std::size_t reloc_attempts = 0;         // frames on which relocalisation was tried
   std::size_t loops_detected = 0;         // keyframes with a verified loop candidate

@@ -39,6 +39,13 @@ struct LoopClosingOptions {
   int consistency_window = 2;
   double consistency_distance = 0.05;   // (m)
   double consistency_angle_deg = 2.0;   // (deg)
+  // A loop whose correction exceeds what drift along the camera's path since the old keyframe can
+  // explain is refused (an aliased place): at most max_correction + max_drift_rate * path (m), and
+  // max_correction_deg + max_drift_rate_deg * path (deg), path in metres.
+  double max_correction = 0.15;         // (m)
+  double max_drift_rate = 0.02;         // (m per m of path)
+  double max_correction_deg = 3.0;      // (deg)
+  double max_drift_rate_deg = 0.1;      // (deg per m of path)
   int edge_min_shared = 100;     // shared points for a covisibility edge of the pose graph
   // Information weight of a loop edge (the others: 1). The RANSAC + BA pose is good to about a
   // centimetre while the chain has drifted by decimetres: the loop edges are near-hard constraints.
@@ -79,6 +86,12 @@ struct TrackerOptions {
   int min_inliers = 20;             // fewer inliers after the local-map optimisation: lost
   int min_features = 50;            // fewer ORB features: lost (no texture)
   int min_depth_features = 30;      // fewer features with a depth reading: lost (no depth)
+  // A pose farther from the prediction (the motion model, or the last pose after a lost frame) than
+  // these rates times the time since the last tracked frame is a wrong solution (an aliased view
+  // matched), not motion: the frame is lost. At 30 Hz: 15 cm and 10 degrees a frame, where a car or
+  // a hand-held camera moves millimetres and a degree or two. 0: no check.
+  double max_jump_rate = 4.5;       // (m/s)
+  double max_jump_rate_deg = 300;   // (deg/s)
 
   // Keyframes (ORB-SLAM criteria).
   double close_depth = 3.0;         // (m) "close" points: created from depth and counted below
