@@ -73,6 +73,8 @@ const CameraPoseEstimate& VisualLocalizer::addFrame(const render::RgbdFrame& fra
   if (e.ok) im.tracked.push_back({render::kSimulationEpoch + frame.timestamp, r.T_wc});
   if (r.relocalized && first_relocalized_ < 0) first_relocalized_ = long(estimates_.size());
   relocalizations_ += r.relocalized ? 1 : 0;
+  if (r.loop_detected)
+    loop_events_.push_back({e.t, r.reference_keyframe, r.loop_keyframe, r.loop_correction_m, r.loop_correction_deg, r.loop_closed});
   const bool wasTracking = !estimates_.empty() && estimates_.back().ok;
   if (!e.ok && wasTracking) {
     ++lost_episodes_;

@@ -20,6 +20,14 @@ class Atlas;
 namespace lightnav::nav {
 
 // The tracker's estimate from one frame.
+// A loop the tracker found (a verified match of a new keyframe with an old one), closed or not.
+struct LoopEvent {
+  double t = 0;                 // capture time of the frame whose keyframe found it (s)
+  int keyframe = -1, matched_keyframe = -1;
+  double correction_m = 0, correction_deg = 0;  // how far the loop says the keyframe is off
+  bool closed = false;          // the map was corrected (two agreeing detections)
+};
+
 struct CameraPoseEstimate {
   double t = 0;        // capture time (s, simulated)
   bool ok = false;     // tracked (false: lost; the pose is then the tracker's motion prediction)
@@ -57,6 +65,7 @@ class VisualLocalizer {
   // The tracker's loop closing so far: keyframes with a verified loop candidate, map corrections.
   std::size_t loopDetections() const;
   std::size_t loopClosures() const;
+  const std::vector<LoopEvent>& loopEvents() const { return loop_events_; }
   // The tracker's map so far as an atlas.
   vslam::Atlas atlas() const;
   // estimates() with each tracked frame's poses re-derived from its keyframe anchor in `atlas` (this
@@ -71,6 +80,7 @@ class VisualLocalizer {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::vector<CameraPoseEstimate> estimates_;
+  std::vector<LoopEvent> loop_events_;
   long first_relocalized_ = -1;
   bool map_restarted_ = false;  // the tracker started a new map after the first: poses in an unknown frame
   std::size_t relocalizations_ = 0, lost_episodes_ = 0;
