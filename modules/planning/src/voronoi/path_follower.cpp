@@ -47,7 +47,10 @@ ControlOutput PathFollower::compute(const ControlInput& in) {
   const Vec2 d = pointAt(arc_[progress_] + o_.lookahead) - p;
   const double alpha = wrapToPi(std::atan2(d.y, d.x) - in.pose.theta);
   if (std::abs(alpha) > deg2rad(o_.turn_in_place_deg)) {
-    out.omega = std::clamp(o_.turn_gain * alpha, -lim.omega_max, lim.omega_max);
+    // Nearly behind the car the bearing's sign flips from cycle to cycle: keep the way it turns.
+    const bool behind = std::abs(alpha) > deg2rad(160) && in.last_omega != 0 && in.last_v == 0;
+    const double turn = behind ? std::copysign(std::abs(alpha), in.last_omega) : alpha;
+    out.omega = std::clamp(o_.turn_gain * turn, -lim.omega_max, lim.omega_max);
     return out;
   }
   const double to_goal = (p - problem_.goal).norm();
