@@ -139,11 +139,12 @@ py table "$tables/teb-quadrant.md" teb-loop "$out/teb-quadrant/*"
 py table "$tables/atlas-quadrant.md" mapping "quadrant route=$out/atlas-quadrant"
 
 if ((full)); then
-  step "whole-room mapping drive, loop closing on (default) and off"
+  step "whole-room mapping drive: exploring (default), loop closing off, the fixed route"
   /usr/bin/time -v $L map scenarios/paper_room.ini --out "$out/atlas-room" 2>"$out/atlas-room.log"
   $L map scenarios/paper_room.ini --set vslam.loop_closing=false --out "$out/atlas-room-noloop" 2>"$out/atlas-room-noloop.log" || true
-  py table "$tables/mapping-room.md" mapping "default route, loop closing on (default)=$out/atlas-room" \
-    "default route, loop closing off=$out/atlas-room-noloop"
+  $L map scenarios/paper_room.ini --set mapping.strategy=route --out "$out/atlas-room-route" 2>"$out/atlas-room-route.log" || true
+  py table "$tables/mapping-room.md" mapping "exploring, loop closing on (default)=$out/atlas-room" \
+    "exploring, loop closing off=$out/atlas-room-noloop" "the fixed route (strategy = route)=$out/atlas-room-route"
   grep -E "Maximum resident|Elapsed" "$out/atlas-room.log" >"$out/atlas-room-time.txt" || true
 
   step "TEB on the camera's pose in the whole-room atlas"

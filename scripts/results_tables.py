@@ -123,14 +123,43 @@ def make_mapping(*runs):
         label, d = r.split("=", 1)
         m = load(os.path.join(d, "metrics.json"))
         g = lambda k, f="{:.3f}": "n/a" if m.get(k) is None else f.format(m[k])
-        rows.append([label, m["reason"], f"{m['waypoints_reached']} of {m['waypoints']}", m["collisions"], m["frames"],
+        how = (f"explored, {m['goals_reached'] + m['goals_given_up']} goals ({m['exploration_end']})"
+               if m.get("strategy") == "explore" else f"{m['waypoints_reached']} of {m['waypoints']} waypoints")
+        rows.append([label, m["reason"], how, g("sim_time_s", "{:.0f}"), m["collisions"], m["frames"],
                      m["lost_frames"], m["atlas_keyframes"], g("path_length_m", "{:.1f}"), cm(m["ate_rmse_m"]),
                      cm(m["map_ate_rmse_m"]), cm(m["max_pose_error_m"]), g("occupied_iou"), g("coverage"), m["obstacles_found"],
                      cm(m["max_centre_error_m"]), cm(m["max_size_error_m"]), m["loop_closures"], g("wall_time_s", "{:.0f}"),
                      g("real_time_factor", "{:.2f}")])
-    return table(["drive", "reason", "waypoints", "collisions", "frames", "lost frames", "atlas keyframes", "path (m)",
+    return table(["drive", "reason", "how", "simulated (s)", "collisions", "frames", "lost frames", "atlas keyframes", "path (m)",
                   "tracker ATE (cm)", "frames at anchors ATE (cm)", "max pose error (cm)", "occupied IoU", "coverage", "rectangles",
                   "max centre error (cm)", "max size error (cm)", "loop closures", "wall (s)", "real-time factor"], rows)
+
+
+def make_explore_rooms(pattern):
+    """pattern: a glob of lightnav map output dirs (one per random room): a row per room and the
+    share of rooms meeting each bar."""
+    import glob
+    import statistics
+    dirs = sorted(d for d in glob.glob(pattern) if os.path.exists(os.path.join(d, "metrics.json")))
+    rows, ms = [], []
+    for d in dirs:
+        m = load(os.path.join(d, "metrics.json"))
+        ms.append(m)
+        rows.append([m["scenario"], m["reason"], m["exploration_end"] or "-", f"{m['sim_time_s']:.0f}", f"{m['wall_time_s']:.0f}",
+                     f"{m['coverage']:.3f}", f"{m['occupied_iou']:.3f}", m["obstacles_found"], cm(m["map_ate_rmse_m"]),
+                     cm(m["ate_rmse_m"]), m["loop_closures"], m["collisions"]])
+    out = table(["room", "reason", "exploring ended", "simulated (s)", "wall (s)", "coverage", "occupied IoU", "rectangles",
+                 "map ATE (cm)", "tracker ATE (cm)", "loops closed", "collisions"], rows)
+    if ms:
+        n = len(ms)
+        complete = sum(m["coverage"] >= 0.95 for m in ms)
+        both = sum(m["coverage"] >= 0.95 and m["occupied_iou"] >= 0.85 for m in ms)
+        out += (f"\n{n} rooms: {complete} complete (coverage >= 0.95), {both} also with occupied IoU >= 0.85; "
+                f"{sum(m['reason'] == 'done' for m in ms)} exit 0; map ATE median {100 * statistics.median(m['map_ate_rmse_m'] for m in ms):.2f} cm; "
+                f"simulated time median {statistics.median(m['sim_time_s'] for m in ms):.0f} s, wall / simulated median "
+                f"{statistics.median(m['wall_time_s'] / m['sim_time_s'] for m in ms if m['sim_time_s'] > 0):.2f}; "
+                f"{sum(m['collisions'] for m in ms)} collisions.\n")
+    return out
 
 
 # --- Google Benchmark JSON ------------------------------------------------------------------------
@@ -322,6 +351,7 @@ MAKERS = {
     "vslam-loop": make_vslam_loop,
     "teb-loop": make_teb_loop,
     "mapping": make_mapping,
+    "explore-rooms": make_explore_rooms,
     "planning": make_planning,
     "render": make_render,
     "tracker": make_tracker,

@@ -5,6 +5,7 @@
 #include "cli_args.h"
 #include "commands.h"
 #include "lightnav/common/error.h"
+#include "lightnav/studies/exploration.h"
 #include "lightnav/studies/mapping_drive.h"
 #include "lightnav/studies/mapping_route.h"
 #include "lightnav/report/map_outputs.h"
@@ -32,11 +33,12 @@ int mapCommand(const std::vector<std::string>& argv) {
   const Args args(argv, "map", specs);
   if (args.has("help")) {
     std::cout << "usage: lightnav map SCENARIO.ini [options]\n"
-                 "Drives the car along the [mapping] route (default: a loop along the walls, then lanes across the\n"
-                 "room, each left onto the loop the way the loop went, so loops close) on the camera tracker's pose\n"
-                 "and builds the map from the camera's depth at the estimated poses: grid.pgm + grid.yaml (ROS\n"
+                 "Explores the room (default): drives on the camera tracker's pose to the frontiers of the map built so\n"
+                 "far, planned on that map only, until no frontier is worth a drive ([mapping] explore_time at most);\n"
+                 "or, with [mapping] strategy = route, along the [mapping] route (default: a loop along the walls, then\n"
+                 "lanes across the room). Builds the map from the camera's depth at the estimated poses: grid.pgm + grid.yaml (ROS\n"
                  "map_server), grid.gridmap (MRPT), costmap.png, obstacles.csv, route.csv, trajectory.csv, map.png,\n"
-                 "metrics.json. Exit 0: route done and the map complete (coverage >= [mapping] min_coverage); 3: not\n"
+                 "metrics.json. Exit 0: the drive done and the map complete (coverage >= [mapping] min_coverage); 3: not\n"
                  "(reason incomplete, collision or lost in metrics.json; the files are written all the same); 2: bad input.\n\n"
               << optionsHelp(specs);
     return 0;
@@ -45,32 +47,48 @@ int mapCommand(const std::vector<std::string>& argv) {
   const world::Scenario s = loadScenarioFromArgs(args.positional()[0], args);  // --seed, --set
   ConfigSection section = s.config.section("mapping");
   const studies::MappingRouteOptions routeOptions = studies::MappingRouteOptions::readFrom(section, s);
+  const studies::ExplorationOptions exploration = studies::ExplorationOptions::readFrom(section);
   const mapping::MappingOptions options = mapping::MappingOptions::loadFrom(section);
-  const std::vector<Vec2> route = studies::mappingRoute(s, routeOptions);
-  if (route.empty()) throw Error(s.source + ": [mapping] the default route has no free waypoint (set route = x1 y1 ...)");
+  const bool explore = routeOptions.strategy == studies::MappingRouteOptions::Strategy::Explore;
+  const std::vector<Vec2> route = explore ? std::vector<Vec2>{} : studies::mappingRoute(s, routeOptions);
+  if (!explore && route.empty())
+    throw Error(s.source + ": [mapping] the default route has no free waypoint (set route = x1 y1 ...)");
   const std::string dir = args.value("out").value_or("runs/" + s.name + "-map");
   checkOutputDirUsable(dir);
 
   studies::MappingDriveResult r;
   {
-    ProgressBar bar(route.size());  // on a terminal only; its line ends before the summary
-    r = studies::runMappingDrive(s, options, route, [&](const studies::MappingProgress& p) {
-      char label[160];  // the bar shows the waypoints reached
-      std::snprintf(label, sizeof label, "%.0f s simulated, %zu frames, %zu lost", p.sim_time_s, p.frames, p.lost_frames);
-      bar.update(p.waypoint, label);
-    });
+    // On a terminal only; its line ends before the summary. Exploring: the bar is the time budget.
+    ProgressBar bar(explore ? std::size_t(exploration.time_budget) : route.size());
+    const auto show = [&](const studies::MappingProgress& p) {
+      char label[160];
+      if (explore)
+        std::snprintf(label, sizeof label, "%.0f s simulated, %d goals, %.1f m frontier left, %zu frames, %zu lost",
+                      p.sim_time_s, p.goals, p.frontier_m, p.frames, p.lost_frames);
+      else
+        std::snprintf(label, sizeof label, "%.0f s simulated, %zu frames, %zu lost", p.sim_time_s, p.frames, p.lost_frames);
+      bar.update(explore ? std::size_t(p.sim_time_s) : p.waypoint, label);
+    };
+    r = explore ? studies::runExplorationDrive(s, options, exploration, show)
+                : studies::runMappingDrive(s, options, route, show);
   }
   const report::MapResult m = report::evaluateMapDrive(s, r, options);
   // Only a complete map is a success: a drive that kept its tracker but left too much of the free
   // floor unseen ends as incomplete (exit 3), its files written all the same.
   if (r.reason == "done" && m.evaluation.coverage < routeOptions.min_coverage) r.reason = "incomplete";
   report::writeMapOutputs(dir, s, r, options, m);
+  char drive[96];
+  if (explore)
+    std::snprintf(drive, sizeof drive, "explored %.0f s (%s), %d goals", r.sim_time_s, r.exploration_end.c_str(),
+                  r.goals_reached + r.goals_given_up);
+  else
+    std::snprintf(drive, sizeof drive, "%d of %zu waypoints", r.waypoints_reached, route.size());
   char line[400];
   std::snprintf(line, sizeof line,
-                "lightnav: %s map: %s, %d of %zu waypoints, coverage %.3f, %zu frames (%zu lost), tracker ATE %.2f cm, "
+                "lightnav: %s map: %s, %s, coverage %.3f, %zu frames (%zu lost), %zu loops closed, tracker ATE %.2f cm, "
                 "%d collision(s) -> %s\n",
-                s.name.c_str(), r.reason.c_str(), r.waypoints_reached, route.size(), m.evaluation.coverage, r.frames,
-                r.lost_frames, r.ate_rmse_m * 100, r.collisions, dir.c_str());
+                s.name.c_str(), r.reason.c_str(), drive, m.evaluation.coverage, r.frames, r.lost_frames, r.loop_closures,
+                r.ate_rmse_m * 100, r.collisions, dir.c_str());
   std::cerr << line;
   return r.reason == "done" ? 0 : 3;
 }

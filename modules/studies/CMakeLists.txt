@@ -2,6 +2,6 @@
 # targets x planners, shards), the mapping drive and its route (`lightnav map`), and the export of a
 # recorded run to a TUM RGB-D folder.
 lightnav_add_module(studies
-  SOURCES src/scenario_sections.cpp src/bench_runner.cpp src/mapping_route.cpp src/mapping_drive.cpp src/tum_export.cpp
+  SOURCES src/scenario_sections.cpp src/bench_runner.cpp src/mapping_route.cpp src/mapping_session.cpp src/mapping_drive.cpp src/exploration.cpp src/exploration_drive.cpp src/tum_export.cpp
   PUBLIC_DEPS lightnav::rig lightnav::mapping lightnav::world
   PRIVATE_DEPS lightnav::nav lightnav::planning lightnav::render lightnav::vslam)

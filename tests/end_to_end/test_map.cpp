@@ -135,26 +135,70 @@ TEST(MapCommand, BadRoutesAreBadInput) {
   EXPECT_FALSE(pathExists(dir + "/c"));
 }
 
-// The mapping targets on the default route (the whole room, every lane both ways: 173 m,
-// 11700 frames; the tracker's poses only): all nine tables, each within 5 cm (centre) and 10 cm
-// (size) of the truth, the occupied cells' IoU with the true footprints at least 0.9. Measured
-// 2026-12-21: IoU 0.944, 2.0 cm, 6.0 cm (docs/mapping.md).
-TEST(MapCommand, DefaultRouteMapsTheWholeRoomWithinTheBounds) {
+// Exploring the paper room (the default strategy): the car knows nothing of the room but its walls,
+// plans only on what its camera mapped so far, and ends when no frontier is worth a drive. The map:
+// all nine tables, each within 5 cm (centre) and 10 cm (size) of the truth, the occupied cells' IoU
+// with the true footprints at least 0.9, complete (coverage >= 0.95).
+TEST(MapCommand, ExploringMapsTheWholeRoomWithinTheBounds) {
 #ifdef __SANITIZE_ADDRESS__
-  GTEST_SKIP() << "the whole-room drive takes about 3 minutes in Release, far longer under ASan+UBSan; "
+  GTEST_SKIP() << "the whole-room drive takes about 4 minutes in Release, far longer under ASan+UBSan; "
                   "the Release suite runs it";
 #endif
   const std::string dir = scratchDir("map_default") + "/m";
   auto m = completedMapDrive("", dir);
   ASSERT_FALSE(m.empty());
+  EXPECT_EQ(m["strategy"], "explore");
+  EXPECT_EQ(m["exploration_end"], "no_frontier");
   EXPECT_EQ(m["obstacles_found"], "9");
   EXPECT_GE(std::stod(m["occupied_iou"]), 0.9);
   EXPECT_GE(std::stod(m["coverage"]), 0.95);  // a complete map (exit 0)
   EXPECT_LE(std::stod(m["max_centre_error_m"]), 0.05);
   EXPECT_LE(std::stod(m["max_size_error_m"]), 0.10);
+  EXPECT_LT(std::stod(m["map_ate_rmse_m"]), 0.03);
+  EXPECT_TRUE(pathExists(dir + "/goals.csv"));
+  EXPECT_TRUE(pathExists(dir + "/loops.csv"));
+  EXPECT_FALSE(pathExists(dir + "/route.csv"));
   // The same from the obstacles file: one rectangle per table, where the table is.
   const std::vector<Rect> found = obstacleRows(readFile(dir + "/obstacles.csv"));
   EXPECT_EQ(found.size(), 9u);
   for (double tx : {-3.0, 0.0, 3.0})
     for (double ty : {-3.0, 0.0, 3.0}) expectTableMapped(found, tx, ty, 0.05, 0.10);
+}
+
+// A room with a corner fenced off (tests/data/scenarios/pocket_room.ini): the pocket's floor is
+// never seen and no path leads there; exploring ends by itself (no frontier worth a drive) long
+// before its time budget, with the reachable floor mapped.
+TEST(MapCommand, ExploringEndsInARoomWithAnUnreachablePocket) {
+#ifdef __SANITIZE_ADDRESS__
+  GTEST_SKIP() << "a 200 s exploring drive; the Release suite runs it";
+#endif
+  const std::string dir = scratchDir("map_pocket") + "/m";
+  const CliResult r = runLightnav("map " + std::string(LIGHTNAV_SOURCE_DIR) + "/tests/data/scenarios/pocket_room.ini --out " + dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto m = readFlatJson(dir + "/metrics.json");
+  EXPECT_EQ(m["reason"], "done");
+  EXPECT_EQ(m["exploration_end"], "no_frontier");
+  EXPECT_EQ(m["collisions"], "0");
+  EXPECT_LT(std::stod(m["sim_time_s"]), 600.0);
+  EXPECT_GE(std::stod(m["coverage"]), 0.95);
+  EXPECT_LT(std::stod(m["map_ate_rmse_m"]), 0.03);
+}
+
+// A drive that cannot map the room in its time budget is no success: exit 3, reason incomplete,
+// the files written all the same.
+TEST(MapCommand, AMapThatCannotBeCompletedExitsThree) {
+  const std::string dir = scratchDir("map_budget") + "/m";
+  const CliResult r = runLightnav("map " + kRoom + " --set mapping.explore_time=15 --out " + dir);
+  ASSERT_EQ(r.exit_code, 3) << r.err;
+  auto m = readFlatJson(dir + "/metrics.json");
+  EXPECT_EQ(m["reason"], "incomplete");
+  EXPECT_EQ(m["exploration_end"], "time_budget");
+  EXPECT_LT(std::stod(m["coverage"]), 0.95);
+  EXPECT_TRUE(pathExists(dir + "/grid.pgm"));
+  EXPECT_TRUE(pathExists(dir + "/atlas.bin"));
+  // Exploring takes no route: a route with strategy explore is bad input.
+  const CliResult bad = runLightnav("map " + kRoom + " --set mapping.strategy=explore --set \"mapping.route=-1.5 -4.25\" --out " + dir + "-bad");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("strategy"), std::string::npos) << bad.err;
+  EXPECT_FALSE(pathExists(dir + "-bad"));
 }

@@ -45,6 +45,12 @@ std::string mapMetricsJson(const world::Scenario& s, const studies::MappingDrive
   j.add("scenario", s.name)
       .add("seed", (long long)s.seed)
       .add("reason", r.reason)
+      .add("strategy", r.strategy)
+      .add("exploration_end", r.exploration_end)
+      .add("goals_reached", r.goals_reached)
+      .add("goals_given_up", r.goals_given_up)
+      .add("revisits", r.revisits)
+      .add("frontier_left_m", r.frontier_left_m)
       .add("waypoints", (long long)r.route.size())
       .add("waypoints_reached", r.waypoints_reached)
       .add("waypoints_skipped", r.waypoints_skipped)
@@ -120,9 +126,22 @@ void writeMapOutputs(const std::string& dir, const world::Scenario& s, const stu
   if (r.atlas) r.atlas->save(dir);
   mapping::writeCostmapImage(joinPath(dir, "costmap.png"), mapping::inflate(r.grid, options.costmap));
   writeFileAtomically(joinPath(dir, "obstacles.csv"), obstaclesCsv(found, options.circles));
-  CsvTable route({"waypoint", "x", "y"});
-  for (std::size_t i = 0; i < r.route.size(); ++i) route.row().cell(double(i)).cell(r.route[i].x).cell(r.route[i].y);
-  writeFileAtomically(joinPath(dir, "route.csv"), route.str());
+  if (r.strategy == "route") {
+    CsvTable route({"waypoint", "x", "y"});
+    for (std::size_t i = 0; i < r.route.size(); ++i) route.row().cell(double(i)).cell(r.route[i].x).cell(r.route[i].y);
+    writeFileAtomically(joinPath(dir, "route.csv"), route.str());
+  } else {
+    CsvTable goals({"t", "kind", "x", "y", "yaw_deg", "gain_m", "path_cost_m", "end"});
+    for (const auto& g : r.goals)
+      goals.row().cell(g.t).cell(g.kind).cell(g.pose.x).cell(g.pose.y).cell(rad2deg(g.pose.theta)).cell(g.gain_m)
+          .cell(g.path_cost_m).cell(g.end);
+    writeFileAtomically(joinPath(dir, "goals.csv"), goals.str());
+  }
+  CsvTable loops({"t", "keyframe", "matched_keyframe", "correction_m", "correction_deg", "closed"});
+  for (const auto& l : r.loops)
+    loops.row().cell(l.t).cell(double(l.keyframe)).cell(double(l.matched_keyframe)).cell(l.correction_m)
+        .cell(l.correction_deg).cell(l.closed ? 1.0 : 0.0);
+  writeFileAtomically(joinPath(dir, "loops.csv"), loops.str());
   writeFileAtomically(joinPath(dir, "trajectory.csv"), trajectoryCsv(r.trajectory, true));
   writeFileAtomically(joinPath(dir, "map.png"), mapPng(s, r, found));
   writeFileAtomically(joinPath(dir, "metrics.json"), mapMetricsJson(s, r, found, e));

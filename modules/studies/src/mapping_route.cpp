@@ -129,6 +129,9 @@ MappingRouteOptions MappingRouteOptions::readFrom(ConfigSection& sec, const worl
                             ") is inside an obstacle or closer than the car's safe radius to it or to a wall");
     o.route.push_back(p);
   }
+  const std::string strategy = sec.choice("strategy", o.route.empty() ? "explore" : "route", {"explore", "route"});
+  if (strategy == "explore" && !o.route.empty()) sec.fail("strategy", "explore takes no route (drop route, or set strategy = route)");
+  o.strategy = strategy == "explore" ? Strategy::Explore : Strategy::Route;
   return o;
 }
 

@@ -7,6 +7,7 @@
 #include "lightnav/planning/planner_registry.h"
 #include "lightnav/planning/scenario_sections.h"
 #include "lightnav/render/scenario_sections.h"
+#include "lightnav/studies/exploration.h"
 #include "lightnav/studies/mapping_route.h"
 
 namespace lightnav::studies {
@@ -17,6 +18,7 @@ std::vector<world::SectionOwner> scenarioSections() {
              // rejects the keys neither read).
              ConfigSection section = s.config.section("mapping");
              MappingRouteOptions::readFrom(section, s);
+             ExplorationOptions::readFrom(section);
              mapping::MappingOptions::loadFrom(section);
            }}};
 }

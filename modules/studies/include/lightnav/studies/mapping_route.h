@@ -17,6 +17,9 @@
 namespace lightnav::studies {
 
 struct MappingRouteOptions {
+  // How `lightnav map` drives: `explore` (frontier exploration, exploration.h; the default) or `route`
+  // (the waypoints below, or the default wall loop and lanes). Given waypoints imply `route`.
+  enum class Strategy { Explore, Route } strategy = Strategy::Explore;
   std::vector<Vec2> route;     // empty: the default route
   double route_margin = 0.75;  // (m) distance of the default loop from the walls
   double lane_spacing = 3.0;   // (m) distance between the default lanes
@@ -27,7 +30,7 @@ struct MappingRouteOptions {
   // can reach (mapping::MapEvaluation::coverage); below it the drive ends as `incomplete`.
   double min_coverage = 0.95;
 
-  // Reads route, route_margin, lane_spacing, closing_length from `section` ([mapping]; other keys are left to
+  // Reads strategy, route, route_margin, lane_spacing, closing_length, lane_passes, min_coverage from `section` ([mapping]; other keys are left to
   // mapping::MappingOptions). Throws lightnav::Error naming the key for a bad value.
   static MappingRouteOptions readFrom(ConfigSection& section, const world::Scenario& scenario);
 };

@@ -1,0 +1,101 @@
+#include "mapping_session.h"
+
+#include "lightnav/common/interrupt.h"
+#include "lightnav/mapping/grid_builder.h"
+#include "lightnav/render/camera_model.h"
+#include "lightnav/vslam/atlas.h"
+#include "lightnav/vslam/tracker_options.h"
+
+namespace lightnav::studies {
+
+mapping::MapExtent roomExtent(const world::Scenario& s, double margin) {
+  return {s.room.minX() - margin, -s.room.minX() + margin, -s.room.size_y / 2 - margin, s.room.size_y / 2 + margin};
+}
+
+namespace {
+
+// The scenario as the mapping drive's tracker sees it: loop closing on unless [vslam] sets it.
+world::Scenario withMappingDefaults(world::Scenario s) {
+  if (!s.config.has("vslam", "loop_closing")) s.config.set("vslam", "loop_closing", "true");
+  return s;
+}
+
+}  // namespace
+
+MappingSession::MappingSession(const world::Scenario& scenario, const mapping::MappingOptions& options,
+                               std::function<void(const render::RgbdFrame&, const nav::CameraPoseEstimate&)> onFrame)
+    : s_(withMappingDefaults(scenario)), options_(options), rig_(s_, true, true), t0_(std::chrono::steady_clock::now()) {
+  r_.reason = "done";
+  // Every tracked frame's depth (the pixels the grid reads) and its estimate's index: the grid is
+  // built after the drive, each frame at where the finished map puts it (finish()).
+  rig_.localized()->setTrackedFrameObserver(
+      [this, onFrame = std::move(onFrame)](const render::RgbdFrame& frame, const nav::CameraPoseEstimate& e) {
+        if (!e.ok) return;
+        kept_.emplace_back(mapping::subsampleDepth(frame, options_.grid.pixel_stride), rig_.localizer()->estimates().size() - 1);
+        if (onFrame) onFrame(kept_.back().first, e);
+      });
+}
+
+bool MappingSession::cycle(nav::Navigator& navigator, nav::NavStatus& status) {
+  throwIfInterrupted();
+  sim::Simulator& simulator = rig_.simulator();
+  const Pose2 truePose = simulator.carPose();
+  status = navigator.cycle();
+  const nav::CycleRecord& c = navigator.last();
+  r_.max_pose_error_m = std::max(r_.max_pose_error_m, (truePose.position() - c.state.pose.position()).norm());
+  r_.trajectory.push_back({c.state.t, truePose, c.v, c.omega, 0.0, simulator.clearance(), true, c.state.pose});
+  if (simulator.collisionCount() > 0 && s_.run.stop_on_collision) {
+    rig_.robot().stop();
+    r_.reason = "collision";
+    return false;
+  }
+  return true;
+}
+
+MappingDriveResult MappingSession::finish() {
+  sim::Simulator& simulator = rig_.simulator();
+  const nav::VisualLocalizer& localizer = *rig_.localizer();
+  r_.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+  r_.sim_time_s = simulator.time();
+  r_.real_time_factor = r_.wall_time_s > 0 ? r_.sim_time_s / r_.wall_time_s : 0.0;
+  r_.collisions = simulator.collisionCount();
+  r_.min_clearance_m = rig_.minClearance();
+  r_.frames = localizer.estimates().size();
+  r_.lost_frames = localizer.lostFrames();
+  r_.ate_rmse_m = rig_.trackerAteRmse();
+  r_.path_length_m = nav::drivenPathLength(r_.trajectory);
+  r_.loops_detected = localizer.loopDetections();
+  r_.loop_closures = localizer.loopClosures();
+  r_.loops = localizer.loopEvents();
+  auto atlas = std::make_shared<vslam::Atlas>(localizer.atlas());
+  const vslam::TrackerOptions trackerOptions = vslam::TrackerOptions::load(s_.config);
+  if (trackerOptions.loop.revisit_pass) {
+    const vslam::RevisitReport rv = atlas->closeRevisits(trackerOptions, s_.seed);
+    r_.revisit_detections = rv.detections, r_.revisit_loops = rv.confirmed, r_.revisit_points_fused = rv.fused;
+  }
+  const vslam::GlobalBaReport ba = atlas->globalBundleAdjustment();
+  // The grid: each kept frame at its keyframe anchor in the refined atlas (loop corrections and the
+  // full BA move the keyframes, and the frames with them; online poses would leave the frames mapped
+  // before a loop where the drift had put them), as the tracker's planar car pose with the camera's
+  // known mount, not its full camera pose: the car drives on the floor, and the tracker's small
+  // pitch, roll and height errors would lift the floor at 2-3 m range into the height band (1 degree:
+  // 4-5 cm), a grid occupied wall to wall (as the local obstacle layer, scenario_run.cpp).
+  const std::vector<nav::CameraPoseEstimate> anchored = localizer.reanchored(*atlas);
+  r_.map_ate_rmse_m = rig_.ateRmseOf(anchored);
+  mapping::GridBuilderOptions gridOptions = options_.grid;
+  gridOptions.pixel_stride = 1;  // the kept frames hold every pixel_stride-th pixel only
+  mapping::GridBuilder grid(roomExtent(s_, 0.2), gridOptions);
+  for (const auto& [frame, estimate] : kept_) {
+    grid.insert(frame, render::composeOnCar(anchored[estimate].car, frame.sensor_on_car));
+    ++r_.frames_mapped;
+  }
+  r_.grid = grid.grid();
+  r_.atlas_keyframes = atlas->keyframeCount();
+  r_.atlas_points = atlas->pointCount();
+  r_.ba_cost_before = ba.cost_before;
+  r_.ba_cost_after = ba.cost_after;
+  r_.atlas = std::move(atlas);
+  return std::move(r_);
+}
+
+}  // namespace lightnav::studies

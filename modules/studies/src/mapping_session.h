@@ -1,0 +1,44 @@
+#pragma once
+// (internal) What both mapping strategies share (mapping_drive.cpp's fixed route, exploration_drive.cpp's
+// frontiers): the simulated car on the tracker's pose, the tracked frames kept for the final grid, a
+// control cycle that records the run, and the end of the drive (the atlas refined, the grid built at
+// the refined poses).
+#include <chrono>
+#include <functional>
+#include <utility>
+#include <vector>
+
+#include "lightnav/mapping/mapping_options.h"
+#include "lightnav/nav/navigator.h"
+#include "lightnav/rig/simulated_rig.h"
+#include "lightnav/studies/mapping_drive.h"
+
+namespace lightnav::studies {
+
+// The room's inner faces grown by `margin` (m): what the grids cover.
+mapping::MapExtent roomExtent(const world::Scenario& s, double margin);
+
+class MappingSession {
+ public:
+  MappingSession(const world::Scenario& scenario, const mapping::MappingOptions& options,
+                 std::function<void(const render::RgbdFrame& subsampled, const nav::CameraPoseEstimate&)> onFrame = {});
+  const world::Scenario& scenario() const { return s_; }
+  nav::RobotInterface& robot() { return rig_.robot(); }
+  rig::SimulatedRig& rig() { return rig_; }
+  // One navigator cycle, recorded; false when the drive must end (a collision with stop_on_collision:
+  // result().reason is then "collision").
+  bool cycle(nav::Navigator& navigator, nav::NavStatus& status);
+  MappingDriveResult& result() { return r_; }
+  // The drive is over: the atlas refined, the grid built at the refined poses, the metrics filled.
+  MappingDriveResult finish();
+
+ private:
+  world::Scenario s_;
+  mapping::MappingOptions options_;
+  MappingDriveResult r_;
+  rig::SimulatedRig rig_;
+  std::vector<std::pair<render::RgbdFrame, std::size_t>> kept_;  // subsampled depth, estimate index
+  std::chrono::steady_clock::time_point t0_;
+};
+
+}  // namespace lightnav::studies
