@@ -83,8 +83,9 @@ std::optional<std::vector<Vec2>> gridRoute(const GridRouteRequest& r) {
   Grid g(r);
   const int sx = g.cellX(r.start.x), sy = g.cellY(r.start.y), gx = g.cellX(r.goal.x), gy = g.cellY(r.goal.y);
   if (!g.inside(sx, sy) || !g.inside(gx, gy)) return std::nullopt;
-  freeAround(g, r.start, 1.5 * g.res());
-  freeAround(g, r.goal, 1.5 * g.res());
+  const double freeRadius = std::max(1.5 * g.res(), r.free_radius);
+  freeAround(g, r.start, freeRadius);
+  freeAround(g, r.goal, freeRadius);
   // Search state for the cells the search reaches only (zeroed pages from calloc cost nothing until
   // touched): cost is stored plus one so 0 means unvisited, parent plus one so 0 means none.
   const std::size_t n = g.cells();
@@ -145,7 +146,9 @@ std::optional<std::vector<Vec2>> gridRoute(const GridRouteRequest& r) {
   return route;
 }
 
-RouteCarrot::RouteCarrot(std::vector<Vec2> route) : route_(std::move(route)) {}
+RouteCarrot::RouteCarrot(std::vector<Vec2> route) : route_(std::move(route)) {
+  if (!route_.empty()) projection_ = route_.front();  // remaining() before the first carrot()
+}
 
 Vec2 RouteCarrot::carrot(const Vec2& car, double lookahead) {
   if (route_.empty()) return car;

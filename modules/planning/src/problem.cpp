@@ -14,6 +14,7 @@ const char* toString(PlanStatus s) {
     case PlanStatus::Timeout: return "timeout";
     case PlanStatus::Infeasible: return "infeasible";
     case PlanStatus::Failed: return "failed";
+    case PlanStatus::NoPath: return "no_path";
   }
   return "failed";
 }

@@ -17,7 +17,15 @@ class CbfPlanner : public GlobalPlanner {
   PlanResult plan(const PlanningProblem& problem) override {
     const auto t0 = std::chrono::steady_clock::now();
     ClfCbfController controller(o_, problem);
-    PlanResult r = rollout(controller, problem, RolloutOptions{o_.dt});
+    PlanResult r;
+    if (controller.noPath()) {
+      // Not even the geometry the barriers enforce leaves a way: known before any step is rolled out.
+      r.status = PlanStatus::NoPath;
+      r.message = "no route to the goal around the SRP circles grown by what the barriers enforce";
+      r.trajectory.push_back({0.0, problem.start, 0.0, 0.0});
+    } else {
+      r = rollout(controller, problem, RolloutOptions{o_.dt});
+    }
     r.plan_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return r;
   }

@@ -19,6 +19,9 @@ struct GridRouteRequest {
   RoomBounds room;
   double wall_margin = 0.25;    // blocked band along the walls (m)
   double resolution = 0.1;      // cell size (m)
+  // Cells within max(1.5 cells, free_radius) of the start and the goal are free, so a start or goal
+  // inside the grown part of a circle can still leave it (m).
+  double free_radius = 0.0;
 };
 
 // The route as a polyline from start to goal, or nullopt if the goal cannot be reached on the grid.

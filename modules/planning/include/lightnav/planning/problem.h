@@ -49,8 +49,11 @@ struct TrajectorySample {
   double v = 0, omega = 0;        // command applied from this state (m/s, rad/s)
 };
 
-enum class PlanStatus { Reached, Deadlock, Timeout, Infeasible, Failed };
-const char* toString(PlanStatus s);  // "goal" | "deadlock" | "timeout" | "infeasible" | "failed"
+// NoPath: the planner proved before driving that no route reaches the goal (for cbf: none on the
+// geometry its barriers enforce); Deadlock: it stalled on the way.
+enum class PlanStatus { Reached, Deadlock, Timeout, Infeasible, Failed, NoPath };
+// "goal" | "deadlock" | "timeout" | "infeasible" | "failed" | "no_path"
+const char* toString(PlanStatus s);
 
 struct PlanResult {
   PlanStatus status = PlanStatus::Failed;

@@ -48,8 +48,18 @@ struct CbfOptions {
   // of obstacle clusters; "none" aims the CLF straight at the target (the paper's).
   std::string guide = "grid";
   double guide_resolution = 0.1;  // route grid cell (m)
-  double guide_margin = 0.1;      // extra clearance of the route beyond the grown circles (m)
+  // The route is searched on the geometry the barriers enforce: the SRP circles and the walls' r_s
+  // margin grown by the look-ahead inflation. It prefers `guide_margin` more clearance than that and
+  // accepts less (half, then none) only where no route keeps it; with none on the enforced geometry
+  // itself (searched on cells half as large, so a gap the barrier passes is not lost between cell
+  // centres) the goal has no path: the plan's status is no_path.
+  double guide_margin = 0.1;      // preferred clearance of the route beyond the enforced circles (m)
   double guide_lookahead = 1.0;   // distance of the sub-goal ahead along the route (m)
+  // A stall: the route length left plus the turn still to make toward the sub-goal (at v_max /
+  // omega_max metres per radian) has not shrunk by 2 cm for `guide_stall_time`. The controller then
+  // blocks the narrowest place of the route just ahead (the gap it stalls in front of) and searches
+  // the route again from where the car is, around that place (another homotopy class); 0: never.
+  double guide_stall_time = 1.5;  // (s)
   double final_turn_gain = 1.5;  // in-place turn to a target heading: omega = gain * error (1/s)
 
   // Reads and validates [planner.cbf] (unknown keys are errors).

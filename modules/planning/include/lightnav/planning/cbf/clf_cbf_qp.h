@@ -23,8 +23,14 @@ class ClfCbfController : public Controller {
  public:
   ClfCbfController(const CbfOptions& options, const PlanningProblem& problem);
   ControlOutput compute(const ControlInput& in) override;
-  // With a guide route: the route length left (so going round a cluster counts as progress).
+  // With a guide route: the route length left (so going round a cluster counts as progress), plus
+  // the turn still to make toward the sub-goal at v_max / omega_max metres per radian (so turning in
+  // place counts too), continuous over re-routes.
   std::optional<double> distanceToGo(const Pose2& pose) const override;
+  // guide = grid found no route on the geometry the barriers enforce: the goal has no path.
+  bool noPath() const { return no_path_; }
+  // How often a stall made the controller block a gap and search the route again.
+  int reroutes() const { return reroutes_; }
   // The barriers that entered the last QP (for diagnostics and tests).
   const std::vector<LieTerm>& lastBarriers() const { return barriers_; }
   // The sub-goal route (empty with guide = none, or when no route was found).
@@ -32,6 +38,13 @@ class ClfCbfController : public Controller {
 
  private:
   void collectBarriers(const Pose2& s);
+  // The guide route from `from` on the enforced geometry plus `blocked_` (tried at the preferred
+  // margin first, then at half of it, then on the enforced geometry itself); nullopt if none.
+  std::optional<std::vector<Vec2>> searchRoute(const Vec2& from, const std::vector<Circle>& blocked) const;
+  // Blocks the narrowest place of the route ahead of the car and re-routes; false if no other route.
+  bool rerouteAround(const Pose2& pose);
+  // The turn from the heading to the sub-goal, measured with `branch`, as metres at v_max / omega_max.
+  double turnToGo(const Pose2& pose, double branch) const;
   QpSolution solveAt(const Pose2& s, const Vec2& aim, const ControlInput& in, double branch);
   CbfOptions o_;
   PlanningProblem problem_;
@@ -44,6 +57,14 @@ class ClfCbfController : public Controller {
   // +-2 pi): when a barrier blocks the turn the CLF asks for, the car commits to turning the other way.
   double branch_ = 0.0;
   RouteCarrot carrot_;
+  bool no_path_ = false;
+  Vec2 aim_;                        // the sub-goal of the last compute()
+  bool has_aim_ = false;
+  std::vector<Circle> blocked_;     // places a stall closed to the route
+  double progress_offset_ = 0;      // distanceToGo's shift at the re-routes (m)
+  double stall_best_ = 0, stall_since_ = 0;
+  bool stall_started_ = false;
+  int reroutes_ = 0;
 };
 
 }  // namespace lightnav::planning
