@@ -115,12 +115,21 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
   const bool located = !atlas || relocalizeAtStart(robot, simulator, s, r);
   if (atlas && located) r.problem.start = robot.state().pose;
   nav::NavStatus status = located ? nav::NavStatus::Running : nav::NavStatus::Lost;
-  bool collided = false;
+  bool collided = false, noPath = false;
   std::unique_ptr<planning::Controller> controller;
   std::optional<nav::Navigator> navigator;
   if (located) {
     r.plan = planner->plan(r.problem);
     r.plan_time_ms = r.plan.plan_time_ms;
+    // A planner that proved the goal unreachable: the car does not start (reason no_path).
+    noPath = r.plan.status == planning::PlanStatus::NoPath;
+    if (noPath) {
+      const Pose2 p = simulator.carPose();
+      r.trajectory.push_back({simulator.time(), p, 0.0, 0.0, planning::minSrpBarrier(r.srp_circles, p.position()),
+                              simulator.clearance(), false, {}});
+    }
+  }
+  if (located && !noPath) {
     const nav::VisualLocalizer* loc = rig.localizer();
     auto sigma = [loc]() { return loc && loc->hasEstimate() ? loc->latest().sigma_xy : 0.0; };
     controller = localPlanner->makeController({r.problem, r.plan, *planner, layer.get(), sigma});
@@ -133,7 +142,7 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
     }
     navigator.emplace(robot, *controller, r.problem, navOptions);
   }
-  while (status == nav::NavStatus::Running) {
+  while (status == nav::NavStatus::Running && !noPath) {
     throwIfInterrupted();
     const Pose2 truePose = simulator.carPose();  // at the cycle's start, where the robot's state is read
     status = navigator->cycle();
@@ -184,7 +193,7 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
   r.collisions = simulator.collisionCount();
   r.collisions_while_moving = simulator.collisionsWhileMovingCount();
   r.goal_reached = status == nav::NavStatus::GoalReached && !collided;
-  r.reason = collided ? "collision" : toString(status);
+  r.reason = collided ? "collision" : noPath ? planning::toString(planning::PlanStatus::NoPath) : toString(status);
   r.time_to_goal_s = r.goal_reached ? simulator.time() : std::numeric_limits<double>::quiet_NaN();
   r.path_length_m = nav::drivenPathLength(r.trajectory);
   r.omega = nav::omegaStats(r.trajectory);
