@@ -67,6 +67,8 @@ if ((full)); then
   py table "$tables/random-rooms.md" bench-planners "$out/study_random/bench.md"
   $L bench --random 200 --seed 1 --tables 9 --planners cbf --set planner.cbf.guide=none --out "$out/study_random_noguide" 2>"$out/study_random_noguide.log"
   py table "$tables/random-rooms-noguide.md" bench-planners "$out/study_random_noguide/bench.md"
+  $L bench --random 100 --seed 202 --tables 16 --density 0.13 --planners cbf --out "$out/study_random_dense" 2>"$out/study_random_dense.log"
+  py table "$tables/random-rooms-dense.md" bench-planners "$out/study_random_dense/bench.md"
 
   step "scaling study"
   $B/scaling/scaling_study --rooms 5 --png "$out/scaling.png" >"$out/scaling.txt"
