@@ -149,6 +149,13 @@ if ((full)); then
     "exploring, loop closing off=$out/atlas-room-noloop" "the fixed route (strategy = route)=$out/atlas-room-route"
   grep -E "Maximum resident|Elapsed" "$out/atlas-room.log" >"$out/atlas-room-time.txt" || true
 
+  step "exploring random rooms held out from tuning (seed 9000)"
+  $L generate --random 8 --seed 9000 --out "$out/explore-rooms" >/dev/null
+  for f in "$out"/explore-rooms/random_9000_*.ini; do
+    $L map "$f" --out "$out/explore-rooms/$(basename "$f" .ini)-map" 2>>"$out/explore-rooms.log" || true
+  done
+  py table "$tables/explore-rooms.md" explore-rooms "$out/explore-rooms/*-map"
+
   step "TEB on the camera's pose in the whole-room atlas"
   teb_runs "$out/atlas-room" "$out/teb-room"
   py table "$tables/teb-room.md" teb-loop "$out/teb-room/*"

@@ -208,14 +208,17 @@ std::optional<ExplorationGoal> Explorer::refresh(const mapping::OccupancyGrid& g
 }
 
 std::optional<ExplorationGoal> Explorer::cheapestOf(const mapping::OccupancyGrid& grid, const Pose2& car,
-                                                    const std::vector<Pose2>& poses, double tolerance) const {
+                                                    const std::vector<Pose2>& poses, double tolerance,
+                                                    const std::vector<double>& credit) const {
   const Workspace w = workspace(grid, &car);
   const mapping::CostmapPaths& paths = *w.paths;
   const int n = int(std::ceil(tolerance / grid.resolution));
   double bestCost = std::numeric_limits<double>::infinity();
   int bx = -1, by = -1;
   double yaw = 0;
-  for (const Pose2& pose : poses) {
+  double bestScore = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const Pose2& pose = poses[i];
     // The reachable cell nearest the pose, within the tolerance.
     int pcx = 0, pcy = 0;
     paths.cellOf(pose.position(), pcx, pcy);
@@ -227,7 +230,8 @@ std::optional<ExplorationGoal> Explorer::cheapestOf(const mapping::OccupancyGrid
         const double d = (paths.cellCenter(x, y) - pose.position()).norm();
         if (d <= tolerance && d < nearest) nearest = d, nx = x, ny = y;
       }
-    if (nx >= 0 && paths.cost(nx, ny) < bestCost) bestCost = paths.cost(nx, ny), bx = nx, by = ny, yaw = pose.theta;
+    const double score = nx >= 0 ? paths.cost(nx, ny) - (i < credit.size() ? credit[i] : 0.0) : bestScore;
+    if (score < bestScore) bestScore = score, bestCost = paths.cost(nx, ny), bx = nx, by = ny, yaw = pose.theta;
   }
   if (bx < 0) return std::nullopt;
   const Vec2 c = paths.cellCenter(bx, by);

@@ -164,10 +164,16 @@ MappingDriveResult runExplorationDrive(const world::Scenario& scenario, const ma
     if (exploration.revisit_distance > 0 && drivenSinceLoop >= exploration.revisit_distance) {
       // Back to a place seen long enough ago, facing the way the car faced then: the tracker's loop
       // detector sees that view again and closes the loop.
+      // The older the place, the likelier its keyframes are out of the tracker's recent window and the
+      // more drift a loop there takes out: each second of age is worth 5 cm of path.
       std::vector<Pose2> seen;
+      std::vector<double> credit;
       for (std::size_t i = 0; i < r.trajectory.size(); i += std::size_t(std::max(1.0, 1.0 / period)))
-        if (r.trajectory[i].t <= now.t - exploration.revisit_age) seen.push_back(r.trajectory[i].estimate);
-      goal = explorer.cheapestOf(grid, now.pose, seen, 0.3);
+        if (r.trajectory[i].t <= now.t - exploration.revisit_age) {
+          seen.push_back(r.trajectory[i].estimate);
+          credit.push_back(0.05 * (now.t - r.trajectory[i].t));
+        }
+      goal = explorer.cheapestOf(grid, now.pose, seen, 0.3, credit);
       kind = GoalKind::Revisit;
       drivenSinceLoop = 0;  // one try per stretch
     }
@@ -200,6 +206,11 @@ MappingDriveResult runExplorationDrive(const world::Scenario& scenario, const ma
         if (end == LegEnd::Reached) {
           grid = online.grid();
           if (auto on = explorer.cheapestOf(grid, robot.state().pose, {place}, 0.3)) end = driveLeg(*on, kind);
+          // And on past it, where the room allows: more keyframes along the old view.
+          const Pose2 past{place.x + 0.6 * std::cos(place.theta), place.y + 0.6 * std::sin(place.theta), place.theta};
+          grid = online.grid();
+          if (end == LegEnd::Reached)
+            if (auto on = explorer.cheapestOf(grid, robot.state().pose, {past}, 0.2)) end = driveLeg(*on, kind);
         }
       } else {
         end = driveLeg(*goal, kind);

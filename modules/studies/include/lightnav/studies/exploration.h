@@ -70,9 +70,11 @@ class Explorer {
   std::optional<ExplorationGoal> refresh(const mapping::OccupancyGrid& grid, const Pose2& car,
                                          const ExplorationGoal& goal) const;
   // A path to the pose of `poses` cheapest to reach (within `tolerance` of it; the heading kept), or
-  // nullopt when none can be reached on the grid. Ties: the first.
+  // nullopt when none can be reached on the grid. `credit` (m, one per pose, or empty) is taken off
+  // each pose's path cost. Ties: the first.
   std::optional<ExplorationGoal> cheapestOf(const mapping::OccupancyGrid& grid, const Pose2& car,
-                                            const std::vector<Pose2>& poses, double tolerance) const;
+                                            const std::vector<Pose2>& poses, double tolerance,
+                                            const std::vector<double>& credit = {}) const;
   // Sets aside the frontier buckets of `goal` that `grid` still holds as frontier (looked at from
   // the goal and still unresolved, or the goal was not reached): they are no longer counted.
   void setAside(const mapping::OccupancyGrid& grid, const ExplorationGoal& goal);
