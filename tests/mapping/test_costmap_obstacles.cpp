@@ -146,6 +146,30 @@ double area(const std::vector<Circle>& circles) {
   return a;
 }
 
+// A wall seen twice by a drifted map: a thin band inside the wall and an L along a corner are no
+// obstacles (their enclosing circle would span the room); a solid cabinet against the wall and a
+// hollow table in the room are.
+TEST(ObstacleExtraction, AWallSeenTwiceIsNoObstacleFurnitureAgainstAWallIs) {
+  OccupancyGrid g = freeGrid(300);  // 6 m x 6 m
+  const MapExtent room{0, 6, 0, 6};
+  fillRect(g, {{3.0, 0.35}, 4.0, 0.06, 0});                          // a band 0.35 m inside the south wall
+  fillRect(g, {{5.65, 4.6}, 2.2, 0.06, kPi / 2});                    // an L in the north-east corner ...
+  fillRect(g, {{4.6, 5.65}, 2.2, 0.06, 0});                          // ... along both walls
+  fillRect(g, {{0.45, 3.0}, 1.6, 0.5, kPi / 2});                     // a solid cabinet against the west wall
+  for (const OrientedRect& side : {OrientedRect{{3.0, 2.5}, 1.0, 0.04, 0}, OrientedRect{{3.0, 3.5}, 1.0, 0.04, 0},
+                                   OrientedRect{{2.5, 3.0}, 1.0, 0.04, kPi / 2}, OrientedRect{{3.5, 3.0}, 1.0, 0.04, kPi / 2}})
+    fillRect(g, side);                                               // a hollow 1 m table (its outline)
+  const auto found = extractObstacles(g, ObstacleExtractionOptions{}, room);
+  ASSERT_EQ(found.size(), 2u);
+  for (const auto& f : found) EXPECT_LT(f.rect.length, 1.7);
+  const bool cabinet = std::abs(found[0].rect.center.x - 0.45) < 0.05 || std::abs(found[1].rect.center.x - 0.45) < 0.05;
+  EXPECT_TRUE(cabinet);
+  // With the guard off, both ghosts come back.
+  ObstacleExtractionOptions off;
+  off.wall_ghost_band = 0;
+  EXPECT_EQ(extractObstacles(g, off, room).size(), 4u);
+}
+
 TEST(CircleCover, SingleCircleIsThePapersEnclosingCircle) {
   const OrientedRect r{{1, 2}, 1.0, 0.6, 0.3};
   const Circle c = enclosingCircle(r);

@@ -45,6 +45,10 @@ CostmapOptions CostmapOptions::readFrom(ConfigSection& s) {
 ObstacleExtractionOptions ObstacleExtractionOptions::readFrom(ConfigSection& s) {
   ObstacleExtractionOptions o;
   o.merge_distance = s.number("merge_distance", o.merge_distance, NumberRule::between(0, 2));
+  o.wall_ghost_band = s.number("wall_ghost_band", o.wall_ghost_band, NumberRule::between(0, 10));
+  o.wall_ghost_min_length = s.number("wall_ghost_min_length", o.wall_ghost_min_length, NumberRule::atLeast(0));
+  o.wall_ghost_max_fill = s.number("wall_ghost_max_fill", o.wall_ghost_max_fill, NumberRule::between(0, 1));
+  o.wall_ghost_max_width = s.number("wall_ghost_max_width", o.wall_ghost_max_width, NumberRule::atLeast(0));
   o.min_obstacle_area = s.number("min_obstacle_area", o.min_obstacle_area, NumberRule::between(0, 100));
   o.wall_margin = s.number("wall_margin", o.wall_margin, NumberRule::between(0, 2));
   return o;

@@ -48,7 +48,7 @@ std::vector<ExtractedObstacle> extractObstacles(const OccupancyGrid& grid, const
   const int n = cv::connectedComponents(grouped, labels, 8, CV_32S);
 
   std::vector<std::vector<cv::Point2f>> corners(std::size_t(std::max(n, 1)));
-  std::vector<int> cells(std::size_t(std::max(n, 1)), 0);
+  std::vector<int> cells(std::size_t(std::max(n, 1)), 0), nearWall(std::size_t(std::max(n, 1)), 0);
   const float res = float(grid.resolution);
   for (int cy = 0; cy < grid.height; ++cy)
     for (int cx = 0; cx < grid.width; ++cx) {
@@ -58,13 +58,20 @@ std::vector<ExtractedObstacle> extractObstacles(const OccupancyGrid& grid, const
       auto& pts = corners[std::size_t(l)];
       pts.insert(pts.end(), {{x0, y0}, {x0 + res, y0}, {x0, y0 + res}, {x0 + res, y0 + res}});
       ++cells[std::size_t(l)];
+      if (room && o.wall_ghost_band > 0 && !room->containsWithMargin(grid.cellCenter(cx, cy), o.wall_ghost_band))
+        ++nearWall[std::size_t(l)];
     }
 
   std::vector<ExtractedObstacle> out;
   const double cellArea = grid.resolution * grid.resolution;
   for (int l = 1; l < n; ++l) {
     if (cells[std::size_t(l)] == 0 || cells[std::size_t(l)] * cellArea < o.min_obstacle_area) continue;
-    out.push_back({toOrientedRect(cv::minAreaRect(corners[std::size_t(l)])), cells[std::size_t(l)]});
+    const OrientedRect rect = toOrientedRect(cv::minAreaRect(corners[std::size_t(l)]));
+    const double fill = cells[std::size_t(l)] * cellArea / std::max(rect.length * rect.width, cellArea);
+    const bool wallGhost = nearWall[std::size_t(l)] >= 0.9 * cells[std::size_t(l)] && rect.length >= o.wall_ghost_min_length &&
+                           (rect.width <= o.wall_ghost_max_width || fill <= o.wall_ghost_max_fill);
+    if (wallGhost) continue;
+    out.push_back({rect, cells[std::size_t(l)]});
   }
   return out;
 }

@@ -19,6 +19,16 @@ struct ObstacleExtractionOptions {
   double merge_distance = 0.10;     // (m) occupied cells about this close belong to one obstacle
   double min_obstacle_area = 0.01;  // (m^2) smaller groups of cells are dropped as noise
   double wall_margin = 0.15;        // (m) cells this close to the room's walls (or outside) are walls
+  // A wall seen twice (the map's drift put a second copy inside the room) is no obstacle: a group
+  // with at least 90% of its cells within wall_ghost_band of the walls, a rectangle at least
+  // wall_ghost_min_length long, and either at most wall_ghost_max_width wide (a band along a wall)
+  // or at most wall_ghost_max_fill of that rectangle occupied (an L along a corner) is dropped, not
+  // a piece of furniture against a wall. Otherwise its enclosing circle would span the room. With a
+  // room only; wall_ghost_band 0: off.
+  double wall_ghost_band = 0.5;       // (m)
+  double wall_ghost_min_length = 1.5; // (m)
+  double wall_ghost_max_fill = 0.3;   // share of the rectangle's area
+  double wall_ghost_max_width = 0.12; // (m)
 
   static ObstacleExtractionOptions readFrom(ConfigSection& section);
 };
