@@ -27,7 +27,7 @@ const char* kUsage =
     "  track (--tum DIR [--camera fr1|fr2|fr3|FILE.ini] | --rawlog FILE) [--no-epipolar-culling] [--set vslam.KEY=VAL]...\n"
     "        [--out DIR]   RGB-D tracker on a recorded sequence: trajectory.txt, metrics.json (ATE, RPE), trajectory.png\n"
     "  map SCENARIO.ini [--seed N] [--set mapping.KEY=VAL]... [--out DIR]\n"
-    "        mapping drive on the tracker's pose: grid.pgm/yaml/gridmap, costmap.png, obstacles.csv, metrics.json\n"
+    "        explore (or drive a route) on the tracker's pose: grid.pgm/yaml/gridmap, costmap.png, obstacles.csv, metrics.json\n"
     "  --help | --version;  lightnav SUBCOMMAND --help\n"
     "Exit codes: 0 success, 3 run finished without reaching the goal, 2 bad input, 1 internal failure.\n";
 
