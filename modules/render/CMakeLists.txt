@@ -14,7 +14,7 @@ lightnav_add_module(render
     src/texture.cpp src/gaussian_table.cpp src/decoration.cpp src/scene.cpp
     src/ray_caster.cpp src/surface_shading.cpp src/sensor_model.cpp src/renderer.cpp
     src/frame_images.cpp src/mrpt_observation.cpp src/frame_faults.cpp
-    src/gz_stream.cpp src/rawlog_writer.cpp src/rawlog_reader.cpp src/rawlog_probe.cpp src/recording_start.cpp
+    src/gz_stream.cpp src/rawlog_writer.cpp src/rawlog_reader.cpp src/rawlog_probe.cpp src/recording_start.cpp src/depth_time.cpp
   # mrpt::obs is public: the API hands out MRPT observations (forward-declared in the headers).
   PUBLIC_DEPS lightnav::world mrpt::obs
   PRIVATE_DEPS mrpt::io mrpt::serialization mrpt::img opencv_core opencv_imgproc opencv_imgcodecs ZLIB::ZLIB

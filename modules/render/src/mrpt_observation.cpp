@@ -5,11 +5,16 @@
 #include <mrpt/poses/CPose3D.h>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <zlib.h>
+
+#include <sys/stat.h>
 
 #include <cmath>
 #include <cstring>
 
+#include "lightnav/common/atomic_file.h"
 #include "lightnav/common/error.h"
 
 namespace lightnav::render {
@@ -35,6 +40,88 @@ bool flagOf(const bool& b) {
   unsigned char byte = 0;
   std::memcpy(&byte, &b, 1);
   return byte != 0;
+}
+
+bool isRegularFile(const std::string& p) {
+  struct stat st {};
+  return ::stat(p.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+std::uint32_t bigEndian32(const std::string& b, std::size_t at) {
+  return std::uint32_t(static_cast<unsigned char>(b[at])) << 24 | std::uint32_t(static_cast<unsigned char>(b[at + 1])) << 16 |
+         std::uint32_t(static_cast<unsigned char>(b[at + 2])) << 8 | std::uint32_t(static_cast<unsigned char>(b[at + 3]));
+}
+
+// "" when `b` is a complete PNG chunk chain (IHDR first, every CRC right, IEND) or a JPEG from its
+// start-of-image to its end-of-image marker; else what is wrong. libpng and libjpeg print their
+// complaints about damaged files to stderr (libjpeg may even exit()); this keeps such files from them.
+// (The same check as vslam's TUM reader makes of its image files.)
+std::string imageFileProblem(const std::string& b) {
+  static const char kPng[8] = {'\x89', 'P', 'N', 'G', '\r', '\n', '\x1a', '\n'};
+  if (b.size() >= 8 && std::memcmp(b.data(), kPng, 8) == 0) {
+    bool first = true;
+    for (std::size_t pos = 8;;) {
+      if (pos + 12 > b.size()) return "truncated PNG (no IEND chunk)";
+      const std::uint32_t len = bigEndian32(b, pos);
+      if (len > b.size() - pos - 12) return "truncated PNG (a chunk runs past the end of the file)";
+      const std::string type = b.substr(pos + 4, 4);
+      if (first && type != "IHDR") return "damaged PNG (no IHDR chunk first)";
+      first = false;
+      const std::size_t crcAt = pos + 8 + len;
+      const auto crc = ::crc32(0L, reinterpret_cast<const Bytef*>(b.data() + pos + 4), uInt(len + 4));
+      if (std::uint32_t(crc) != bigEndian32(b, crcAt)) return "damaged PNG (CRC error in chunk " + type + ")";
+      if (type == "IEND") return "";
+      pos = crcAt + 4;
+    }
+  }
+  if (b.size() >= 2 && static_cast<unsigned char>(b[0]) == 0xFF && static_cast<unsigned char>(b[1]) == 0xD8) {
+    std::size_t end = b.size();
+    while (end > 2 && (b[end - 1] == 0 || b[end - 1] == '\n' || b[end - 1] == '\r')) --end;  // padding
+    if (end < 4 || static_cast<unsigned char>(b[end - 2]) != 0xFF || static_cast<unsigned char>(b[end - 1]) != 0xD9)
+      return "truncated JPEG (no end-of-image marker)";
+    return "";
+  }
+  return b.empty() ? "empty file" : "not a PNG or JPEG file";
+}
+
+std::uint32_t littleEndian32(const std::string& b, std::size_t at) {
+  return std::uint32_t(static_cast<unsigned char>(b[at])) | std::uint32_t(static_cast<unsigned char>(b[at + 1])) << 8 |
+         std::uint32_t(static_cast<unsigned char>(b[at + 2])) << 16 | std::uint32_t(static_cast<unsigned char>(b[at + 3])) << 24;
+}
+
+// Inflates a whole gzip file (or reads a plain one) into `out`; "" or what is wrong with it.
+std::string gzipFileProblem(const std::string& file, std::string& out) {
+  gzFile f = ::gzopen(file.c_str(), "rb");
+  if (!f) return "cannot open it";
+  char buf[1 << 16];
+  int n = 0;
+  while ((n = ::gzread(f, buf, sizeof buf)) > 0) out.append(buf, std::size_t(n));
+  int err = Z_OK;
+  ::gzerror(f, &err);
+  const int closed = ::gzclose_r(f);
+  if (n < 0 || err != Z_OK || closed != Z_OK)
+    return err == Z_BUF_ERROR || closed == Z_BUF_ERROR ? "truncated gzip data" : "damaged gzip data";
+  return "";
+}
+
+// The externally stored intensity image, decoded (8-bit grey, BGR or BGRA as in the file).
+cv::Mat decodeExternalImage(const std::string& file, const std::string& context) {
+  std::string bytes;
+  try {
+    readWholeFile(file, bytes);
+  } catch (const Error&) {
+    throw Error(file + ": cannot read the external intensity image of " + context);
+  }
+  const std::string problem = imageFileProblem(bytes);
+  if (!problem.empty()) throw Error(file + ": damaged external intensity image of " + context + ": " + problem);
+  cv::Mat img;
+  try {
+    img = cv::imdecode(cv::Mat(1, int(bytes.size()), CV_8U, bytes.data()), cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception&) {
+    img.release();
+  }
+  if (img.empty()) throw Error(file + ": damaged external intensity image of " + context + ": cannot decode it");
+  return img;
 }
 
 }  // namespace
@@ -76,16 +163,36 @@ std::shared_ptr<mrpt::obs::CObservation3DRangeScan> makeObservation(const RgbdFr
   return obs;
 }
 
-RgbdFrame frameFromObservation(const mrpt::obs::CObservation3DRangeScan& obs, const std::string& context, double epoch) {
-  try {
-    obs.load();  // externally stored range and intensity images
-  } catch (const std::exception&) {
-    throw Error(context + ": cannot load the externally stored images of this 3D range scan (expected them in the "
-                          "rawlog's <name>_Images folder)");
+RgbdObservation readObservation(const mrpt::obs::CObservation3DRangeScan& obs, const std::string& context, double epoch,
+                                bool decodeExternalIntensity) {
+  if (flagOf(obs.hasRangeImage) && obs.rangeImage_isExternallyStored()) {
+    const std::string file = obs.rangeImage_getExternalStorageFileAbsolutePath("");
+    if (!isRegularFile(file)) throw Error(file + ": missing external range image of " + context);
+    const bool text = file.size() > 4 && file.compare(file.size() - 4, 4, ".txt") == 0;
+    // MRPT reads a truncated gzip range file without complaint (the missing ranges stay zero): the
+    // stream is checked whole first, and its length against the size it declares after loading.
+    std::string bytes;
+    if (!text) {
+      const std::string problem = gzipFileProblem(file, bytes);
+      if (!problem.empty()) throw Error(file + ": damaged external range image of " + context + ": " + problem);
+    }
+    try {
+      obs.load();  // MRPT reads its own ".bin" (gzip) or ".txt" range files
+    } catch (const std::exception&) {
+      throw Error(file + ": damaged external range image of " + context +
+                  " (expected MRPT's range image file: its size, then the 16-bit ranges)");
+    }
+    const std::size_t rows = std::size_t(obs.rangeImage.rows()), cols = std::size_t(obs.rangeImage.cols());
+    if (!text && bytes.size() >= 8 && littleEndian32(bytes, 0) == rows && littleEndian32(bytes, 4) == cols &&
+        bytes.size() != 8 + 2 * rows * cols)
+      throw Error(file + ": damaged external range image of " + context + ": " + std::to_string(bytes.size() - 8) +
+                  " bytes of ranges for " + std::to_string(cols) + "x" + std::to_string(rows) + " (expected " +
+                  std::to_string(2 * rows * cols) + ")");
   }
   if (!flagOf(obs.hasRangeImage) || obs.rangeImage.rows() == 0)
     throw Error(context + ": 3D range scan has no range image (expected a depth camera observation)");
-  RgbdFrame f;
+  RgbdObservation out;
+  RgbdFrame& f = out.frame;
   const int W = int(obs.rangeImage.cols()), H = int(obs.rangeImage.rows());
   f.intrinsics.width = W;
   f.intrinsics.height = H;
@@ -93,16 +200,22 @@ RgbdFrame frameFromObservation(const mrpt::obs::CObservation3DRangeScan& obs, co
   f.intrinsics.fy = obs.cameraParams.fy();
   f.intrinsics.cx = obs.cameraParams.cx();
   f.intrinsics.cy = obs.cameraParams.cy();
+  out.camera_name = obs.cameraParams.cameraName;
+  if (obs.cameraParams.distortion == mrpt::img::DistortionModel::plumb_bob) {
+    out.k1 = obs.cameraParams.k1(), out.k2 = obs.cameraParams.k2(), out.p1 = obs.cameraParams.p1();
+    out.p2 = obs.cameraParams.p2(), out.k3 = obs.cameraParams.k3();
+  }
   f.timestamp = mrpt::Clock::toDouble(obs.timestamp) - epoch;
   f.sensor_on_car = fromCPose3D(obs.sensorPose);
   f.sensor_in_world = f.sensor_on_car;
 
   f.depth_mm.resize(std::size_t(W) * H);
   const double toMetres = obs.rangeUnits;
+  const bool isDepth = flagOf(obs.range_is_depth);
   for (int r = 0; r < H; ++r) {
     for (int c = 0; c < W; ++c) {
       double z = obs.rangeImage(r, c) * toMetres;
-      if (!flagOf(obs.range_is_depth)) {  // a range along the pixel's ray: divide by the ray's length per unit depth
+      if (!isDepth) {  // a range along the pixel's ray: divide by the ray's length per unit depth
         const double x = (c - f.intrinsics.cx) / f.intrinsics.fx, y = (r - f.intrinsics.cy) / f.intrinsics.fy;
         z /= std::sqrt(1 + x * x + y * y);
       }
@@ -110,21 +223,44 @@ RgbdFrame frameFromObservation(const mrpt::obs::CObservation3DRangeScan& obs, co
       f.depth_mm[std::size_t(r) * W + c] = (mm > 0 && mm <= 65535) ? std::uint16_t(mm) : std::uint16_t(0);
     }
   }
-
-  if (flagOf(obs.hasIntensityImage)) {
-    const cv::Mat& img = obs.intensityImage.asCvMatRef();
-    if (img.cols != W || img.rows != H)
-      throw Error(context + ": colour image is " + std::to_string(img.cols) + "x" + std::to_string(img.rows) +
-                  " but the range image is " + std::to_string(W) + "x" + std::to_string(H) +
-                  " (expected registered images of one size)");
-    cv::Mat rgb;
-    if (img.type() == CV_8UC3) cv::cvtColor(img, rgb, cv::COLOR_BGR2RGB);
-    else if (img.type() == CV_8UC1) cv::cvtColor(img, rgb, cv::COLOR_GRAY2RGB);
-    else
-      throw Error(context + ": colour image has an unsupported pixel format (expected 8-bit grey or colour)");
-    f.rgb.assign(rgb.data, rgb.data + std::size_t(W) * H * 3);
+  // Depth in its own units: 1/rangeUnits a whole number (float rangeUnits: 0.0002f is 1/4999.99987).
+  const double perMetre = toMetres > 0 ? 1.0 / toMetres : 0;
+  if (isDepth && perMetre >= 1 && perMetre <= 1e6 && std::abs(perMetre - std::round(perMetre)) < 1e-4 * perMetre &&
+      std::round(perMetre) != 1000) {
+    out.depth_per_metre = std::round(perMetre);
+    out.depth_native.resize(std::size_t(W) * H);
+    for (int r = 0; r < H; ++r)
+      for (int c = 0; c < W; ++c) out.depth_native[std::size_t(r) * W + c] = obs.rangeImage(r, c);
   }
-  return f;
+
+  if (!flagOf(obs.hasIntensityImage)) return out;
+  cv::Mat external;
+  const cv::Mat* img = nullptr;
+  if (obs.intensityImage.isExternallyStored()) {
+    out.intensity_file = obs.intensityImage.getExternalStorageFileAbsolutePath();
+    if (!isRegularFile(out.intensity_file)) throw Error(out.intensity_file + ": missing external intensity image of " + context);
+    if (!decodeExternalIntensity) return out;
+    external = decodeExternalImage(out.intensity_file, context);
+    img = &external;
+  } else {
+    img = &obs.intensityImage.asCvMatRef();
+  }
+  if (img->cols != W || img->rows != H)
+    throw Error(context + ": colour image is " + std::to_string(img->cols) + "x" + std::to_string(img->rows) +
+                " but the range image is " + std::to_string(W) + "x" + std::to_string(H) +
+                " (expected registered images of one size)");
+  cv::Mat rgb;
+  if (img->type() == CV_8UC3) cv::cvtColor(*img, rgb, cv::COLOR_BGR2RGB);
+  else if (img->type() == CV_8UC4) cv::cvtColor(*img, rgb, cv::COLOR_BGRA2RGB);
+  else if (img->type() == CV_8UC1) cv::cvtColor(*img, rgb, cv::COLOR_GRAY2RGB);
+  else
+    throw Error(context + ": colour image has an unsupported pixel format (expected 8-bit grey or colour)");
+  f.rgb.assign(rgb.data, rgb.data + std::size_t(W) * H * 3);
+  return out;
+}
+
+RgbdFrame frameFromObservation(const mrpt::obs::CObservation3DRangeScan& obs, const std::string& context, double epoch) {
+  return readObservation(obs, context, epoch).frame;
 }
 
 }  // namespace lightnav::render

@@ -24,12 +24,16 @@ bool isDirectory(const std::string& p) {
   return ::stat(p.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
 }
 
-// MRPT keeps a rawlog's external images in "<dir>/<name without extension>_Images".
+// Where MRPT looks for a rawlog's externally stored files (CRawlog::detectImagesDirectory, what
+// RawLogViewer and rawlog-edit use): "<dir>/<name without extension>_Images" (or "_images",
+// "_IMAGES"), else "<dir>/Images". The files' names in the log are relative to that folder.
 std::string externalImagesDirectory(const std::string& path) {
   const auto slash = path.rfind('/');
   const auto dot = path.rfind('.');
   const std::string stem = (dot != std::string::npos && (slash == std::string::npos || dot > slash)) ? path.substr(0, dot) : path;
-  return stem + "_Images";
+  for (const char* suffix : {"_Images", "_images", "_IMAGES"})
+    if (isDirectory(stem + suffix)) return stem + suffix;
+  return slash == std::string::npos ? std::string("Images") : path.substr(0, slash + 1) + "Images";
 }
 
 bool contains(const std::string& s, const char* part) { return s.find(part) != std::string::npos; }
@@ -37,7 +41,7 @@ bool contains(const std::string& s, const char* part) { return s.find(part) != s
 }  // namespace
 
 struct RawlogReader::Impl {
-  std::string path;
+  std::string path, imagesDirectory;
   detail::GzFileStream file;
   std::deque<std::shared_ptr<mrpt::obs::CObservation>> pending;  // the rest of a sensory frame
   std::size_t objects = 0, skipped = 0;
@@ -87,8 +91,9 @@ RawlogReader::RawlogReader(const std::string& path) : impl_(std::make_unique<Imp
   if (st.st_size == 0) throw Error(path + ": empty file (expected an MRPT rawlog)");
   if (!impl_->file.open(path, detail::GzFileStream::Mode::Read))
     throw Error(path + ": cannot open rawlog: " + std::strerror(errno));
-  const std::string images = externalImagesDirectory(path);
-  if (isDirectory(images)) mrpt::img::CImage::setImagesPathBase(images);
+  // Always set: a log whose images are missing must not find others relative to the working directory.
+  impl_->imagesDirectory = externalImagesDirectory(path);
+  mrpt::img::CImage::setImagesPathBase(impl_->imagesDirectory);
 }
 
 RawlogReader::~RawlogReader() = default;
@@ -125,6 +130,7 @@ std::shared_ptr<mrpt::obs::CObservation3DRangeScan> RawlogReader::nextRangeScan(
 }
 
 const std::string& RawlogReader::path() const { return impl_->path; }
+const std::string& RawlogReader::externalFilesDirectory() const { return impl_->imagesDirectory; }
 std::size_t RawlogReader::objectsRead() const { return impl_->objects; }
 std::size_t RawlogReader::skippedObjects() const { return impl_->skipped; }
 
