@@ -13,6 +13,7 @@
 #include "lightnav/common/atomic_file.h"
 #include "lightnav/common/error.h"
 #include "lightnav/common/text.h"
+#include "image_file.h"
 #include "png_decoder.h"
 
 namespace lightnav::vslam {
@@ -173,6 +174,18 @@ std::string sizeText(int width, int height) { return std::to_string(width) + "x"
 
 }  // namespace
 
+void loadGreyImageFile(const std::string& path, const std::string& origin, int& width, int& height,
+                       std::vector<std::uint8_t>& grey) {
+  const std::string& bytes = readImageFile(path, origin, 0);
+  if (isPng(bytes) && fastPathDecoded(decodePngGrey8(bytes, width, height, grey), path, origin)) return;
+  const cv::Mat m = decodeWithOpenCv(bytes, path, origin, cv::IMREAD_GRAYSCALE);
+  width = m.cols;
+  height = m.rows;
+  grey.resize(std::size_t(m.cols) * m.rows);
+  for (int r = 0; r < m.rows; ++r)
+    std::memcpy(grey.data() + std::size_t(r) * m.cols, m.ptr<std::uint8_t>(r), std::size_t(m.cols));
+}
+
 RgbdInput TumSequence::load(std::size_t i, const RgbdCamera& camera) const {
   RgbdInput in;
   loadInto(i, camera, in);
@@ -184,16 +197,7 @@ void TumSequence::loadInto(std::size_t i, const RgbdCamera& camera, RgbdInput& i
   in.width = in.height = 0;
   in.timestamp = f.t_rgb;
   in.depth_time_offset = f.t_depth - f.t_rgb;
-  const std::string& rgbBytes = readImageFile(f.rgb_path, f.rgb_origin, 0);
-  if (!isPng(rgbBytes) ||
-      !fastPathDecoded(decodePngGrey8(rgbBytes, in.width, in.height, in.gray), f.rgb_path, f.rgb_origin)) {
-    const cv::Mat grey = decodeWithOpenCv(rgbBytes, f.rgb_path, f.rgb_origin, cv::IMREAD_GRAYSCALE);
-    in.width = grey.cols;
-    in.height = grey.rows;
-    in.gray.resize(std::size_t(grey.cols) * grey.rows);
-    for (int r = 0; r < grey.rows; ++r)
-      std::memcpy(in.gray.data() + std::size_t(r) * grey.cols, grey.ptr<std::uint8_t>(r), std::size_t(grey.cols));
-  }
+  loadGreyImageFile(f.rgb_path, f.rgb_origin, in.width, in.height, in.gray);
   if (in.width != camera.width || in.height != camera.height)
     throw Error(f.rgb_path + " (" + f.rgb_origin + "): image is " + sizeText(in.width, in.height) + " (expected " +
                 sizeText(camera.width, camera.height) + " for camera '" + camera.name + "')");
