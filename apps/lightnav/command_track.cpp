@@ -24,6 +24,7 @@
 #include "lightnav/vslam/tum_reader.h"
 #include "output_dir.h"
 #include "progress_bar.h"
+#include "tum_args.h"
 
 namespace lightnav::cli {
 namespace {
@@ -43,22 +44,6 @@ std::vector<OptionSpec> trackOptionSpecs() {
       {"out", true, false, "DIR for trajectory.txt, metrics.json, frames.csv, trajectory.png (default runs/track-<folder>)"},
       {"help", false, false, "show this help"},
   };
-}
-
-std::string baseName(std::string p) {
-  while (p.size() > 1 && p.back() == '/') p.pop_back();
-  const auto s = p.rfind('/');
-  return s == std::string::npos ? p : p.substr(s + 1);
-}
-
-// fr1 / fr2 / fr3 from a TUM folder name ("rgbd_dataset_freiburg1_xyz", "tum_fr1_rpy_head120").
-std::string cameraFromFolderName(const std::string& dir) {
-  const std::string b = baseName(dir);
-  for (const char* n : {"1", "2", "3"}) {
-    if (b.find(std::string("freiburg") + n) != std::string::npos || b.find(std::string("fr") + n) != std::string::npos)
-      return std::string("fr") + n;
-  }
-  return "";
 }
 
 double median(std::vector<double> v) {
@@ -107,11 +92,7 @@ int trackCommand(const std::vector<std::string>& argv) {
 
   std::optional<vslam::RgbdCamera> camera;
   if (tum) {
-    std::string cameraArg = args.value("camera").value_or("");
-    if (cameraArg.empty()) cameraArg = cameraFromFolderName(input);
-    if (cameraArg.empty())
-      throw Error("track: --tum " + input + ": cannot tell the camera from the folder name (expected --camera fr1|fr2|fr3|FILE.ini)");
-    camera = vslam::cameraFromArgument(cameraArg);
+    camera = tumCameraFor("track: --tum", input, args.value("camera").value_or(""));
   }
   std::uint64_t seed = 1;
   if (const auto v = args.value("seed")) {

@@ -12,6 +12,7 @@ int benchCommand(const std::vector<std::string>& args);
 int benchMergeCommand(const std::vector<std::string>& args);
 int generateCommand(const std::vector<std::string>& args);
 int exportTumCommand(const std::vector<std::string>& args);
+int importTumCommand(const std::vector<std::string>& args);
 int trackCommand(const std::vector<std::string>& args);
 int mapCommand(const std::vector<std::string>& args);
 

@@ -24,6 +24,8 @@ const char* kUsage =
     "  bench-merge SHARD_DIR... --out DIR               join the outputs of bench --shard runs\n"
     "  generate --random N [--seed S] [--tables K] --out DIR   write generated rooms as scenario files\n"
     "  export-tum RUN.rawlog --out DIR                  a recorded run as a TUM RGB-D folder\n"
+    "  import-tum DIR --out LOG.rawlog [--camera fr1|fr2|fr3|FILE.ini]   a TUM RGB-D folder as an MRPT rawlog\n"
+    "        (images in LOG_Images/, as MRPT's RGB-D grabbers store them)\n"
     "  track (--tum DIR [--camera fr1|fr2|fr3|FILE.ini] | --rawlog FILE) [--no-epipolar-culling] [--set vslam.KEY=VAL]...\n"
     "        [--out DIR]   RGB-D tracker on a recorded sequence: trajectory.txt, metrics.json (ATE, RPE), trajectory.png\n"
     "  map SCENARIO.ini [--seed N] [--set mapping.KEY=VAL]... [--out DIR]\n"
@@ -60,10 +62,11 @@ int main(int argc, char** argv) {
     if (cmd == "bench-merge") return lightnav::cli::benchMergeCommand(rest);
     if (cmd == "generate") return lightnav::cli::generateCommand(rest);
     if (cmd == "export-tum") return lightnav::cli::exportTumCommand(rest);
+    if (cmd == "import-tum") return lightnav::cli::importTumCommand(rest);
     if (cmd == "track") return lightnav::cli::trackCommand(rest);
     if (cmd == "map") return lightnav::cli::mapCommand(rest);
     throw lightnav::Error("unknown subcommand '" + cmd + "'" +
-                          lightnav::didYouMeanHint(cmd, {"run", "plan", "bench", "bench-merge", "generate", "export-tum", "track", "map"}) +
+                          lightnav::didYouMeanHint(cmd, {"run", "plan", "bench", "bench-merge", "generate", "export-tum", "import-tum", "track", "map"}) +
                           " (see lightnav --help)");
   } catch (const lightnav::Error& e) {
     std::cerr << "lightnav: error: " << e.what() << "\n";
