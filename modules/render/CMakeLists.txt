@@ -15,10 +15,11 @@ lightnav_add_module(render
     src/ray_caster.cpp src/surface_shading.cpp src/sensor_model.cpp src/renderer.cpp
     src/frame_images.cpp src/mrpt_observation.cpp src/frame_faults.cpp
     src/gz_stream.cpp src/rawlog_writer.cpp src/rawlog_reader.cpp src/rawlog_probe.cpp src/recording_start.cpp src/depth_time.cpp
+    src/image_file_check.cpp
   # mrpt::obs is public: the API hands out MRPT observations (forward-declared in the headers).
   PUBLIC_DEPS lightnav::world mrpt::obs
   PRIVATE_DEPS mrpt::io mrpt::serialization mrpt::img opencv_core opencv_imgproc opencv_imgcodecs ZLIB::ZLIB
-               Threads::Threads)
+               PkgConfig::LIBDEFLATE Threads::Threads)
 # The per-pixel loops: without errno handling sqrt stays one instruction, and without trapping
 # semantics the compiler may if-convert (and so vectorise) loops with float-to-int conversions.
 # Neither changes any result: lightnav never reads errno or floating-point exception flags.

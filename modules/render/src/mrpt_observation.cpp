@@ -16,6 +16,7 @@
 
 #include "lightnav/common/atomic_file.h"
 #include "lightnav/common/error.h"
+#include "lightnav/render/image_file_check.h"
 
 namespace lightnav::render {
 namespace {
@@ -47,43 +48,6 @@ bool isRegularFile(const std::string& p) {
   return ::stat(p.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
-std::uint32_t bigEndian32(const std::string& b, std::size_t at) {
-  return std::uint32_t(static_cast<unsigned char>(b[at])) << 24 | std::uint32_t(static_cast<unsigned char>(b[at + 1])) << 16 |
-         std::uint32_t(static_cast<unsigned char>(b[at + 2])) << 8 | std::uint32_t(static_cast<unsigned char>(b[at + 3]));
-}
-
-// "" when `b` is a complete PNG chunk chain (IHDR first, every CRC right, IEND) or a JPEG from its
-// start-of-image to its end-of-image marker; else what is wrong. libpng and libjpeg print their
-// complaints about damaged files to stderr (libjpeg may even exit()); this keeps such files from them.
-// (The same check as vslam's TUM reader makes of its image files.)
-std::string imageFileProblem(const std::string& b) {
-  static const char kPng[8] = {'\x89', 'P', 'N', 'G', '\r', '\n', '\x1a', '\n'};
-  if (b.size() >= 8 && std::memcmp(b.data(), kPng, 8) == 0) {
-    bool first = true;
-    for (std::size_t pos = 8;;) {
-      if (pos + 12 > b.size()) return "truncated PNG (no IEND chunk)";
-      const std::uint32_t len = bigEndian32(b, pos);
-      if (len > b.size() - pos - 12) return "truncated PNG (a chunk runs past the end of the file)";
-      const std::string type = b.substr(pos + 4, 4);
-      if (first && type != "IHDR") return "damaged PNG (no IHDR chunk first)";
-      first = false;
-      const std::size_t crcAt = pos + 8 + len;
-      const auto crc = ::crc32(0L, reinterpret_cast<const Bytef*>(b.data() + pos + 4), uInt(len + 4));
-      if (std::uint32_t(crc) != bigEndian32(b, crcAt)) return "damaged PNG (CRC error in chunk " + type + ")";
-      if (type == "IEND") return "";
-      pos = crcAt + 4;
-    }
-  }
-  if (b.size() >= 2 && static_cast<unsigned char>(b[0]) == 0xFF && static_cast<unsigned char>(b[1]) == 0xD8) {
-    std::size_t end = b.size();
-    while (end > 2 && (b[end - 1] == 0 || b[end - 1] == '\n' || b[end - 1] == '\r')) --end;  // padding
-    if (end < 4 || static_cast<unsigned char>(b[end - 2]) != 0xFF || static_cast<unsigned char>(b[end - 1]) != 0xD9)
-      return "truncated JPEG (no end-of-image marker)";
-    return "";
-  }
-  return b.empty() ? "empty file" : "not a PNG or JPEG file";
-}
-
 std::uint32_t littleEndian32(const std::string& b, std::size_t at) {
   return std::uint32_t(static_cast<unsigned char>(b[at])) | std::uint32_t(static_cast<unsigned char>(b[at + 1])) << 8 |
          std::uint32_t(static_cast<unsigned char>(b[at + 2])) << 16 | std::uint32_t(static_cast<unsigned char>(b[at + 3])) << 24;
@@ -112,7 +76,7 @@ cv::Mat decodeExternalImage(const std::string& file, const std::string& context)
   } catch (const Error&) {
     throw Error(file + ": cannot read the external intensity image of " + context);
   }
-  const std::string problem = imageFileProblem(bytes);
+  const std::string problem = bytes.empty() ? "empty file" : imageFileProblem(bytes);
   if (!problem.empty()) throw Error(file + ": damaged external intensity image of " + context + ": " + problem);
   cv::Mat img;
   try {

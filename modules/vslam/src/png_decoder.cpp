@@ -40,7 +40,7 @@ bool isPlainChunk(const std::string& type) {
          type == "iTXt" || type == "tIME" || type == "pHYs";
 }
 
-// The chain is known sound (pngStructureProblem), so lengths stay inside `b`.
+// The chain is known sound (render::imageFileProblem), so lengths stay inside `b`.
 PngLayout layoutOf(const std::string& b) {
   PngLayout l;
   l.idat = &scratch().idat;
@@ -169,25 +169,6 @@ bool plainNonInterlaced(const PngLayout& l) { return l.only_plain_chunks && l.in
 }  // namespace
 
 bool isPng(const std::string& bytes) { return bytes.size() >= 8 && std::memcmp(bytes.data(), kSignature, 8) == 0; }
-
-std::string pngStructureProblem(const std::string& b) {
-  if (!isPng(b)) return "not a PNG file";
-  std::size_t pos = 8;
-  bool first = true;
-  while (true) {
-    if (pos + 12 > b.size()) return "truncated PNG (no IEND chunk)";
-    const std::uint32_t len = bigEndian32(b, pos);
-    if (len > b.size() - pos - 12) return "truncated PNG (a chunk runs past the end of the file)";
-    const std::string type = b.substr(pos + 4, 4);
-    if (first && type != "IHDR") return "damaged PNG (no IHDR chunk first)";
-    first = false;
-    const std::size_t crcAt = pos + 8 + len;
-    if (libdeflate_crc32(0, b.data() + pos + 4, len + 4) != bigEndian32(b, crcAt))
-      return "damaged PNG (CRC error in chunk " + type + ")";
-    if (type == "IEND") return "";
-    pos = crcAt + 4;
-  }
-}
 
 PngDecodeResult decodePngGrey8(const std::string& bytes, int& width, int& height, std::vector<std::uint8_t>& grey) {
   const PngLayout l = layoutOf(bytes);

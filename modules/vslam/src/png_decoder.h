@@ -1,6 +1,6 @@
 #pragma once
-// PNG reading for TUM frames: the structural check every PNG gets, and a fast decoder for the two
-// variants TUM RGB-D sequences consist of.
+// PNG reading for TUM frames: a fast decoder for the two variants TUM RGB-D sequences consist of
+// (the structural check every image file gets first is render/image_file_check.h).
 //
 // Why a decoder of our own: libpng (through cv::imdecode) inflates with zlib, and decoding a frame's
 // colour and depth PNGs took 9 ms, more than half of a tracked frame. libdeflate inflates a whole
@@ -14,11 +14,6 @@
 
 namespace lightnav::vslam {
 
-// "" when `bytes` is a complete PNG chunk chain (signature, IHDR first, every CRC right, IEND), else
-// what is wrong, e.g. "damaged PNG (CRC error in chunk IDAT)". libpng prints its complaints about
-// damaged files to stderr; this check keeps them from the user.
-std::string pngStructureProblem(const std::string& bytes);
-
 bool isPng(const std::string& bytes);
 
 struct PngDecodeResult {
@@ -27,7 +22,7 @@ struct PngDecodeResult {
   std::string problem;  // Damaged: what is wrong, e.g. "damaged PNG (bad compressed image data)"
 };
 
-// Decodes a structurally sound PNG (pngStructureProblem() == "") of 8-bit grey or RGB into `grey`
+// Decodes a structurally sound PNG (render::imageFileProblem() == "") of 8-bit grey or RGB into `grey`
 // (row-major, width * height bytes).
 PngDecodeResult decodePngGrey8(const std::string& bytes, int& width, int& height, std::vector<std::uint8_t>& grey);
 

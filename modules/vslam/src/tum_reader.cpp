@@ -13,6 +13,7 @@
 #include "lightnav/common/atomic_file.h"
 #include "lightnav/common/error.h"
 #include "lightnav/common/text.h"
+#include "lightnav/render/image_file_check.h"
 #include "image_file.h"
 #include "png_decoder.h"
 
@@ -126,21 +127,6 @@ std::string describe(const cv::Mat& m) {
   return std::string(bits) + ", " + std::to_string(m.channels()) + (m.channels() == 1 ? " channel" : " channels");
 }
 
-// libjpeg prints its complaints about damaged files straight to stderr, as libpng does, so damaged
-// files are recognised here first: a PNG must be a complete chain of chunks with correct CRCs from
-// IHDR to IEND (png_decoder.h), a JPEG must start with SOI and end with EOI. Returns "" or what is wrong.
-std::string structuralProblem(const std::string& b) {
-  if (isPng(b)) return pngStructureProblem(b);
-  if (b.size() >= 2 && static_cast<unsigned char>(b[0]) == 0xFF && static_cast<unsigned char>(b[1]) == 0xD8) {
-    std::size_t end = b.size();
-    while (end > 2 && (b[end - 1] == 0 || b[end - 1] == '\n' || b[end - 1] == '\r')) --end;  // padding
-    if (end < 4 || static_cast<unsigned char>(b[end - 2]) != 0xFF || static_cast<unsigned char>(b[end - 1]) != 0xD9)
-      return "truncated JPEG (no end-of-image marker)";
-    return "";
-  }
-  return "not a PNG or JPEG file";
-}
-
 // The image file's bytes, structurally checked, in a buffer of this thread reused from frame to
 // frame (`which`: 0 colour, 1 depth): fresh megabyte buffers per frame cost page faults and
 // zero-fills comparable to the decoding itself.
@@ -148,7 +134,7 @@ const std::string& readImageFile(const std::string& path, const std::string& ori
   thread_local std::string buffers[2];
   std::string& bytes = buffers[which];
   readWholeFile(path, bytes);
-  const std::string problem = structuralProblem(bytes);
+  const std::string problem = render::imageFileProblem(bytes);
   if (!problem.empty()) throw Error(path + " (" + origin + "): cannot decode the image: " + problem);
   return bytes;
 }
