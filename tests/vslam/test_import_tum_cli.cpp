@@ -11,27 +11,20 @@
 #include <mrpt/obs/CSensoryFrame.h>
 #include <mrpt/serialization/CArchive.h>
 
-#include <sys/stat.h>
 
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 
 #include "cli_runner.h"
+#include "tum_data.h"
 #include "lightnav/render/rawlog_reader.h"
 
 using namespace lightnav::testutil;
 
 namespace {
 
-const std::string kTum = std::string(LIGHTNAV_SHARED_DATA_DIR) + "/tum_fr1_rpy_head120";
-
-bool haveTum() {
-  struct stat st {};
-  return ::stat(kTum.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
-}
-#define SKIP_WITHOUT_TUM() \
-  if (!haveTum()) GTEST_SKIP() << "TUM data not found at " << kTum << " (../shared/data is not available here)"
+const std::string kTum = lightnav::test::tumFolder("tum_fr1_rpy_head120");
 
 int lineCount(const std::string& text) {
   int n = 0;
@@ -74,7 +67,7 @@ void expectOneLine(const std::string& args, const std::string& out, const std::v
 }  // namespace
 
 TEST(ImportTum, TrackingTheImportedLogGivesTheFoldersTrajectoryExactly) {
-  SKIP_WITHOUT_TUM();
+  LIGHTNAV_SKIP_WITHOUT_TUM(kTum);
   const std::string d = scratchDir("import_fr1");
   const CliResult imp = runLightnav("import-tum " + kTum + " --out " + d + "/fr1.rawlog");
   ASSERT_EQ(imp.exit_code, 0) << imp.err;
@@ -111,7 +104,7 @@ TEST(ImportTum, TrackingTheImportedLogGivesTheFoldersTrajectoryExactly) {
 }
 
 TEST(ImportTum, AMissingExternalImageIsOneLineNamingItAndNothingIsWritten) {
-  SKIP_WITHOUT_TUM();
+  LIGHTNAV_SKIP_WITHOUT_TUM(kTum);
   const std::string log = importSmall("import_missing", 3);
   const std::string dir = log.substr(0, log.rfind('/'));
   const std::string png = firstImage(dir + "/s_Images", "_INT.png");
@@ -126,7 +119,7 @@ TEST(ImportTum, AMissingExternalImageIsOneLineNamingItAndNothingIsWritten) {
 }
 
 TEST(ImportTum, ATruncatedExternalImageIsOneLineNamingItAndNothingIsWritten) {
-  SKIP_WITHOUT_TUM();
+  LIGHTNAV_SKIP_WITHOUT_TUM(kTum);
   const std::string log = importSmall("import_truncated", 3);
   const std::string dir = log.substr(0, log.rfind('/'));
   const std::string png = firstImage(dir + "/s_Images", "_INT.png");
@@ -143,7 +136,7 @@ TEST(ImportTum, ATruncatedExternalImageIsOneLineNamingItAndNothingIsWritten) {
 }
 
 TEST(ImportTum, TheActionsAndSensoryFramesLayoutReadsTheSame) {
-  SKIP_WITHOUT_TUM();
+  LIGHTNAV_SKIP_WITHOUT_TUM(kTum);
   const std::string log = importSmall("import_sf", 10);
   const std::string dir = log.substr(0, log.rfind('/'));
   // The same observations, hand-written as MRPT's older layout: an odometry action, then a sensory

@@ -5,9 +5,9 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
-#include <sys/stat.h>
 
 #include "cli_runner.h"
+#include "tum_data.h"
 #ifdef LIGHTNAV_TEST_RAWLOG
 #include <cmath>
 
@@ -20,12 +20,7 @@ using namespace lightnav::testutil;
 
 namespace {
 
-const std::string kTum = std::string(LIGHTNAV_SHARED_DATA_DIR) + "/tum_fr1_rpy_head120";
-
-bool haveTum() {
-  struct stat st {};
-  return ::stat(kTum.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
-}
+const std::string kTum = lightnav::test::tumFolder("tum_fr1_rpy_head120");
 
 int lineCount(const std::string& text) {
   int n = 0;
@@ -57,7 +52,7 @@ std::string smallCopy(const std::string& name, int n) {
 }  // namespace
 
 TEST(TrackCli, Fr1RpyWritesTrajectoryMetricsAndFigure) {
-  if (!haveTum()) GTEST_SKIP() << "TUM data not found at " << kTum << " (../shared/data is not available here)";
+  LIGHTNAV_SKIP_WITHOUT_TUM(kTum);
   const std::string out = scratchDir("track_fr1") + "/run";
   const CliResult r = runLightnav("track --tum " + kTum + " --camera fr1 --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -85,7 +80,7 @@ TEST(TrackCli, Fr1RpyWritesTrajectoryMetricsAndFigure) {
 }
 
 TEST(TrackCli, WithoutCullingAndWithoutGroundTruth) {
-  if (!haveTum()) GTEST_SKIP() << "TUM data not found at " << kTum << " (../shared/data is not available here)";
+  LIGHTNAV_SKIP_WITHOUT_TUM(kTum);
   const std::string d = smallCopy("track_small", 15);
   const std::string out = scratchDir("track_small_out") + "/run";
   const CliResult r = runLightnav("track --tum " + d + " --camera fr1 --no-epipolar-culling --out " + out);
@@ -117,7 +112,7 @@ TEST(TrackCli, BadInputIsOneLineExit2AndNothingWritten) {
 }
 
 TEST(TrackCli, AnUnreadableImageMidwayWritesNothing) {
-  if (!haveTum()) GTEST_SKIP() << "TUM data not found at " << kTum << " (../shared/data is not available here)";
+  LIGHTNAV_SKIP_WITHOUT_TUM(kTum);
   // Five good frames, then a truncated PNG.
   const std::string d = scratchDir("track_broken");
   std::system(("mkdir -p '" + d + "/rgb' && cp '" + kTum + "/rgbd_assoc.txt' '" + d + "/' && ln -s '" + kTum + "/depth' '" + d + "/depth'").c_str());

@@ -11,8 +11,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sys/stat.h>
 
+#include "tum_data.h"
 #include "lightnav/common/error.h"
 #include "lightnav/common/random.h"
 #include "lightnav/vslam/mrpt_pose.h"
@@ -49,10 +49,6 @@ cv::Mat texture(int seed) {
 
 RgbdCamera camera() { return tumCamera("fr3"); }
 
-bool isDirectory(const std::string& p) {
-  struct stat st {};
-  return ::stat(p.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
-}
 
 // Tracks `frames` with a fresh tracker (seed 1), setting cv::theRNG() to an unrelated state drawn
 // from `rngSeed` before every frame, and checks that the frame leaves that state as it was.
@@ -206,8 +202,8 @@ TEST(Tracker, PoseAsMrptGaussian) {
 
 // The must-show of docs/tracker.md on real Kinect data. Skips when the shared data are absent.
 TEST(TrackerTum, Fr1RpyHead120WithinTargetNoLostFramesDeterministic) {
-  const std::string dir = std::string(LIGHTNAV_SHARED_DATA_DIR) + "/tum_fr1_rpy_head120";
-  if (!isDirectory(dir)) GTEST_SKIP() << "TUM data not found at " << dir << " (../shared/data is not available here)";
+  const std::string dir = lightnav::test::tumFolder("tum_fr1_rpy_head120");
+  LIGHTNAV_SKIP_WITHOUT_TUM(dir);
   const TumSequence seq = TumSequence::open(dir);
   const RgbdCamera cam = tumCamera("fr1");
   std::vector<RgbdInput> frames;
@@ -255,8 +251,8 @@ TEST(Tracker, ResultsDoNotDependOnTheGlobalRngState) {
 // Real Kinect frames, where the epipolar RANSAC runs on every frame after the first (skips when the
 // shared data are absent).
 TEST(TrackerTum, ResultsDoNotDependOnTheGlobalRngState) {
-  const std::string dir = std::string(LIGHTNAV_SHARED_DATA_DIR) + "/tum_fr1_rpy_head120";
-  if (!isDirectory(dir)) GTEST_SKIP() << "TUM data not found at " << dir << " (../shared/data is not available here)";
+  const std::string dir = lightnav::test::tumFolder("tum_fr1_rpy_head120");
+  LIGHTNAV_SKIP_WITHOUT_TUM(dir);
   const TumSequence seq = TumSequence::open(dir);
   const RgbdCamera cam = tumCamera("fr1");
   std::vector<RgbdInput> frames;
