@@ -14,10 +14,6 @@
 namespace lightnav::report {
 namespace {
 
-mapping::MapExtent roomOf(const world::Scenario& s) {
-  return {-s.room.size_x / 2, s.room.size_x / 2, -s.room.size_y / 2, s.room.size_y / 2};
-}
-
 std::string mapPng(const world::Scenario& s, const studies::MappingDriveResult& r,
                    const std::vector<mapping::ExtractedObstacle>& found) {
   TopView view(s);
@@ -112,7 +108,7 @@ std::string obstaclesCsv(const std::vector<mapping::ExtractedObstacle>& found, c
 MapResult evaluateMapDrive(const world::Scenario& s, const studies::MappingDriveResult& r,
                            const mapping::MappingOptions& options) {
   MapResult m;
-  m.found = mapping::extractObstacles(r.grid, options.extraction, roomOf(s));
+  m.found = mapping::extractObstacles(r.grid, options.extraction, studies::roomExtent(s, 0));
   m.evaluation = mapping::evaluateMap(r.grid, m.found, s, options.extraction.wall_margin);
   return m;
 }

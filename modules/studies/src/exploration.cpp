@@ -173,6 +173,7 @@ std::optional<ExplorationGoal> Explorer::nextGoal(const mapping::OccupancyGrid& 
   const auto los = [&](const Vec2& a, const Vec2& b) { return w.lineOfSight(a, b); };
   const int step = std::max(1, int(std::lround(o_.candidate_spacing / grid.resolution)));
   std::optional<ExplorationGoal> best;
+  int bestX = -1, bestY = -1;  // its cell
   double bestScore = -std::numeric_limits<double>::infinity();
   const auto consider = [&](int cx, int cy) {
     if (!paths.reachable(cx, cy)) return;
@@ -183,16 +184,14 @@ std::optional<ExplorationGoal> Explorer::nextGoal(const mapping::OccupancyGrid& 
     if (score <= bestScore) return;
     bestScore = score;
     best = ExplorationGoal{{p.x, p.y, g.yaw}, {}, g.gain, paths.cost(cx, cy), std::move(g.seen)};
-    best->path = {};
-    best->path.push_back(Vec2{double(cx), double(cy)});  // the cell, replaced by its path below
+    bestX = cx, bestY = cy;
   };
   int ccx = 0, ccy = 0;
   if (paths.cellOf(car.position(), ccx, ccy)) consider(ccx, ccy);  // looking around from where it stands
   for (int cy = 0; cy < paths.costmap().height; cy += step)
     for (int cx = 0; cx < paths.costmap().width; cx += step) consider(cx, cy);
   if (!best) return std::nullopt;
-  const int gx = int(best->path.front().x), gy = int(best->path.front().y);
-  best->path = paths.pathTo(gx, gy);
+  best->path = paths.pathTo(bestX, bestY);
   return best;
 }
 

@@ -57,7 +57,7 @@ MappingDriveResult runExplorationDrive(const world::Scenario& scenario, const ma
   Explorer explorer(exploration, roomExtent(s, 0), s.car.start, s.car.safe_radius);
 
   planning::PlanningProblem base;
-  base.room = {s.room.minX(), -s.room.minX(), -s.room.size_y / 2, s.room.size_y / 2};
+  base.room = {s.room.minX(), s.room.maxX(), s.room.minY(), s.room.maxY()};
   base.vehicle = {s.car.safe_radius, 0.0, std::min(exploration.speed, s.car.v_max),
                   std::min(exploration.turn_rate, s.car.omega_max)};
   base.goal_tolerance = 0.15;

@@ -9,7 +9,7 @@
 namespace lightnav::studies {
 
 mapping::MapExtent roomExtent(const world::Scenario& s, double margin) {
-  return {s.room.minX() - margin, -s.room.minX() + margin, -s.room.size_y / 2 - margin, s.room.size_y / 2 + margin};
+  return {s.room.minX() - margin, s.room.maxX() + margin, s.room.minY() - margin, s.room.maxY() + margin};
 }
 
 namespace {

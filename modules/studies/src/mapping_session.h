@@ -15,9 +15,6 @@
 
 namespace lightnav::studies {
 
-// The room's inner faces grown by `margin` (m): what the grids cover.
-mapping::MapExtent roomExtent(const world::Scenario& s, double margin);
-
 class MappingSession {
  public:
   MappingSession(const world::Scenario& scenario, const mapping::MappingOptions& options,

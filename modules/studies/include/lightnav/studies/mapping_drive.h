@@ -80,6 +80,10 @@ struct MappingProgress {
   std::size_t frames = 0, lost_frames = 0;  // camera frames tracked so far, and lost
 };
 
+// The room's inner faces grown by `margin` (m): what a mapping drive's grids cover (margin 0.2) and
+// where the walls are for extraction and evaluation (margin 0).
+mapping::MapExtent roomExtent(const world::Scenario& s, double margin);
+
 // Throws lightnav::Error for bad [mapping], [render], [vslam] or planner sections. `progress` (may be
 // empty) is told where the drive is.
 MappingDriveResult runExplorationDrive(const world::Scenario& scenario, const mapping::MappingOptions& options,
