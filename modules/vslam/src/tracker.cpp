@@ -98,14 +98,18 @@ FrameResult Tracker::Impl::trackedFrame(Frame& cur, FrameResult& res, Clock::tim
   return res;
 }
 
+bool Tracker::Impl::fartherThanMotion(const Eigen::Isometry3d& T_cw, const Eigen::Isometry3d& reference, double dt) const {
+  const Eigen::Isometry3d D = reference * T_cw.inverse();
+  const double deg = Eigen::AngleAxisd(D.linear()).angle() * 180.0 / 3.14159265358979323846;
+  const double metres = (T_cw.inverse().translation() - reference.inverse().translation()).norm();
+  return (opt.max_jump_rate > 0 && metres > opt.max_jump_rate * dt) || (opt.max_jump_rate_deg > 0 && deg > opt.max_jump_rate_deg * dt);
+}
+
 bool Tracker::Impl::implausibleJump(const detail::Frame& cur, const Eigen::Isometry3d& predicted) const {
   // The time since the last tracked frame; a sequence without usable stamps counts 30 Hz frames.
   double dt = cur.t - last.t;
   if (!(dt > 0)) dt = double(lostInRow + 1) / 30.0;
-  const Eigen::Isometry3d D = predicted * cur.T_cw.inverse();
-  const double deg = Eigen::AngleAxisd(D.linear()).angle() * 180.0 / 3.14159265358979323846;
-  const double metres = (cur.T_cw.inverse().translation() - predicted.inverse().translation()).norm();
-  return (opt.max_jump_rate > 0 && metres > opt.max_jump_rate * dt) || (opt.max_jump_rate_deg > 0 && deg > opt.max_jump_rate_deg * dt);
+  return fartherThanMotion(cur.T_cw, predicted, dt);
 }
 
 // A lost frame reports the prediction; the last frame stays the reference, the motion model is

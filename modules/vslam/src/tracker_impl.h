@@ -115,6 +115,8 @@ struct Tracker::Impl {
   FrameResult track(const RgbdInput& in);
   detail::Frame extractFrame(const RgbdInput& in, long fid, FrameResult& res);
   FrameResult trackedFrame(detail::Frame& cur, FrameResult& res, Clock::time_point t0);
+  // T_cw is farther from `reference` than motion over dt seconds explains (max_jump_rate*).
+  bool fartherThanMotion(const Eigen::Isometry3d& T_cw, const Eigen::Isometry3d& reference, double dt) const;
   // cur's optimised pose is farther from the prediction than motion explains (max_jump_rate*).
   bool implausibleJump(const detail::Frame& cur, const Eigen::Isometry3d& predicted) const;
   FrameResult lostFrame(FrameResult& res, const detail::Prediction& pred, const char* why, Clock::time_point t0);

@@ -119,10 +119,7 @@ void Tracker::Impl::localBundleAdjustment(Frame& cur, int kf) {
   // A local BA refines by millimetres; one that moves the new keyframe farther than a frame's
   // plausible jump (max_jump_rate over one 30 Hz frame) has diverged on a weak configuration (few
   // points, most of them far): its result is dropped.
-  const Eigen::Isometry3d D = poses[std::size_t(kf)] * map.keyframes[std::size_t(kf)].T_cw.inverse();
-  const double moved = (map.keyframes[std::size_t(kf)].T_cw.inverse().translation() - poses[std::size_t(kf)].inverse().translation()).norm();
-  const double turned = Eigen::AngleAxisd(D.linear()).angle() * 180.0 / 3.14159265358979323846;
-  if ((opt.max_jump_rate > 0 && moved > opt.max_jump_rate / 30.0) || (opt.max_jump_rate_deg > 0 && turned > opt.max_jump_rate_deg / 30.0)) {
+  if (fartherThanMotion(map.keyframes[std::size_t(kf)].T_cw, poses[std::size_t(kf)], 1.0 / 30.0)) {
     for (std::size_t k = 0; k < poses.size(); ++k) map.keyframes[k].T_cw = poses[k];
     for (std::size_t i = 0; i < points.size(); ++i) map.points[i].X = points[i];
     ++stats.local_ba_dropped;
