@@ -104,3 +104,46 @@ TEST(ScenarioLoader, WritingKeepsEveryAlgorithmSection) {
     EXPECT_EQ(back.config.value(section, key), s.config.value(section, key)) << "[" << section << "] " << key;
   EXPECT_EQ(world::scenarioToIni(back), world::scenarioToIni(s));
 }
+
+// A walker (walk = R): its path is drawn from the scenario seed, stays within R of its centre and clear
+// of the static obstacles, lasts the run, and is the same on every load and after writing the INI.
+TEST(ScenarioLoader, AWalkerWalksInsideItsDiscClearOfTablesFromTheSeed) {
+  const std::string text = "[scenario]\nseed = 7\n[room]\nsize = 8 8\n[car]\nstart = -3 -3 0\n[target.a]\npose = 3 3\n"
+                           "[run]\nmax_time = 60\n"
+                           "[obstacle.table]\nshape = table\ncenter = 0.5 0\nsize = 1 1 0.75\n"
+                           "[obstacle.walker]\ncenter = -1 0\nsize = 0.4 0.4 0.5\nwalk = 2\nspeed = 0.2\n";
+  const world::Scenario s = world::scenarioFromConfig(Config::fromText(text, "t.ini"));
+  const world::Obstacle& w = s.obstacles[1];
+  ASSERT_TRUE(w.isMoving());
+  double length = 0;
+  for (std::size_t i = 0; i < w.path.size(); ++i) {
+    EXPECT_LE((w.path[i] - Vec2{-1, 0}).norm(), 2 + 1e-9);
+    if (i > 0) length += (w.path[i] - w.path[i - 1]).norm();
+  }
+  EXPECT_GE(length, 0.2 * 60);  // it never turns back along its path within the run
+  EXPECT_NEAR((w.path.front() - Vec2{-1, 0}).norm(), 0, 1e-12);
+  // Its footprint never overlaps the table (every 0.1 s of the run), though its disc covers half the table.
+  for (double t = 0; t <= 60; t += 0.1) EXPECT_GT(s.obstacles[0].distanceAt(w.centerAt(t), 0), 0.2) << t;
+  // Same seed, same walk; after writing and reading the INI too; another seed, another walk.
+  EXPECT_EQ(world::scenarioFromConfig(Config::fromText(text, "t.ini")).obstacles[1].path.size(), w.path.size());
+  const world::Scenario back = world::scenarioFromConfig(Config::fromText(world::scenarioToIni(s), "t.ini"));
+  ASSERT_EQ(back.obstacles[1].path.size(), w.path.size());
+  for (std::size_t i = 0; i < w.path.size(); ++i) EXPECT_EQ(back.obstacles[1].path[i].x, w.path[i].x);
+  std::string other = text;
+  other.replace(other.find("seed = 7"), 8, "seed = 8");
+  EXPECT_NE(world::scenarioFromConfig(Config::fromText(other, "t.ini")).obstacles[1].path[1].x, w.path[1].x);
+}
+
+TEST(ScenarioLoader, AWalkerThatCannotWalkIsNamedByItsKey) {
+  const std::string base = kMinimal + "[obstacle.w]\ncenter = -1 0\nsize = 0.3 0.3 0.3\n";
+  EXPECT_NE(loadError(base + "walk = 1.9\nspeed = 0.2\n").find("[obstacle.w] walk: 1.9 m around (-1, 0) reaches outside the room"),
+            std::string::npos);
+  EXPECT_NE(loadError(base + "walk = 1\n").find("[obstacle.w] speed"), std::string::npos);
+  EXPECT_NE(loadError(base + "walk = 0.1\nspeed = 0.2\n").find("[obstacle.w] walk"), std::string::npos);
+  EXPECT_NE(loadError(base + "walk = 0.5\nspeed = 0.2\npath = -1 0 1 0\n").find("[obstacle.w] "), std::string::npos);
+  // Boxed in: tables all around its small disc.
+  EXPECT_NE(loadError(base + "walk = 0.5\nspeed = 0.2\n[obstacle.t1]\ncenter = -1 0.75\nsize = 3 1 1\n[obstacle.t2]\ncenter = -1 -0.75\nsize = 3 1 1\n"
+                             "[obstacle.t3]\ncenter = -0.2 0\nsize = 1 1 1\n[obstacle.t4]\ncenter = -1.8 0\nsize = 1 1 1\n")
+                .find("[obstacle.w] walk: no leg"),
+            std::string::npos);
+}

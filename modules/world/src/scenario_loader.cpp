@@ -5,7 +5,9 @@
 
 #include "lightnav/common/error.h"
 #include "lightnav/common/text.h"
+#include "lightnav/common/random.h"
 #include "lightnav/world/faults.h"
+#include "random_walk.h"
 
 namespace lightnav::world {
 namespace {
@@ -82,8 +84,13 @@ Obstacle readObstacle(ConfigSection sec) {
                          " numbers (expected an even count, at least 4: x1 y1 x2 y2 ...)");
   for (std::size_t i = 0; i + 1 < path.size(); i += 2) o.path.push_back({path[i], path[i + 1]});
   o.speed = sec.number("speed", 0.0, NumberRule::atLeast(0));
-  if (!o.path.empty() && o.speed <= 0) sec.fail("speed", "missing or 0 for an obstacle with a path (expected > 0 m/s)");
-  if (o.path.empty() && o.speed > 0) sec.fail("speed", "set but there is no path (expected a path = x1 y1 x2 y2 ...)");
+  o.walk_radius = sec.number("walk", 0.0, NumberRule::atLeast(0));
+  if (o.walk_radius > 0 && !o.path.empty()) sec.fail("walk", "set together with a path (expected one of path or walk)");
+  const bool moves = !o.path.empty() || o.walk_radius > 0;
+  if (moves && o.speed <= 0) sec.fail("speed", "missing or 0 for an obstacle with a path or a walk (expected > 0 m/s)");
+  if (!moves && o.speed > 0) sec.fail("speed", "set but there is no path or walk (expected a path = x1 y1 x2 y2 ... or walk = R)");
+  if (o.walk_radius > 0 && o.walk_radius < 0.3)
+    sec.fail("walk", formatNumber(o.walk_radius) + " m leaves no room for legs of 0.3 m (expected 0 or >= 0.3 m)");
   // A moving obstacle starts at its first waypoint; a static one needs a centre.
   if (o.path.empty()) {
     const auto c = sec.requiredNumbers("center", 2, 2, "x y in metres");
@@ -143,6 +150,32 @@ double wallClearance(const Room& room, const Vec2& p) {
   return std::min({p.x - room.minX(), room.maxX() - p.x, p.y - room.minY(), room.maxY() - p.y});
 }
 
+// A walker's whole disc (grown by its footprint's reach) inside the room, checked before its walk is
+// drawn so that a disc too large is named by its `walk` key, not by a waypoint.
+void checkWalksInsideRoom(const Scenario& s) {
+  for (const Obstacle& o : s.obstacles) {
+    if (o.walk_radius <= 0) continue;
+    const double reach = o.walk_radius + 0.5 * std::hypot(o.length, o.width);
+    if (wallClearance(s.room, o.center) < reach)
+      s.config.fail(kObstaclePrefix + o.name, "walk",
+                    formatNumber(o.walk_radius) + " m around (" + formatNumber(o.center.x) + ", " + formatNumber(o.center.y) +
+                        ") reaches outside the room (expected at most " +
+                        formatNumber(std::max(0.0, wallClearance(s.room, o.center) - (reach - o.walk_radius))) + " m)");
+  }
+}
+
+// Every walker's path, each from its own random stream (the scenario seed and the walker's place in
+// the file), so that adding a walker leaves the others' walks as they were.
+void drawWalks(Scenario& s) {
+  constexpr std::uint64_t kWalkStream = 0x7761'6c6b;  // "walk"
+  const Random walks = Random(s.seed).split(kWalkStream);
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    Obstacle& o = s.obstacles[i];
+    if (o.walk_radius <= 0) continue;
+    o.path = randomWalkPath(o, s.obstacles, s.run.max_time, walks.split(i), s.config, kObstaclePrefix + o.name);
+  }
+}
+
 void checkPoseIsFree(const Scenario& s, const std::string& section, const std::string& key, const Vec2& p) {
   const double r = s.car.safe_radius;
   if (wallClearance(s.room, p) < r)
@@ -193,6 +226,8 @@ Scenario scenarioFromConfig(const Config& cfg, const ScenarioSchema& schema) {
     if (name.rfind(kObstaclePrefix, 0) == 0) s.obstacles.push_back(readObstacle(cfg.section(name)));
     if (name.rfind(kTargetPrefix, 0) == 0) s.targets.push_back(readTarget(cfg.section(name)));
   }
+  checkWalksInsideRoom(s);
+  drawWalks(s);
   validateScenario(s);
   if (s.run.target.empty()) {
     s.run.target = s.targets.front().name;

@@ -37,10 +37,13 @@ std::string scenarioToIni(const Scenario& s, const std::string& header_comment) 
        num(rad2deg(c.mount_pitch)) + "\n\n";
   for (const auto& ob : s.obstacles) {
     o += "[obstacle." + ob.name + "]\nshape = " + shapeName(ob.shape) + "\n";
-    if (ob.path.empty()) o += "center = " + num(ob.center.x) + " " + num(ob.center.y) + "\n";
+    const bool walker = ob.walk_radius > 0;  // its path is drawn again from the seed on loading
+    if (ob.path.empty() || walker) o += "center = " + num(ob.center.x) + " " + num(ob.center.y) + "\n";
     o += "size = " + num(ob.length) + " " + num(ob.width) + " " + num(ob.height) + "\nyaw_deg = " + num(rad2deg(ob.yaw)) + "\n";
     o += std::string("mapped = ") + (ob.mapped ? "true" : "false") + "\n";
-    if (!ob.path.empty()) {
+    if (walker) {
+      o += "walk = " + num(ob.walk_radius) + "\nspeed = " + num(ob.speed) + "\n";
+    } else if (!ob.path.empty()) {
       o += "path =";
       for (const auto& p : ob.path) o += " " + num(p.x) + " " + num(p.y);
       o += "\nspeed = " + num(ob.speed) + "\n";

@@ -55,6 +55,9 @@ struct Obstacle {
   bool mapped = true;        // false: absent from the prior map
   std::vector<Vec2> path;    // waypoints of a moving obstacle (empty: static)
   double speed = 0.0;        // along the path (m/s)
+  // > 0: a random walker within this distance of `center` (m); its path is drawn at load time from the
+  // scenario seed (random waypoints in that disc, legs clear of the static obstacles).
+  double walk_radius = 0.0;
 
   bool isMoving() const { return path.size() >= 2 && speed > 0; }
   // Centre at time t (s): a moving obstacle shuttles back and forth along its waypoints.
