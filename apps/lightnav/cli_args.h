@@ -31,4 +31,8 @@ class Args {
 
 std::string optionsHelp(const std::vector<OptionSpec>& specs);
 
+// The comma-separated items of an option's value, each trimmed (spaces inside an item are kept);
+// empty items are dropped.
+std::vector<std::string> commaList(const std::string& s);
+
 }  // namespace lightnav::cli

@@ -22,20 +22,6 @@
 namespace lightnav::cli {
 namespace {
 
-std::vector<std::string> commaList(const std::string& s) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : s + ",") {
-    if (c == ',') {
-      if (!trim(cur).empty()) out.push_back(trim(cur));
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  return out;
-}
-
 studies::Shard parseShard(const std::string& s) {
   const auto slash = s.find('/');
   const auto i = slash == std::string::npos ? std::nullopt : parseInteger(s.substr(0, slash));
@@ -69,6 +55,8 @@ int benchCommand(const std::vector<std::string>& argv) {
       {"shard", true, false, "i/N: run only jobs with job % N == i (merge with bench-merge)"},
       {"out", true, false, "DIR for bench.csv, bench.md, compare.png, report.html (default runs/bench)"},
       {"set", true, true, "SECTION.KEY=VALUE applied to every scenario (repeatable)"},
+      {"sweep", true, true, "SECTION.KEY=V1,V2,...: every scenario once per value, named NAME@SECTION.KEY=V "
+                            "(repeatable: every combination)"},
       {"help", false, false, "show this help"},
   };
   for (const auto& s : randomRoomOptionSpecs()) specs.push_back(s);
@@ -96,6 +84,10 @@ int benchCommand(const std::vector<std::string>& argv) {
   std::vector<world::Scenario> generated = randomRoomsFromArgs(args, "bench");
   for (auto& g : generated) g = withOverrides(g, args);
   scenarios.insert(scenarios.end(), generated.begin(), generated.end());
+  std::vector<world::Scenario> swept;
+  for (const auto& s : scenarios)
+    for (auto& v : sweepVariants(s, args, "bench")) swept.push_back(std::move(v));
+  scenarios = std::move(swept);
   if (scenarios.empty()) throw Error("bench: no scenario (expected SCENARIO.ini files and/or --random N)");
   const auto jobs = studies::benchJobs(scenarios, planners, targets, int(*repeats));
 

@@ -1,5 +1,7 @@
 #include "scenario_args.h"
 
+#include <algorithm>
+
 #include "lightnav/common/error.h"
 #include "lightnav/common/text.h"
 #include "lightnav/studies/scenario_sections.h"
@@ -28,6 +30,48 @@ world::Scenario withOverrides(const world::Scenario& s, const Args& args) {
     cfg.set(ov.section, ov.key, ov.value);
   }
   return world::scenarioFromConfig(cfg, studies::scenarioSchema());
+}
+
+std::vector<world::Scenario> sweepVariants(const world::Scenario& s, const Args& args, const std::string& command) {
+  // Each sweep's key and values, checked before any scenario is built.
+  struct Sweep {
+    world::ConfigOverride key;
+    std::vector<std::string> values;
+  };
+  std::vector<Sweep> sweeps;
+  for (const auto& text : args.values("sweep")) {
+    Sweep w{world::parseOverride(text), {}};
+    w.values = commaList(w.key.value);
+    if (w.values.empty()) throw Error(command + ": --sweep " + text + ": no value (expected SECTION.KEY=V1,V2,...)");
+    sweeps.push_back(std::move(w));
+  }
+  if (sweeps.empty()) return {s};
+  std::vector<std::vector<std::size_t>> combos{{}};  // value indices, one per sweep
+  for (const Sweep& w : sweeps) {
+    std::vector<std::vector<std::size_t>> next;
+    for (const auto& c : combos)
+      for (std::size_t i = 0; i < w.values.size(); ++i) {
+        next.push_back(c);
+        next.back().push_back(i);
+      }
+    combos = std::move(next);
+  }
+  std::vector<world::Scenario> out;
+  for (const auto& c : combos) {
+    Config cfg = s.config;
+    std::string name = s.name;
+    for (std::size_t k = 0; k < sweeps.size(); ++k) {
+      const world::ConfigOverride& key = sweeps[k].key;
+      const std::string& v = sweeps[k].values[c[k]];
+      cfg.set(key.section, key.key, v);
+      std::string shown = v;
+      std::replace(shown.begin(), shown.end(), ' ', '_');
+      name += "@" + key.section + "." + key.key + "=" + shown;
+    }
+    cfg.set("scenario", "name", name);
+    out.push_back(world::scenarioFromConfig(cfg, studies::scenarioSchema()));
+  }
+  return out;
 }
 
 world::Scenario loadScenarioFromArgs(const std::string& path, const Args& args, bool shorthands) {

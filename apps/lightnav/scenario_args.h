@@ -19,6 +19,11 @@ world::Scenario loadScenarioFromArgs(const std::string& path, const Args& args, 
 // `s` with the --set overrides of `args` applied and everything validated again (for generated rooms).
 world::Scenario withOverrides(const world::Scenario& s, const Args& args);
 
+// One scenario per combination of the --sweep SECTION.KEY=V1,V2,... values of `args` (every
+// combination when there are several), each named NAME@SECTION.KEY=V... (spaces in V as '_') and
+// validated like the file; {s} without --sweep. `command` names the subcommand in messages.
+std::vector<world::Scenario> sweepVariants(const world::Scenario& s, const Args& args, const std::string& command);
+
 // The targets named by --target (a name, or "all"); the first target when absent.
 std::vector<std::string> selectTargets(const world::Scenario& s, const Args& args);
 

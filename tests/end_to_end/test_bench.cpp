@@ -2,6 +2,7 @@
 // back into the unsharded rows, and generated rooms reproducible from their files.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 
 #include "cli_runner.h"
@@ -76,4 +77,34 @@ TEST(Bench, GeneratedRoomRunsTheSameFromItsFile) {
   for (std::string c; std::getline(in, c, ',');) f.push_back(c);
   EXPECT_EQ(f[1], "random_9_1");
   EXPECT_NEAR(std::stod(f[10]), std::stod(m["path_length_m"]), 1e-6);
+}
+
+// --sweep: one job per value (every combination of two sweeps), each scenario named after its values
+// and run as `run --set` would run it; a bad value is bad input before anything runs or is written.
+TEST(Bench, ASweepRunsEveryCombinationAsASetWould) {
+  const std::string dir = scratchDir("sweep");
+  const CliResult r = runLightnav("bench " + kRoom + " --planners cbf --targets t1 --sweep car.v_max=0.3,0.5 --sweep scenario.seed=1,2 --out " +
+                                  dir + "/b");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = lines(readFile(dir + "/b/bench.csv"));
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_NE(rows[1].find(",paper_room@car.v_max=0.3@scenario.seed=1,t1,"), std::string::npos) << rows[1];
+  EXPECT_NE(rows[4].find(",paper_room@car.v_max=0.5@scenario.seed=2,t1,"), std::string::npos) << rows[4];
+  const CliResult one = runLightnav("run " + kRoom + " --target t1 --set car.v_max=0.3 --out " + dir + "/run");
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  std::vector<std::string> f;
+  std::istringstream in(rows[1]);
+  for (std::string c; std::getline(in, c, ',');) f.push_back(c);
+  EXPECT_NEAR(std::stod(f[10]), std::stod(readFlatJson(dir + "/run/metrics.json")["path_length_m"]), 1e-6);
+  // The slower car takes longer to the goal.
+  std::vector<std::string> g;
+  std::istringstream in4(rows[3]);
+  for (std::string c; std::getline(in4, c, ',');) g.push_back(c);
+  EXPECT_GT(std::stod(f[9]), std::stod(g[9]));
+  for (const char* bad : {"--sweep car.v_max=0.3,-1", "--sweep car.v_max=", "--sweep nodot=1"}) {
+    const CliResult e = runLightnav("bench " + kRoom + " --planners cbf --targets t1 " + bad + " --out " + dir + "/bad");
+    EXPECT_EQ(e.exit_code, 2) << bad;
+    EXPECT_EQ(std::count(e.err.begin(), e.err.end(), '\n'), 1) << e.err;
+    EXPECT_FALSE(pathExists(dir + "/bad"));
+  }
 }
