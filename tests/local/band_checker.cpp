@@ -74,8 +74,7 @@ std::vector<std::string> checkPlan(const LocalProblem& pr, const LocalPlan& plan
   for (std::size_t i = 1; i < P.size(); ++i)
     for (std::size_t j = 0; j < pr.obstacles.size(); ++j) {
       const auto& ob = pr.obstacles[j];
-      const Vec2 c = ob.center + ob.velocity * t[i];
-      const double gap = (P[i].position() - c).norm() - ob.radius - pr.clearance;
+      const double gap = (P[i].position() - ob.centerAt(t[i])).norm() - ob.radiusAt(t[i]) - pr.clearance;
       if (gap < -tol.distance) bad.push_back(at("obstacle clearance (pose)", i, gap, 0));
     }
   if (plan.v < 0 || plan.v > vmax || std::abs(plan.omega) > wmax) bad.push_back("command outside the limits");

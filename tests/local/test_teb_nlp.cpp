@@ -35,6 +35,7 @@ RandomNlp randomNlp(Random& rng, int n, bool endAtRest) {
     const Pose2& p = r.band.poses[std::size_t(rng.uniform(1, n - 1))];
     LocalObstacle o{{p.x + rng.uniform(-0.5, 0.5), p.y + rng.uniform(-0.5, 0.5)}, rng.uniform(0.05, 0.2), {}};
     if (j % 2) o.velocity = {rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3)};
+    if (j >= 2) o.growth = rng.uniform(0.0, 0.3);  // a static and a moving prediction that grow
     r.setup.obstacles.push_back(o);
   }
   for (int i = 1; i < n; ++i)

@@ -104,6 +104,65 @@ TEST(TebPlanner, KeepsClearOfAMovingObstacleAtThePredictedTimes) {
   }
 }
 
+// The smallest time-indexed gap between a band and an obstacle's prediction (m, beyond the clearance).
+double smallestTimedGap(const LocalPlan& plan, const LocalObstacle& ob, double clearance) {
+  double t = 0, best = 1e9;
+  for (std::size_t i = 0; i < plan.poses.size(); ++i) {
+    if (i > 0) t += plan.dt[i - 1];
+    best = std::min(best, (plan.poses[i].position() - ob.centerAt(t)).norm() - ob.radiusAt(t) - clearance);
+  }
+  return best;
+}
+
+// A mover predicted to cross the reference where the car would be: the free band would meet it (so
+// the crossing is real), the planned one keeps the clearance from the prediction at every pose's own
+// time, by waiting (arriving at the crossing after it passed) or by a detour (leaving the reference).
+TEST(TebPlanner, APredictedCrossingMakesTheBandWaitOrDetour) {
+  TebOptions o;
+  TebPlanner planner(o);
+  LocalProblem p = straightProblem();
+  const LocalPlan free = planner.plan(p);
+  ASSERT_TRUE(free.ok());
+  // Where the free band is at 2 s, a mover coming up from below at 0.4 m/s arrives at 2 s.
+  double t = 0;
+  std::size_t at = 0;
+  while (at + 1 < free.poses.size() && t + free.dt[at] <= 2.0) t += free.dt[at++];
+  const double x = free.poses[at].x;
+  const LocalObstacle mover{{x, -0.8}, 0.1, {0, 0.4}};
+  ASSERT_LT(smallestTimedGap(free, mover, p.clearance), -0.2) << "the free band should meet the mover";
+  p.obstacles.push_back(mover);
+  const LocalPlan plan = planner.plan(p);
+  expectSound(p, plan, o);
+  EXPECT_GE(smallestTimedGap(plan, mover, p.clearance), -1e-3);
+  double widest = 0, timeAtCrossing = 0, s = 0;
+  for (std::size_t i = 0; i < plan.poses.size(); ++i) {
+    if (i > 0) s += plan.dt[i - 1];
+    widest = std::max(widest, std::abs(plan.poses[i].y));
+    if (plan.poses[i].x <= x) timeAtCrossing = s;
+  }
+  const bool detoured = widest > 0.3, waited = timeAtCrossing > t + 0.5;
+  EXPECT_TRUE(detoured || waited) << "widest " << widest << " m, at the crossing after " << timeAtCrossing << " s";
+}
+
+// An obstacle whose prediction grows (seen a while ago): the band keeps the clearance from the grown
+// disc at each pose's time, so it passes farther away than from the same obstacle seen now. (The
+// band's end stays on the reference: a disc that grows over it leaves no feasible band.)
+TEST(TebPlanner, AGrowingPredictionIsPassedFartherAway) {
+  TebOptions o;
+  TebPlanner planner(o);
+  LocalProblem p = straightProblem();
+  p.obstacles.push_back({{1.0, 0.35}, 0.1, {0, 0}});
+  const LocalPlan now = planner.plan(p);
+  expectSound(p, now, o);
+  p.obstacles[0].growth = 0.1;
+  const LocalPlan grown = planner.plan(p);
+  expectSound(p, grown, o);
+  EXPECT_GE(smallestTimedGap(grown, p.obstacles[0], p.clearance), -1e-3);
+  LocalObstacle seenNow = p.obstacles[0];
+  seenNow.growth = 0;
+  EXPECT_GT(smallestTimedGap(grown, seenNow, p.clearance), smallestTimedGap(now, seenNow, p.clearance) + 0.1);
+}
+
 TEST(TebPlanner, AWarmCycleTakesFewerIterationsThanACold) {
   TebOptions o;
   int warmTotal = 0, coldTotal = 0;

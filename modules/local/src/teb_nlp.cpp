@@ -296,15 +296,15 @@ void TebNlp::evalRow(const Row& r, const double* x, Term& t) const {
       return;
     case Kind::Obstacle: {
       const LocalObstacle& o = s_.obstacles[std::size_t(r.obstacle)];
-      const bool moving = o.velocity.x != 0 || o.velocity.y != 0;
+      // distance to the predicted centre minus the radius's growth: >= radius + clearance
       const double time = x[timeIndex(k)];
-      const double ex = x[e.px(k)] - (o.center.x + o.velocity.x * time);
-      const double ey = x[e.py(k)] - (o.center.y + o.velocity.y * time);
+      const Vec2 c = o.centerAt(time);
+      const double ex = x[e.px(k)] - c.x, ey = x[e.py(k)] - c.y;
       const double dist = std::sqrt(ex * ex + ey * ey + kLengthEps * kLengthEps);
-      t.value = dist;
+      t.value = dist - o.growth * time;
       t.push(e.px(k), ex / dist);
       t.push(e.py(k), ey / dist);
-      if (moving) t.push(timeIndex(k), -(ex * o.velocity.x + ey * o.velocity.y) / dist);
+      if (o.changesWithTime()) t.push(timeIndex(k), -(ex * o.velocity.x + ey * o.velocity.y) / dist - o.growth);
       return;
     }
   }
@@ -339,7 +339,7 @@ int TebNlp::localVariables(const Row& r, int* v) const {
     case Kind::Obstacle: {
       const LocalObstacle& o = s_.obstacles[std::size_t(r.obstacle)];
       pose(0, k, false);
-      if (o.velocity.x == 0 && o.velocity.y == 0) return 2;
+      if (!o.changesWithTime()) return 2;
       v[2] = timeIndex(k);
       return 3;
     }
@@ -386,7 +386,9 @@ SecondOrder rowFunction(TebNlp::Kind kind, int n, const SecondOrder* a, double v
         ex = ex - o.velocity.x * a[2];
         ey = ey - o.velocity.y * a[2];
       }
-      return sqrt(ex * ex + ey * ey + SecondOrder::constant(n, kLengthEps * kLengthEps));
+      SecondOrder dist = sqrt(ex * ex + ey * ey + SecondOrder::constant(n, kLengthEps * kLengthEps));
+      if (n == 3) dist = dist - o.growth * a[2];
+      return dist;
     }
     case K::Time: break;
   }

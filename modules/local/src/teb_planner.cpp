@@ -57,6 +57,8 @@ void validate(const LocalProblem& p) {
     requireFinite(o.radius, name + " radius");
     requireFinite(o.velocity.x, name + " velocity x");
     requireFinite(o.velocity.y, name + " velocity y");
+    requireFinite(o.growth, name + " growth");
+    if (o.growth < 0) throw Error("local problem: " + name + " growth " + formatNumber(o.growth) + " is negative");
     if (o.radius < 0) throw Error("local problem: " + name + " radius " + formatNumber(o.radius) + " is negative");
   }
   requireFinite(p.vehicle.v_max, "vehicle v_max");
@@ -64,8 +66,6 @@ void validate(const LocalProblem& p) {
   if (!(p.vehicle.v_max > 0)) throw Error("local problem: vehicle v_max must be > 0");
   if (!(p.vehicle.omega_max > 0)) throw Error("local problem: vehicle omega_max must be > 0");
 }
-
-Vec2 predicted(const LocalObstacle& o, double t) { return o.center + o.velocity * t; }
 
 double unwrapNear(double angle, double near) { return near + wrapToPi(angle - near); }
 
@@ -78,7 +78,7 @@ std::vector<double> poseTimes(const TebBand& band) {
 
 bool clearOfStatic(const Vec2& p, const LocalProblem& problem, double margin) {
   for (const auto& o : problem.obstacles)
-    if (o.velocity.x == 0 && o.velocity.y == 0 && (p - o.center).norm() < o.radius + problem.clearance + margin)
+    if (!o.changesWithTime() && (p - o.center).norm() < o.radius + problem.clearance + margin)
       return false;
   return true;
 }
@@ -112,12 +112,11 @@ bool deflect(TebBand& band, const LocalProblem& problem, bool flip) {
   const std::size_t n = band.poses.size();
   for (const auto& o : problem.obstacles) {
     const std::vector<double> t = poseTimes(band);
-    const double need = o.radius + problem.clearance + kDeflectMargin;
     std::size_t deepest = 0;
     double depth = kDeflectDepth;
     for (std::size_t i = 1; i + 1 < n; ++i) {
       // Only poses that violate the clearance itself count: a solved band rests right on it.
-      const double d = need - kDeflectMargin - (band.poses[i].position() - predicted(o, t[i])).norm();
+      const double d = o.radiusAt(t[i]) + problem.clearance - (band.poses[i].position() - o.centerAt(t[i])).norm();
       if (d > depth) {
         depth = d;
         deepest = i;
@@ -130,10 +129,11 @@ bool deflect(TebBand& band, const LocalProblem& problem, bool flip) {
       dir = dir * (1.0 / dir.norm());
       return Vec2{-dir.y, dir.x};
     };
-    const Vec2 rel = band.poses[deepest].position() - predicted(o, t[deepest]);
+    const Vec2 rel = band.poses[deepest].position() - o.centerAt(t[deepest]);
     const double across = rel.dot(normalAt(deepest));
     const double side = (across > 1e-9 ? 1.0 : -1.0) * (flip ? -1.0 : 1.0);
     const double along = std::sqrt(std::max(0.0, rel.dot(rel) - across * across));
+    const double need = o.radiusAt(t[deepest]) + problem.clearance + kDeflectMargin;
     const double shift = side * std::sqrt(std::max(0.0, need * need - along * along)) - across;
     std::vector<double> arc(n, 0.0);
     for (std::size_t i = 1; i < n; ++i) arc[i] = arc[i - 1] + (band.poses[i].position() - band.poses[i - 1].position()).norm();
@@ -168,7 +168,7 @@ std::vector<std::pair<int, int>> pairsCloserThan(const TebBand& band, const Loca
   for (std::size_t i = 1; i < band.poses.size(); ++i)
     for (std::size_t j = 0; j < problem.obstacles.size(); ++j) {
       const auto& o = problem.obstacles[j];
-      if ((band.poses[i].position() - predicted(o, t[i])).norm() - o.radius < gap) pairs.push_back({int(i), int(j)});
+      if ((band.poses[i].position() - o.centerAt(t[i])).norm() - o.radiusAt(t[i]) < gap) pairs.push_back({int(i), int(j)});
     }
   return pairs;
 }
@@ -388,7 +388,7 @@ LocalPlan TebPlanner::plan(const LocalProblem& problem) {
   const bool carry = !deflect(band, problem, false) && isWarm;
   Attempt attempt = impl_->optimise(problem, setup, band, carry ? &origin : nullptr, isWarm);
   const bool moving = std::any_of(problem.obstacles.begin(), problem.obstacles.end(),
-                                  [](const LocalObstacle& ob) { return ob.velocity.x != 0 || ob.velocity.y != 0; });
+                                  [](const LocalObstacle& ob) { return ob.changesWithTime(); });
   const std::pair<double, bool> retries[] = {{kLaterPace, false}, {1.0, true}};
   for (const auto& [pace, flip] : retries) {
     if (attempt.status == LocalStatus::Ok) break;

@@ -15,6 +15,13 @@ struct LocalObstacle {
   Vec2 center;        // position at the problem's time 0 (m, map frame)
   double radius = 0;  // the obstacle's own radius (m); the band keeps `clearance` beyond it
   Vec2 velocity;      // predicted velocity (m/s); zero for a static obstacle
+  // How fast the radius grows with the prediction's time (m/s): an obstacle predicted from an old
+  // sighting may have turned or sped up since. Zero for what is seen now.
+  double growth = 0;
+
+  Vec2 centerAt(double t) const { return center + velocity * t; }  // at the band's time t (s)
+  double radiusAt(double t) const { return radius + growth * t; }
+  bool changesWithTime() const { return velocity.x != 0 || velocity.y != 0 || growth != 0; }
 };
 
 struct LocalProblem {
