@@ -167,6 +167,14 @@ if ((full)); then
   $B/vslam/reloc_study "$out/atlas-room" turn_step=1 seed=11 >"$out/reloc_study-11.txt" 2>&1
   py table "$tables/reloc-study.md" reloc-study "100 random free poses, seed 7 (default)=$out/reloc_study-7.txt" \
     "another 100, seed 11=$out/reloc_study-11.txt"
+
+  step "moving obstacles: three scenarios x seven mover speeds x three seeds, TEB, truth and vslam"
+  for loc in truth vslam; do
+    $L bench scenarios/paper_room_{side,crossing,walkers}.ini --planners cbf --targets t2 \
+      --sweep obstacle.mover.speed=0.1,0.2,0.3,0.5,0.8,1.1,1.5 --sweep scenario.seed=1,2,3 \
+      --set run.localization=$loc --out "$out/movers-$loc" 2>>"$out/movers.log"
+    py table "$tables/movers-$loc.md" movers "$out/movers-$loc/bench.csv"
+  done
 fi
 
 # --- docs/PERFORMANCE.md --------------------------------------------------------------------------

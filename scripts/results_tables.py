@@ -325,6 +325,38 @@ def make_teb_truth(*runs):
     return table(["run", "target", "reason", "collisions", "time (s)", "min clearance (m)", "wall (s)", "real-time factor"], rows)
 
 
+def make_movers(bench_csv):
+    """bench_csv: a lightnav bench.csv of scenarios swept over obstacle.mover.speed (and seeds): per
+    scenario, the runs at the goal, contacts, contacts begun while the car moved, and the speeds of
+    the runs that did not reach the goal."""
+    import csv
+    groups = {}
+    for r in csv.DictReader(open(bench_csv)):
+        parts = r["scenario"].split("@")
+        keys = dict(p.split("=", 1) for p in parts[1:])
+        g = groups.setdefault(parts[0], {"runs": 0, "goal": 0, "coll": 0, "moving": 0, "missed": []})
+        g["runs"] += 1
+        ok = r["goal_reached"] == "true" and r["collisions"] == "0"
+        g["goal"] += 1 if ok else 0
+        g["coll"] += int(r["collisions"])
+        g["moving"] += int(r["collisions_while_moving"])
+        if not ok:
+            g["missed"].append((keys.get("obstacle.mover.speed", "?"), r["reason"]))
+    rows = []
+    total = {"runs": 0, "goal": 0, "coll": 0, "moving": 0}
+    for name, g in groups.items():
+        counts = {}
+        for m in g["missed"]:
+            counts[m] = counts.get(m, 0) + 1
+        missed = ", ".join(f"{v} {why}" + (f" x{n}" if n > 1 else "") for (v, why), n in sorted(counts.items(), key=lambda kv: float(kv[0][0]) if kv[0][0] != "?" else 0))
+        rows.append([name, g["runs"], g["goal"], g["coll"], g["moving"], missed or "-"])
+        for k in total:
+            total[k] += g[k]
+    rows.append(["all", total["runs"], total["goal"], total["coll"], total["moving"], ""])
+    return table(["scenario", "runs", "at the goal, no contact", "contacts", "contacts while moving",
+                  "speeds (m/s) of the other runs"], rows)
+
+
 def make_reloc_study(*runs):
     """runs: LABEL=FILE of reloc_study's standard output."""
     rows = []
@@ -361,6 +393,7 @@ MAKERS = {
     "truth-loop": make_truth_loop,
     "teb-truth": make_teb_truth,
     "reloc-study": make_reloc_study,
+    "movers": make_movers,
 }
 
 
