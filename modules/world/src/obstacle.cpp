@@ -4,6 +4,15 @@
 
 namespace lightnav::world {
 
+const char* toString(ObstacleShape s) {
+  switch (s) {
+    case ObstacleShape::Table: return "table";
+    case ObstacleShape::Box: return "box";
+    case ObstacleShape::Cylinder: return "cylinder";
+  }
+  return "box";
+}
+
 Vec2 Obstacle::centerAt(double t) const {
   if (!isMoving()) return center;
   // Total length of one way along the waypoints; the obstacle goes there and back.

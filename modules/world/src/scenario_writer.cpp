@@ -12,15 +12,6 @@ std::string num(double v) {
   return buf;
 }
 
-const char* shapeName(ObstacleShape s) {
-  switch (s) {
-    case ObstacleShape::Table: return "table";
-    case ObstacleShape::Box: return "box";
-    case ObstacleShape::Cylinder: return "cylinder";
-  }
-  return "box";
-}
-
 }  // namespace
 
 std::string scenarioToIni(const Scenario& s, const std::string& header_comment) {
@@ -36,7 +27,7 @@ std::string scenarioToIni(const Scenario& s, const std::string& header_comment) 
        "\nrate_hz = " + num(c.rate_hz) + "\nmount = " + num(c.mount_x) + " " + num(c.mount_y) + " " + num(c.mount_z) + " " +
        num(rad2deg(c.mount_pitch)) + "\n\n";
   for (const auto& ob : s.obstacles) {
-    o += "[obstacle." + ob.name + "]\nshape = " + shapeName(ob.shape) + "\n";
+    o += "[obstacle." + ob.name + "]\nshape = " + toString(ob.shape) + "\n";
     const bool walker = ob.walk_radius > 0;  // its path is drawn again from the seed on loading
     if (ob.path.empty() || walker) o += "center = " + num(ob.center.x) + " " + num(ob.center.y) + "\n";
     o += "size = " + num(ob.length) + " " + num(ob.width) + " " + num(ob.height) + "\nyaw_deg = " + num(rad2deg(ob.yaw)) + "\n";

@@ -43,6 +43,7 @@ struct CameraSpec {
 };
 
 enum class ObstacleShape { Table, Box, Cylinder };
+const char* toString(ObstacleShape s);  // "table" | "box" | "cylinder", as the INI file spells it
 
 struct Obstacle {
   std::string name;
