@@ -27,7 +27,7 @@ Navigator::Navigator(RobotInterface& robot, planning::Controller& controller,
 
 NavStatus Navigator::cycle() {
   const RobotState s = robot_.state();
-  last_ = CycleRecord{s, 0.0, 0.0, false, false};
+  last_ = CycleRecord{s, 0.0, 0.0, false, false, {}};
   if (s.pose_valid && planning::goalReached(problem_, s.pose)) {
     robot_.stop();
     return NavStatus::GoalReached;
@@ -54,6 +54,7 @@ NavStatus Navigator::cycle() {
   last_.v = u.v;
   last_.omega = u.omega;
   last_.fallback = u.fallback;
+  last_.local_path = controller_.localPath();
   last_cmd_v_ = u.v;
   last_cmd_omega_ = u.omega;
   robot_.sendVelocityCommand(u.v, u.omega);

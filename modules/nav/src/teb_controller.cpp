@@ -164,7 +164,10 @@ local::LocalProblem TebController::localProblem(const planning::ControlInput& in
 }
 
 planning::ControlOutput TebController::compute(const planning::ControlInput& in) {
-  if (auto atGoal = planning::atGoalControl(problem_, in.pose, options_.final_turn_gain)) return *atGoal;
+  if (auto atGoal = planning::atGoalControl(problem_, in.pose, options_.final_turn_gain)) {
+    last_ = {};  // no band this cycle: the car turns in place at the goal
+    return *atGoal;
+  }
   replanIfBlocked(in);
   last_ = teb_->plan(localProblem(in));
   if (!last_.ok()) {
@@ -176,6 +179,8 @@ planning::ControlOutput TebController::compute(const planning::ControlInput& in)
   }
   return {last_.v, last_.omega, false};
 }
+
+std::vector<Pose2> TebController::localPath() const { return last_.ok() ? last_.poses : std::vector<Pose2>{}; }
 
 std::optional<double> TebController::distanceToGo(const Pose2& pose) const {
   // Along the reference from the progress point (the deadlock check wants progress along the path,

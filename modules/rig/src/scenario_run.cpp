@@ -58,6 +58,17 @@ bool relocalizeAtStart(nav::RobotInterface& robot, sim::Simulator& simulator, co
   }
 }
 
+// Keeps the cycle's band when it is the first one at or after the next multiple of kLocalPathPeriod.
+void recordLocalPath(const nav::CycleRecord& c, std::vector<LocalPathSample>& kept) {
+  if (c.local_path.empty()) return;
+  if (!kept.empty() && std::floor(c.state.t / kLocalPathPeriod + 1e-6) <= std::floor(kept.back().t / kLocalPathPeriod + 1e-6))
+    return;
+  LocalPathSample sample{c.state.t, {}};
+  sample.points.reserve(c.local_path.size());
+  for (const Pose2& p : c.local_path) sample.points.push_back(p.position());
+  kept.push_back(std::move(sample));
+}
+
 }  // namespace
 
 RunResult runScenario(const world::Scenario& s, const std::string& target_name, const RunOptions& options) {
@@ -158,6 +169,7 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
       r.max_pose_error_m = std::max(r.max_pose_error_m, (truePose.position() - c.state.pose.position()).norm());
     }
     r.trajectory.push_back(sample);
+    recordLocalPath(c, r.local_paths);
     if (simulator.collisionCount() > 0 && s.run.stop_on_collision && status == nav::NavStatus::Running) {
       collided = true;
       robot.stop();

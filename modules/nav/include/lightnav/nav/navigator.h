@@ -3,6 +3,8 @@
 // stall, asks the controller for a command and sends it. Without a valid pose it stops the car and
 // waits; with a search set (a map to relocalise in) it then turns in place to find a known view, and
 // once the pose is valid again the controller goes on from it. Knows nothing of simulators or truth.
+#include <vector>
+
 #include "lightnav/nav/robot_interface.h"
 #include "lightnav/planning/planner.h"
 #include "lightnav/planning/progress_monitor.h"
@@ -43,6 +45,7 @@ struct CycleRecord {
   double v = 0, omega = 0;  // command sent
   bool fallback = false;    // the controller used its safe fallback
   bool searching = false;   // lost, turning in place to find a known view
+  std::vector<Pose2> local_path;  // the controller's local plan this cycle (empty: none, or not asked)
 };
 
 class Navigator {

@@ -53,8 +53,9 @@ class TebController : public planning::Controller {
 
   planning::ControlOutput compute(const planning::ControlInput& in) override;
   std::optional<double> distanceToGo(const Pose2& pose) const override;
+  std::vector<Pose2> localPath() const override;  // the last cycle's band while it was feasible
 
-  // The last cycle's band (empty before the first), and how many cycles had no feasible band.
+  // The last cycle's band (empty before the first and at the goal), and how many cycles had no feasible band.
   const local::LocalPlan& lastBand() const { return last_; }
   int infeasibleCycles() const { return infeasible_; }
   int replans() const { return replans_; }

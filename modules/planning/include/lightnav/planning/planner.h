@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "lightnav/planning/problem.h"
 
@@ -29,6 +30,9 @@ class Controller {
   // How far the car still has to go from `pose` as this controller sees it (m), e.g. along its path;
   // the deadlock check measures progress with it. nullopt: use the straight-line distance to the goal.
   virtual std::optional<double> distanceToGo(const Pose2& /*pose*/) const { return std::nullopt; }
+  // The local plan the last compute() made (a band of poses from the car on), for reports; empty
+  // when this controller makes none or made none that cycle.
+  virtual std::vector<Pose2> localPath() const { return {}; }
 };
 
 // The command of any controller once the car is within the goal's position tolerance: stop, and

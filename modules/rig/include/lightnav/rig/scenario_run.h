@@ -16,6 +16,15 @@ class LocalPlannerRegistry;
 
 namespace lightnav::rig {
 
+// The local planner's band at one control cycle (its poses' positions), for the report's replay.
+struct LocalPathSample {
+  double t = 0;  // (s) the cycle's time, a trajectory sample's
+  std::vector<Vec2> points;
+};
+
+// A band is kept at most this often (s): enough for a replay at 10 Hz, a few hundred kB a minute.
+constexpr double kLocalPathPeriod = 0.1;
+
 struct RunResult {
   std::string scenario, target, planner, localization, local_planner;
   bool goal_reached = false;
@@ -58,6 +67,9 @@ struct RunResult {
   planning::PlanResult plan;
   std::vector<Circle> srp_circles;
   std::vector<nav::RunSample> trajectory;
+  // With a local planner that makes a band (teb): the band of the first cycle at or after each
+  // multiple of kLocalPathPeriod (cycles without a band are skipped).
+  std::vector<LocalPathSample> local_paths;
 };
 
 struct RunOptions {
