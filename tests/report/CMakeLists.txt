@@ -1,7 +1,7 @@
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
 
 lightnav_add_test(test_report
-  SOURCES test_html_report.cpp test_time_series_figure.cpp test_bench_csv.cpp
+  SOURCES test_html_report.cpp test_time_series_figure.cpp test_bench_csv.cpp test_replay.cpp
   DEPS lightnav::report lightnav::world opencv_core opencv_imgcodecs)
 
 # Through the CLI: a run folder's report files, and report.html rendered by headless Chromium (those

@@ -93,7 +93,7 @@ TEST(RunReportHtml, EscapesInputEverywhereAndListsEveryMetric) {
   EXPECT_NE(html.find("lab&lt;b&gt;&amp;co"), std::string::npos);
   EXPECT_NE(html.find("note = &lt;script&gt;alert(&#39;x&#39;)&lt;/script&gt;"), std::string::npos);
   EXPECT_NE(html.find("caption &amp; more"), std::string::npos);
-  EXPECT_EQ(count(html, "<script>"), 1u);  // only the report's own footer script
+  EXPECT_EQ(count(html, "<script>"), 2u);  // only the report's own: the replay's and the footer's
 
   // One row per field, in order, strings without JSON quotes (but escaped), units alongside.
   EXPECT_EQ(count(html, "<tr id=\"metric-"), m.fields().size());

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "lightnav/common/text.h"
+#include "lightnav/report/replay.h"
 
 namespace lightnav::report {
 namespace {
@@ -18,6 +19,8 @@ const char* kStyle =
     "th{background:#f3f3f3}td.value{font-family:ui-monospace,monospace;text-align:right}"
     "figure{margin:1em 0}img{max-width:100%;height:auto;border:1px solid #ddd}figcaption{color:#555;font-size:.9em}"
     "pre{background:#f7f7f7;border:1px solid #ddd;padding:.8em;overflow-x:auto;font-size:.85em}"
+    ".replay-controls{display:flex;gap:.8em;align-items:center;margin:.5em 0}#replay-slider{flex:1}"
+    "#replay-canvas{border:1px solid #ddd;max-width:100%;height:auto}.replay-legend{font-size:.9em;color:#333}"
     "footer{margin-top:2em;color:#666;font-size:.9em;border-top:1px solid #ddd;padding-top:.5em}";
 
 // Counts the figures that decoded (naturalWidth > 0) once the page has loaded.
@@ -180,6 +183,7 @@ std::string runReportHtml(const world::Scenario& s, const rig::RunResult& r, con
   o += "<h2>Metrics</h2>\n" + metricsTable(metrics);
   o += "<p>Timing fields (plan_time_ms, wall_time_s, real_time_factor) are wall clock; every other value is the same on "
        "every run with this seed.</p>\n";
+  o += "<h2>Replay</h2>\n" + replaySectionHtml(replayJson(s, r));
   o += "<h2>Figures</h2>\n" + figuresHtml(figures);
   o += "<h2>Parameters</h2>\n<pre id=\"parameters\">" + htmlEscape(effectiveScenarioIni(s)) + "</pre>\n";
   return o + pageEnd();

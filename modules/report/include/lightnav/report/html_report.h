@@ -31,8 +31,8 @@ std::string metricUnit(const std::string& key);
 std::string effectiveScenarioIni(const world::Scenario& s);
 
 // The run report: title, outcome, a table of every field of `metrics` (the metrics.json object) with
-// units, the figures and the effective parameters. Same run, same bytes (but for the timing fields
-// that metrics.json already holds).
+// units, the replay (replay.h), the figures and the effective parameters. Same run, same bytes (but
+// for the timing fields that metrics.json already holds).
 std::string runReportHtml(const world::Scenario& s, const rig::RunResult& r, const JsonObject& metrics,
                           const std::vector<HtmlFigure>& figures);
 
