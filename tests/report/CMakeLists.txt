@@ -7,7 +7,8 @@ lightnav_add_test(test_report
 # Through the CLI: a run folder's report files, and report.html rendered by headless Chromium (those
 # tests skip, with a message, without chromium).
 lightnav_add_test(test_report_cli
-  SOURCES test_run_report_files.cpp test_report_browser.cpp ../end_to_end/cli_runner.cpp
+  SOURCES test_run_report_files.cpp test_report_browser.cpp test_report_replay.cpp headless_chromium.cpp
+    ../end_to_end/cli_runner.cpp
   DEPS lightnav::common)
 target_include_directories(test_report_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../end_to_end)
 target_compile_definitions(test_report_cli PRIVATE LIGHTNAV_BINARY="$<TARGET_FILE:lightnav>")

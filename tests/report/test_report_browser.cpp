@@ -8,32 +8,13 @@
 #include <regex>
 
 #include "cli_runner.h"
+#include "headless_chromium.h"
 
 using namespace lightnav::testutil;
 
 namespace {
 
 const std::string kRoom = std::string(LIGHTNAV_SOURCE_DIR) + "/scenarios/paper_room.ini";
-
-bool chromiumInstalled() { return std::system("command -v chromium >/dev/null 2>&1") == 0; }
-
-#define SKIP_WITHOUT_CHROMIUM()                                                                          \
-  if (!chromiumInstalled())                                                                              \
-  GTEST_SKIP() << "chromium is not installed: the headless report check did not run "                    \
-                  "(apt-get install chromium chromium-driver, as scripts/setup.sh does)"
-
-// The DOM of `page` after its scripts ran. `work` holds the browser profile (one per test, so tests
-// may run in parallel). A hung browser is killed after 60 s; --disable-dev-shm-usage because
-// containers often have a tiny /dev/shm.
-std::string renderedDom(const std::string& page, const std::string& work) {
-  const std::string dom = work + "/dom.html";
-  const std::string cmd = "timeout -k 5 60 chromium --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run "
-                          "--user-data-dir='" + work + "/profile' --dump-dom 'file://" + page + "' >'" + dom +
-                          "' 2>'" + work + "/chromium.err' </dev/null";
-  const int status = std::system(cmd.c_str());
-  EXPECT_EQ(status, 0) << cmd << "\n" << readFile(work + "/chromium.err");
-  return readFile(dom);
-}
 
 std::string figuresStatus(const std::string& dom) {
   std::smatch m;
