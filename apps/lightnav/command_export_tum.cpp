@@ -19,7 +19,8 @@ int exportTumCommand(const std::vector<std::string>& argv) {
   if (args.has("help")) {
     std::cout << "usage: lightnav export-tum RUN.rawlog --out DIR\n"
                  "Writes rgb/ and depth/ PNGs (16-bit depth, 5000 per metre), rgb.txt, depth.txt and, when the\n"
-                 "log has ground truth (lightnav run --record), groundtruth.txt: the TUM RGB-D layout.\n\n"
+                 "log has ground truth (lightnav run --record, lightnav import-tum), groundtruth.txt: the TUM\n"
+                 "RGB-D layout.\n\n"
               << optionsHelp(specs);
     return 0;
   }

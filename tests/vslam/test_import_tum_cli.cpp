@@ -1,5 +1,6 @@
 // `lightnav import-tum` and `lightnav track --rawlog` on logs in MRPT's real-grabber form (images
-// stored outside the log): the imported fr1_rpy sequence tracks exactly as the folder does; a
+// stored outside the log): the imported fr1_rpy sequence tracks exactly as the folder does, and
+// `export-tum` of it gives the folder's ground truth back as groundtruth.txt; a
 // missing or truncated external file is one line naming it, exit 2, nothing written; the actions +
 // sensory frames layout of the same log reads the same. Tests that need ../shared/data skip
 // without it.
@@ -12,6 +13,7 @@
 #include <mrpt/serialization/CArchive.h>
 
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -64,7 +66,38 @@ void expectOneLine(const std::string& args, const std::string& out, const std::v
   EXPECT_FALSE(pathExists(out)) << out << " was created for: " << args;
 }
 
+// The "timestamp tx ty tz qx qy qz qw" rows of a TUM trajectory file, comments skipped.
+std::vector<std::vector<double>> tumRows(const std::string& text) {
+  std::vector<std::vector<double>> rows;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) {
+    if (l.empty() || l[0] == '#') continue;
+    std::istringstream f(l);
+    std::vector<double> row(8);
+    for (double& v : row) f >> v;
+    rows.push_back(row);
+  }
+  return rows;
+}
+
 }  // namespace
+
+TEST(ImportTum, ExportingTheImportedLogGivesTheFoldersGroundTruthBack) {
+  LIGHTNAV_SKIP_WITHOUT_TUM(kTum);
+  const std::string log = importSmall("import_export_gt", 10);
+  const std::string out = log.substr(0, log.rfind('/')) + "/tum";
+  const CliResult e = runLightnav("export-tum " + log + " --out " + out);
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  EXPECT_NE(e.err.find("10 frames, 497 ground-truth poses"), std::string::npos) << e.err;
+  const auto exported = tumRows(readFile(out + "/groundtruth.txt")), original = tumRows(readFile(kTum + "/groundtruth.txt"));
+  ASSERT_EQ(exported.size(), original.size());
+  for (std::size_t i = 0; i < original.size(); ++i) {
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(exported[i][k], original[i][k], 2e-6) << "row " << i << " field " << k;
+    // The same rotation: q or -q, the file's 4-decimal quaternions normalised on the way.
+    const double sign = exported[i][7] * original[i][7] < 0 ? -1 : 1;
+    for (int k = 4; k < 8; ++k) EXPECT_NEAR(sign * exported[i][k], original[i][k], 2e-4) << "row " << i << " field " << k;
+  }
+}
 
 TEST(ImportTum, TrackingTheImportedLogGivesTheFoldersTrajectoryExactly) {
   LIGHTNAV_SKIP_WITHOUT_TUM(kTum);

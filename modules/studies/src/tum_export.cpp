@@ -2,6 +2,7 @@
 
 #include <mrpt/obs/CObservation3DRangeScan.h>
 #include <mrpt/obs/CObservationRobotPose.h>
+#include <mrpt/poses/CPose3D.h>
 #include <mrpt/system/datetime.h>
 
 #include <cstdio>
@@ -51,13 +52,23 @@ TumExportSummary exportInto(const std::string& rawlogPath, const std::string& di
       lastFrameTime = frame.timestamp;
       ++summary.frames;
     } else if (const auto gt = std::dynamic_pointer_cast<mrpt::obs::CObservationRobotPose>(obs)) {
-      // The car's true pose at the frame just before it: the camera is that pose composed with the
-      // frame's sensor pose on the car.
       const double t = mrpt::Clock::toDouble(gt->timestamp);
-      if (lastFrameTime < 0 || std::abs(t - lastFrameTime) > 1e-4) continue;
       const auto& m = gt->pose.mean;
-      const Pose2 car{m.x(), m.y(), m.yaw()};
-      groundTruth += rig::tumPoseLine(t, render::composeOnCar(car, lastSensorOnCar));
+      if (m.z() == 0 && m.pitch() == 0 && m.roll() == 0) {
+        // lightnav's recordings: the car's true pose at the frame just before it; the camera is that
+        // pose composed with the frame's sensor pose on the car.
+        if (lastFrameTime < 0 || std::abs(t - lastFrameTime) > 1e-4) continue;
+        const Pose2 car{m.x(), m.y(), m.yaw()};
+        groundTruth += rig::tumPoseLine(t, render::composeOnCar(car, lastSensorOnCar));
+      } else {
+        // A pose of the rig at its own time (import-tum's ground truth, a motion-capture trajectory),
+        // as `track --rawlog` reads it: the camera is it composed with the frames' sensor pose (the
+        // last frame's; none yet: the rig's own pose, as the frames of import-tum have it).
+        const mrpt::poses::CPose3D sensor(lastSensorOnCar.x, lastSensorOnCar.y, lastSensorOnCar.z, lastSensorOnCar.yaw,
+                                          lastSensorOnCar.pitch, lastSensorOnCar.roll);
+        const mrpt::poses::CPose3D camera = m + sensor;
+        groundTruth += rig::tumPoseLine(t, {camera.x(), camera.y(), camera.z(), camera.yaw(), camera.pitch(), camera.roll()});
+      }
       ++summary.ground_truth_poses;
     }
   }
