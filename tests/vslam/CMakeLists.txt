@@ -8,6 +8,7 @@ lightnav_add_test(test_vslam_geometry SOURCES test_geometry.cpp DEPS lightnav::v
 lightnav_add_test(test_vslam_pose_optimizer SOURCES test_pose_optimizer.cpp DEPS lightnav::vslam)
 lightnav_add_test(test_vslam_matching SOURCES test_matching.cpp DEPS lightnav::vslam opencv_core opencv_imgproc opencv_features2d)
 lightnav_add_test(test_vslam_tracker SOURCES test_tracker.cpp DEPS lightnav::vslam opencv_core opencv_imgproc)
+lightnav_add_test(test_vslam_frame_pipeline SOURCES test_frame_pipeline.cpp DEPS lightnav::vslam)
 lightnav_add_test(test_vslam_track_cli SOURCES test_track_cli.cpp ../end_to_end/cli_runner.cpp DEPS lightnav::common)
 target_include_directories(test_vslam_track_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../end_to_end)
 target_compile_definitions(test_vslam_track_cli PRIVATE LIGHTNAV_BINARY="$<TARGET_FILE:lightnav>")

@@ -1,7 +1,8 @@
 // The tracker's states and outputs: textureless, blank and depth-less frames are lost without an
 // exception; a static textured scene is tracked at the origin with a proper covariance; the pose as
 // an MRPT CPose3DPDFGaussian; the real TUM sequence (skipped without ../shared/data) within the
-// accuracy target, without lost frames, and deterministic, also whatever OpenCV's global RNG holds.
+// accuracy target, without lost frames, and deterministic, also whatever OpenCV's global RNG holds,
+// and with the features extracted beforehand on other threads.
 #include <gtest/gtest.h>
 
 #include <opencv2/core.hpp>
@@ -11,10 +12,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "tum_data.h"
 #include "lightnav/common/error.h"
 #include "lightnav/common/random.h"
+#include "lightnav/vslam/frame_pipeline.h"
 #include "lightnav/vslam/mrpt_pose.h"
 #include "lightnav/vslam/tracker.h"
 #include "lightnav/vslam/trajectory.h"
@@ -263,4 +266,57 @@ TEST(TrackerTum, ResultsDoNotDependOnTheGlobalRngState) {
   int withF = 0;
   for (const FrameResult& r : a) withF += r.flow_inliers > 0;
   EXPECT_GE(withF, int(frames.size()) / 2);  // the RANSAC did run
+}
+
+// Features extracted on pipeline threads (prepared_frame.h, frame_pipeline.h) give what the tracker
+// gives when it extracts them itself: the same poses, matches and keyframes.
+TEST(Tracker, FramesPreparedOnOtherThreadsTrackAsTheirImages) {
+  const cv::Mat img = texture(9);
+  std::vector<RgbdInput> frames;
+  for (int k = 0; k < 12; ++k) {
+    cv::Mat shifted;
+    const cv::Mat M = (cv::Mat_<double>(2, 3) << 1, 0, 1.5 * k, 0, 1, -0.5 * k);
+    cv::warpAffine(img, shifted, M, img.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
+    frames.push_back(frameOf(shifted, 0.033 * k));
+  }
+  Tracker direct(camera(), TrackerOptions{}, 1);
+  std::vector<FrameResult> a;
+  for (const RgbdInput& f : frames) a.push_back(direct.track(f));
+  for (int threads : {1, 2, 3}) {
+    Tracker prepared(camera(), TrackerOptions{}, 1);
+    const auto makeSource = [&]() -> FrameSource {
+      auto extractor = std::make_shared<FeatureExtractor>(prepared.camera(), prepared.options().extractor);
+      return [&, extractor](std::size_t i, PreparedFrame& f) {
+        if (i >= frames.size()) return false;
+        f.input = frames[i];
+        prepareFeatures(*extractor, f);
+        return true;
+      };
+    };
+    FramePipeline pipeline(makeSource, threads);
+    std::vector<FrameResult> b;
+    while (const PreparedFrame* f = pipeline.next()) b.push_back(prepared.track(*f));
+    expectSameTracking(a, b);
+    for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+      EXPECT_EQ(a[i].features, b[i].features) << threads << " threads, frame " << i;
+      EXPECT_EQ(a[i].keyframe, b[i].keyframe) << threads << " threads, frame " << i;
+      EXPECT_EQ(a[i].map_matches, b[i].map_matches) << threads << " threads, frame " << i;
+    }
+  }
+  int ok = 0;
+  for (const FrameResult& r : a) ok += r.state == TrackingState::Ok;
+  EXPECT_EQ(ok, int(frames.size()));
+}
+
+TEST(Tracker, FeaturesPreparedOnAnotherGridAreAnError) {
+  TrackerOptions coarse;
+  coarse.extractor.cell_size = 64;
+  const FeatureExtractor other(camera(), coarse.extractor);
+  PreparedFrame f;
+  f.input = frameOf(texture(3), 0);
+  prepareFeatures(other, f);
+  Tracker t(camera(), TrackerOptions{}, 1);
+  EXPECT_THROW(t.track(f), Error);
+  prepareFeatures(FeatureExtractor(t.camera(), t.options().extractor), f);
+  EXPECT_EQ(t.track(f).features, int(f.features.size()));
 }

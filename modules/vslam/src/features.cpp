@@ -1,4 +1,5 @@
 #include "lightnav/vslam/features.h"
+#include "lightnav/vslam/prepared_frame.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/features2d.hpp>
@@ -6,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 
@@ -243,6 +245,12 @@ FeatureSet FeatureExtractor::extract(const RgbdInput& frame) const {
     out.descriptors.push_back(d);
   }
   return out;
+}
+
+void prepareFeatures(const FeatureExtractor& extractor, PreparedFrame& frame) {
+  const auto t0 = std::chrono::steady_clock::now();
+  frame.features = extractor.extract(frame.input);
+  frame.extract_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace lightnav::vslam

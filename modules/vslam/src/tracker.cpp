@@ -1,5 +1,6 @@
 #include "lightnav/vslam/tracker.h"
 
+#include <chrono>
 #include <utility>
 
 #include "lightnav/common/error.h"
@@ -29,8 +30,7 @@ std::vector<double> Tracker::Impl::levelInvSigma2(const FeatureExtractor& e, con
 // the epipolar geometry, optimise, then match and optimise against the local map, and decide on a
 // keyframe. Frames without enough texture or depth, relocalised frames and a new map's first frame
 // leave early.
-FrameResult Tracker::Impl::track(const RgbdInput& in) {
-  const auto t0 = Clock::now();
+FrameResult Tracker::Impl::track(const RgbdInput& in, FeatureSet features, Clock::time_point t0) {
   FrameResult res;
   res.index = std::uint64_t(frames);
   res.timestamp = in.timestamp;
@@ -40,7 +40,7 @@ FrameResult Tracker::Impl::track(const RgbdInput& in) {
   // (seed, keyframe): the LK pairs' order, the relocaliser's and the loop closer's samples.
   const long fid = frames++;
 
-  Frame cur = extractFrame(in, fid, res);
+  Frame cur = frameOf(in, std::move(features), fid, res);
   const Prediction pred = predict(cur, in, res);
   if (res.features < opt.min_features) return lostFrame(res, pred, "no texture", t0);
   if (res.features_with_depth < opt.min_depth_features) return lostFrame(res, pred, "no depth", t0);
@@ -75,11 +75,11 @@ FrameResult Tracker::Impl::track(const RgbdInput& in) {
   return trackedFrame(cur, res, t0);
 }
 
-Frame Tracker::Impl::extractFrame(const RgbdInput& in, long fid, FrameResult& res) {
+Frame Tracker::Impl::frameOf(const RgbdInput& in, FeatureSet features, long fid, FrameResult& res) const {
   Frame f;
   f.id = fid;
   f.t = in.timestamp;
-  f.features = extractor.extract(in);  // throws only for a size mismatch
+  f.features = std::move(features);
   f.points.assign(f.features.size(), -1);
   f.outlier.assign(f.features.size(), 0);
   res.features = int(f.features.size());
@@ -216,7 +216,31 @@ Tracker::~Tracker() = default;
 Tracker::Tracker(Tracker&&) noexcept = default;
 Tracker& Tracker::operator=(Tracker&&) noexcept = default;
 
-FrameResult Tracker::track(const RgbdInput& frame) { return impl_->track(frame); }
+FrameResult Tracker::track(const RgbdInput& frame) {
+  const auto t0 = Impl::Clock::now();
+  return impl_->track(frame, impl_->extractor.extract(frame), t0);  // extract throws only for a size mismatch
+}
+
+FrameResult Tracker::track(const PreparedFrame& frame) {
+  impl_->checkPrepared(frame);
+  // The extraction ran elsewhere; its time counts as if it had run here, as in track(RgbdInput).
+  const auto extraction = std::chrono::duration_cast<Impl::Clock::duration>(std::chrono::duration<double, std::milli>(frame.extract_ms));
+  return impl_->track(frame.input, frame.features, Impl::Clock::now() - extraction);
+}
+
+void Tracker::Impl::checkPrepared(const PreparedFrame& frame) const {
+  if (frame.input.width != cam.width || frame.input.height != cam.height)
+    throw Error("frame at t=" + std::to_string(frame.input.timestamp) + ": image is " + std::to_string(frame.input.width) + "x" +
+                std::to_string(frame.input.height) + " (expected " + std::to_string(cam.width) + "x" + std::to_string(cam.height) +
+                " as the camera '" + cam.name + "')");
+  const FeatureGrid& a = frame.features.grid;
+  const FeatureGrid& b = extractor.emptyGrid();
+  if (a.cols != b.cols || a.rows != b.rows || a.cell_size != b.cell_size || a.min_x != b.min_x || a.min_y != b.min_y ||
+      a.cells.size() != b.cells.size() || frame.features.grid_id.size() != frame.features.size() ||
+      frame.features.descriptors.size() != frame.features.size())
+    throw Error("frame at t=" + std::to_string(frame.input.timestamp) +
+                ": prepared features are not on the tracker's grid (extract them with the tracker's camera and [vslam] options)");
+}
 TrackerStats Tracker::stats() const {
   TrackerStats s = impl_->stats;
   s.map_points = 0;

@@ -112,8 +112,11 @@ struct Tracker::Impl {
   static std::vector<double> levelInvSigma2(const FeatureExtractor& e, const TrackerOptions& o);
 
   // --- tracker.cpp: one frame, start to end ---
-  FrameResult track(const RgbdInput& in);
-  detail::Frame extractFrame(const RgbdInput& in, long fid, FrameResult& res);
+  // `features` were extracted from `in`; t0: when the frame's time started (its extraction).
+  FrameResult track(const RgbdInput& in, FeatureSet features, Clock::time_point t0);
+  detail::Frame frameOf(const RgbdInput& in, FeatureSet features, long fid, FrameResult& res) const;
+  // Throws if a prepared frame's features were not extracted on this tracker's camera and grid.
+  void checkPrepared(const PreparedFrame& frame) const;
   FrameResult trackedFrame(detail::Frame& cur, FrameResult& res, Clock::time_point t0);
   // T_cw is farther from `reference` than motion over dt seconds explains (max_jump_rate*).
   bool fartherThanMotion(const Eigen::Isometry3d& T_cw, const Eigen::Isometry3d& reference, double dt) const;

@@ -35,6 +35,7 @@
 
 #include "lightnav/vslam/atlas.h"
 #include "lightnav/vslam/camera.h"
+#include "lightnav/vslam/prepared_frame.h"
 #include "lightnav/vslam/rgbd_input.h"
 #include "lightnav/vslam/se3.h"
 #include "lightnav/vslam/tracker_options.h"
@@ -81,7 +82,7 @@ struct FrameResult {
   int map_matches = 0;                    // all matches entering the final optimisation
   int inliers = 0;                        // inliers of the final optimisation
   double chi2_per_inlier = 0;             // their mean chi^2 (level-weighted squared pixel error)
-  double ms = 0;                          // wall time spent in track() (ms)
+  double ms = 0;                          // wall time spent in track(), the extraction included (ms)
 };
 
 struct TrackerStats {
@@ -112,6 +113,11 @@ class Tracker {
   // Tracks one frame. Never throws for blank, textureless or depth-less frames (they are lost);
   // throws lightnav::Error if the frame's size differs from the camera's.
   FrameResult track(const RgbdInput& frame);
+  // The same for a frame whose features were extracted beforehand (prepared_frame.h), possibly on
+  // another thread: the same result as track(frame.input), FrameResult::ms counting
+  // frame.extract_ms. Throws lightnav::Error if the size or the features' grid layout differs
+  // from the camera's and options().extractor's.
+  FrameResult track(const PreparedFrame& frame);
 
   TrackerStats stats() const;
   // The current map as an atlas (keyframes, good points, covisibility; camera and pyramid).
