@@ -6,7 +6,9 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <optional>
+#include <thread>
 
 #include "cli_args.h"
 #include "commands.h"
@@ -18,6 +20,7 @@
 #include "lightnav/common/json_writer.h"
 #include "lightnav/common/text.h"
 #include "lightnav/render/rawlog_probe.h"
+#include "lightnav/vslam/frame_pipeline.h"
 #include "lightnav/vslam/render_frames.h"
 #include "lightnav/vslam/tracker.h"
 #include "lightnav/vslam/trajectory.h"
@@ -39,11 +42,28 @@ std::vector<OptionSpec> trackOptionSpecs() {
       {"no-epipolar-culling", false, false, "switch the LK epipolar outlier culling off (same as --set vslam.epipolar_culling=false)"},
       {"max-frames", true, false, "N: track only the first N frames"},
       {"seed", true, false, "N: seed of the tracker's random draws (RANSAC); default 1"},
+      {"threads", true, false, "N: with N >= 2 the next frames are read, decoded and their features extracted on N - 1 "
+                               "threads while one is tracked (same results as 1); with --rawlog at most 2 are used; "
+                               "default: all cores"},
       {"known-start", false, false, "with --rawlog: start where the recorded run started its tracker (the log's start "
                                     "comment), not at the origin: the run's tracker trajectory is reproduced exactly"},
       {"out", true, false, "DIR for trajectory.txt, metrics.json, frames.csv, trajectory.png (default runs/track-<folder>)"},
       {"help", false, false, "show this help"},
   };
+}
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+// --threads: at least 1; more threads than frames ahead could use are refused, not started.
+int threadsOption(const Args& args) {
+  constexpr long long kMaxThreads = 64;
+  const auto v = args.value("threads");
+  if (!v) return int(std::max(1u, std::thread::hardware_concurrency()));
+  const auto n = parseInteger(*v);
+  if (!n || *n < 1 || *n > kMaxThreads)
+    throw Error("track: --threads " + *v + ": expected an integer from 1 to " + std::to_string(kMaxThreads));
+  return int(*n);
 }
 
 double median(std::vector<double> v) {
@@ -67,6 +87,9 @@ int trackCommand(const std::vector<std::string>& argv) {
                  "Runs the RGB-D tracker over a recorded sequence and writes trajectory.txt (TUM format),\n"
                  "metrics.json (frames, lost frames, ms per frame and, with ground truth, ATE and RPE),\n"
                  "frames.csv (per frame) and trajectory.png (top view, estimate vs ground truth).\n"
+                 "With --threads N >= 2 the next frames are prepared (read, decoded, ORB features) on other\n"
+                 "threads while one is tracked: the outputs are the same as with --threads 1 but for the\n"
+                 "wall times (the ms column and fields, the figure's title).\n"
                  "Exit 0: done; 2: bad input.\n\n"
               << optionsHelp(specs);
     return 0;
@@ -100,6 +123,7 @@ int trackCommand(const std::vector<std::string>& argv) {
     if (!n || *n < 0) throw Error("track: --seed " + *v + ": expected a non-negative integer");
     seed = std::uint64_t(*n);
   }
+  const int threads = threadsOption(args);
   long maxFrames = -1;
   if (const auto v = args.value("max-frames")) {
     const auto n = parseInteger(*v);
@@ -122,40 +146,67 @@ int trackCommand(const std::vector<std::string>& argv) {
     render::probeRawlog(input);  // a file MRPT's reader would crash on is an Error, not a crash
     rawlog.emplace(input);
   }
-  cv::setNumThreads(1);  // one core, as the performance targets are stated
-  std::optional<vslam::Tracker> tracker;
+  // OpenCV's own threads stay off: the parallelism is the frame pipeline's (--threads), whose
+  // figures docs/PERFORMANCE.md states.
+  cv::setNumThreads(1);
+
+  // A rawlog's camera comes with its first frame, which is read here (the tracker and every
+  // worker's extractor need the camera; the start comment precedes it).
+  vslam::RgbdInput firstRawlogFrame;
+  double firstRawlogLoadMs = 0;
+  if (!tum) {
+    const auto t0 = Clock::now();
+    vslam::RgbdCamera c;
+    if (!rawlog->next(firstRawlogFrame, c))
+      throw Error(input + ": no RGB-D observation (expected CObservation3DRangeScan frames)");
+    firstRawlogLoadMs = msSince(t0);
+    camera = c;
+  }
+  Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
+  if (knownStart) {
+    const auto known = rawlog->knownStart();
+    if (!known) throw Error(input + ": --known-start: the log has no start comment (not a lightnav run --record log)");
+    start = *known;
+  }
+  vslam::Tracker tracker(*camera, options, seed, start);
+
+  // Frame i read, decoded and its features extracted; each source (one per pipeline thread) has its
+  // own extractor.
+  const auto makeSource = [&]() -> vslam::FrameSource {
+    if (tum) return vslam::tumFrameSource(*seq, total, tracker.camera(), tracker.options().extractor);
+    auto extractor = std::make_shared<const vslam::FeatureExtractor>(tracker.camera(), tracker.options().extractor);
+    return [&, extractor](std::size_t i, vslam::PreparedFrame& f) {
+      if (maxFrames > 0 && long(i) >= maxFrames) return false;
+      if (i == 0) {
+        f.input = std::move(firstRawlogFrame);
+        f.load_ms = firstRawlogLoadMs;
+      } else {
+        const auto t0 = Clock::now();
+        vslam::RgbdCamera c;
+        if (!rawlog->next(f.input, c)) return false;
+        f.load_ms = msSince(t0);
+      }
+      vslam::prepareFeatures(*extractor, f);
+      return true;
+    };
+  };
 
   std::vector<vslam::FrameResult> results;
   std::vector<double> trackMs, loadMs;
   ProgressBar bar(total);
-  vslam::RgbdInput frame;  // one for the whole run: TUM frames decode into its buffers
-  for (std::size_t i = 0;; ++i) {
-    throwIfInterrupted();
-    if (maxFrames > 0 && long(i) >= maxFrames) break;
-    if (tum && i >= total) break;
-    const auto t0 = std::chrono::steady_clock::now();
-    if (tum) {
-      seq->loadInto(i, *camera, frame);
-    } else {
-      vslam::RgbdCamera c;
-      if (!rawlog->next(frame, c)) break;
-      if (!camera) camera = c;
+  {
+    // A rawlog is a stream: one thread reads it, in order.
+    vslam::FramePipeline pipeline(makeSource, tum ? threads : std::min(threads, 2));
+    while (true) {
+      throwIfInterrupted();
+      const vslam::PreparedFrame* frame = pipeline.next();
+      if (!frame) break;
+      loadMs.push_back(frame->load_ms);
+      results.push_back(tracker.track(*frame));
+      trackMs.push_back(results.back().ms);
+      if (tum) bar.update(results.size(), "frame " + std::to_string(results.size()) + "/" + std::to_string(total));
     }
-    loadMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-    if (!tracker) {
-      Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
-      if (knownStart) {
-        const auto known = rawlog->knownStart();
-        if (!known) throw Error(input + ": --known-start: the log has no start comment (not a lightnav run --record log)");
-        start = *known;
-      }
-      tracker.emplace(*camera, options, seed, start);
-    }
-    results.push_back(tracker->track(frame));
-    trackMs.push_back(results.back().ms);
-    if (tum) bar.update(i + 1, "frame " + std::to_string(i + 1) + "/" + std::to_string(total));
-  }
-  if (results.empty()) throw Error(input + ": no RGB-D observation (expected CObservation3DRangeScan frames)");
+  }  // the pipeline's threads are joined: the rawlog is read no further
   const std::vector<vslam::StampedPose> truth = tum ? seq->groundTruth() : rawlog->groundTruth();
 
   std::vector<vslam::StampedPose> estimate;
@@ -187,7 +238,7 @@ int trackCommand(const std::vector<std::string>& argv) {
         .cell(q.x()).cell(q.y()).cell(q.z()).cell(q.w()).cell(std::sqrt(std::max(0.0, Pc(0, 0))))
         .cell(std::sqrt(std::max(0.0, Pc(1, 1)))).cell(std::sqrt(std::max(0.0, Pc(2, 2)))).cell(frameError[r.index]);
   }
-  const vslam::TrackerStats st = tracker->stats();
+  const vslam::TrackerStats st = tracker.stats();
   JsonObject j;
   j.add("sequence", stem).add("camera", camera->name).add("input", tum ? "tum" : "rawlog")
       .add("association", tum ? seq->association() : std::string("rawlog"))

@@ -1,10 +1,14 @@
-// `lightnav track` end to end: the real TUM sequence (skipped without ../shared/data), and bad
-// input (one line, exit 2, nothing written).
+// `lightnav track` end to end: the real TUM sequence (skipped without ../shared/data), the same
+// outputs on one thread and several, and bad input (one line, exit 2, nothing written).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
+#include <map>
 #include <sstream>
+#include <vector>
 
 #include "cli_runner.h"
 #include "tum_data.h"
@@ -47,6 +51,33 @@ std::string smallCopy(const std::string& name, int n) {
   std::string line;
   for (int i = 0; i < n && std::getline(in, line); ++i) out << line << "\n";
   return d;
+}
+
+// frames.csv without its wall-time column (ms).
+std::string withoutMsColumn(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line, out;
+  int msColumn = -1;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::istringstream row(line);
+    for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
+    if (msColumn < 0) msColumn = int(std::find(cells.begin(), cells.end(), "ms") - cells.begin());
+    if (msColumn < int(cells.size())) cells.erase(cells.begin() + msColumn);
+    for (const std::string& c : cells) out += c + ",";
+    out += "\n";
+  }
+  return out;
+}
+
+// metrics.json without its wall-time fields.
+std::map<std::string, std::string> withoutTimings(std::map<std::string, std::string> m) {
+  for (auto it = m.begin(); it != m.end();)
+    it = it->first.find("ms_") != std::string::npos || it->first.find("_ms") != std::string::npos ||
+                 it->first == "frames_per_s"
+             ? m.erase(it)
+             : std::next(it);
+  return m;
 }
 
 }  // namespace
@@ -92,6 +123,25 @@ TEST(TrackCli, WithoutCullingAndWithoutGroundTruth) {
   EXPECT_EQ(lineCount(readFile(out + "/trajectory.txt")), 16);
 }
 
+// The frame pipeline changes the timing only: trajectory, per-frame rows and metrics as on one thread.
+TEST(TrackCli, TwoThreadsWriteWhatOneWrites) {
+  LIGHTNAV_SKIP_WITHOUT_TUM(kTum);
+  const std::string base = scratchDir("track_threads");
+  for (const char* n : {"1", "2"}) {
+    const CliResult r = runLightnav("track --tum " + kTum + " --camera fr1 --threads " + n + " --out " + base + "/t" + n);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const std::string t1 = readFile(base + "/t1/trajectory.txt");
+  EXPECT_EQ(lineCount(t1), 121);
+  EXPECT_EQ(t1, readFile(base + "/t2/trajectory.txt"));
+  const std::string f1 = withoutMsColumn(readFile(base + "/t1/frames.csv"));
+  EXPECT_EQ(f1.find(",ms,"), std::string::npos);
+  EXPECT_EQ(f1, withoutMsColumn(readFile(base + "/t2/frames.csv")));
+  const auto m1 = withoutTimings(readFlatJson(base + "/t1/metrics.json"));
+  EXPECT_EQ(m1.count("ate_rmse_m"), 1u);
+  EXPECT_EQ(m1, withoutTimings(readFlatJson(base + "/t2/metrics.json")));
+}
+
 TEST(TrackCli, BadInputIsOneLineExit2AndNothingWritten) {
   const std::string base = scratchDir("track_bad");
   expectBadInput("track", base + "/a", "expected --tum DIR");
@@ -103,6 +153,8 @@ TEST(TrackCli, BadInputIsOneLineExit2AndNothingWritten) {
   expectBadInput("track --tum " + base + " --camera fr1 --set vslam.featurs=500", base + "/g", "did you mean 'features'");
   expectBadInput("track --tum " + base + " --camera fr1 --set vslam.features=abc", base + "/h", "[vslam] features");
   expectBadInput("track --tum " + base + " --camera fr1 --set planner.cbf.dt=1", base + "/i", "expected vslam.KEY=VALUE");
+  expectBadInput("track --tum " + base + " --camera fr1 --threads 0", base + "/l", "--threads 0: expected an integer from 1");
+  expectBadInput("track --tum " + base + " --camera fr1 --threads two", base + "/m", "--threads two: expected an integer");
   // Malformed folders.
   std::ofstream(base + "/rgb.txt") << "# colour\n1.0 rgb/1.png\nnot a line\n";
   std::ofstream(base + "/depth.txt") << "1.0 depth/1.png\n";
@@ -124,7 +176,9 @@ TEST(TrackCli, AnUnreadableImageMidwayWritesNothing) {
     else std::ofstream(d + "/" + rgb) << "\x89PNG\r\n\x1a\n truncated";
   }
   std::system(("head -6 '" + kTum + "/rgbd_assoc.txt' > '" + d + "/rgbd_assoc.txt'").c_str());
-  expectBadInput("track --tum " + d + " --camera fr1", d + "/out", "cannot decode the image: truncated PNG");
+  // The same on the frame pipeline, where frame 5 is decoded on another thread.
+  for (const char* threads : {"1", "2", "3"})
+    expectBadInput("track --tum " + d + " --camera fr1 --threads " + threads, d + "/out", "cannot decode the image: truncated PNG");
 }
 
 #ifdef LIGHTNAV_TEST_RAWLOG
