@@ -2,10 +2,14 @@
 // features): the whole tracker per frame, everything included (ORB over the grid, grid matching,
 // LK + RANSAC epipolar culling, motion-only BA twice, local map, keyframes, local BA), one thread.
 // Target: >= 60 frames/s. BM_TrackerFr1Rpy120FromFiles reads and decodes each frame's
-// PNGs in the timed loop (what `lightnav track --tum` does); the others decode before timing.
+// PNGs in the timed loop (what `lightnav track --tum` did on one thread); the others decode before
+// timing. BM_TrackFr1Rpy120Pipeline{1Thread,2Threads} are `lightnav track --tum` per frame on the
+// frame pipeline (reading, decoding and ORB on the second thread while a frame is tracked): their
+// ratio, from one run, is the pipeline's speed-up on the host.
 //   taskset -c 0 bench_vslam --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true
 //     --benchmark_report_aggregates_only=true
-// (interleaved, so a slow spell of a shared host does not fall on one benchmark only).
+// (interleaved, so a slow spell of a shared host does not fall on one benchmark only). The
+// pipeline's two-thread row needs two cores: `taskset -c 0,1` for it.
 // Skips (with a message) when ../shared/data is absent.
 #include <benchmark/benchmark.h>
 
@@ -15,6 +19,7 @@
 #include <sys/stat.h>
 
 #include "lightnav/vslam/features.h"
+#include "lightnav/vslam/frame_pipeline.h"
 #include "lightnav/vslam/tracker.h"
 #include "lightnav/vslam/tum_reader.h"
 
@@ -73,6 +78,33 @@ void BM_TrackerFr1Rpy120FromFiles(benchmark::State& s) { trackSequence(s, true, 
 BENCHMARK(BM_TrackerFr1Rpy120)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TrackerFr1Rpy120NoCulling)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TrackerFr1Rpy120FromFiles)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Everything included, as `lightnav track --tum --threads N`: the frames read, decoded and their
+// features extracted on the frame pipeline (N - 1 threads ahead of the tracker; 1: all on this one).
+void pipelineSequence(benchmark::State& state, int threads) {
+  if (!haveData()) {
+    state.SkipWithError(("TUM data not found at " + kDir).c_str());
+    return;
+  }
+  cv::setNumThreads(1);
+  const TumSequence seq = TumSequence::open(kDir);
+  const RgbdCamera camera = tumCamera("fr1");
+  const TrackerOptions o;
+  int lost = 0;
+  for (auto _ : state) {
+    Tracker t(camera, o, 1);
+    lost = 0;
+    FramePipeline frames([&] { return tumFrameSource(seq, seq.size(), t.camera(), t.options().extractor); }, threads);
+    while (const PreparedFrame* f = frames.next()) lost += t.track(*f).state != TrackingState::Ok;
+  }
+  state.SetItemsProcessed(state.iterations() * std::int64_t(seq.size()));  // items_per_second = frames/s
+  state.counters["lost"] = lost;
+}
+
+void BM_TrackFr1Rpy120Pipeline1Thread(benchmark::State& s) { pipelineSequence(s, 1); }
+void BM_TrackFr1Rpy120Pipeline2Threads(benchmark::State& s) { pipelineSequence(s, 2); }
+BENCHMARK(BM_TrackFr1Rpy120Pipeline1Thread)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TrackFr1Rpy120Pipeline2Threads)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // ORB over the grid alone (one frame).
 void BM_FeatureExtraction(benchmark::State& state) {

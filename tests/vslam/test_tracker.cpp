@@ -2,7 +2,7 @@
 // exception; a static textured scene is tracked at the origin with a proper covariance; the pose as
 // an MRPT CPose3DPDFGaussian; the real TUM sequence (skipped without ../shared/data) within the
 // accuracy target, without lost frames, and deterministic, also whatever OpenCV's global RNG holds,
-// and with the features extracted beforehand on other threads.
+// and with the frames read, decoded and their features extracted beforehand on other threads.
 #include <gtest/gtest.h>
 
 #include <opencv2/core.hpp>
@@ -319,4 +319,27 @@ TEST(Tracker, FeaturesPreparedOnAnotherGridAreAnError) {
   EXPECT_THROW(t.track(f), Error);
   prepareFeatures(FeatureExtractor(t.camera(), t.options().extractor), f);
   EXPECT_EQ(t.track(f).features, int(f.features.size()));
+}
+
+// Real frames read, decoded and extracted on the pipeline's thread (tumFrameSource), as
+// `lightnav track --threads 2` does, against frames loaded and tracked on this one (skips when the
+// shared data are absent).
+TEST(TrackerTum, Fr1RpyOnTheFramePipelineAsOnOneThread) {
+  const std::string dir = lightnav::test::tumFolder("tum_fr1_rpy_head120");
+  LIGHTNAV_SKIP_WITHOUT_TUM(dir);
+  const TumSequence seq = TumSequence::open(dir);
+  const RgbdCamera cam = tumCamera("fr1");
+  const std::size_t n = std::min<std::size_t>(seq.size(), 40);
+  Tracker direct(cam, TrackerOptions{}, 1);
+  std::vector<FrameResult> a;
+  for (std::size_t i = 0; i < n; ++i) a.push_back(direct.track(seq.load(i, cam)));
+  Tracker piped(cam, TrackerOptions{}, 1);
+  FramePipeline pipeline([&] { return tumFrameSource(seq, n, piped.camera(), piped.options().extractor); }, 2);
+  std::vector<FrameResult> b;
+  while (const PreparedFrame* f = pipeline.next()) {
+    EXPECT_GT(f->load_ms, 0);
+    b.push_back(piped.track(*f));
+  }
+  expectSameTracking(a, b);
+  EXPECT_EQ(b.size(), n);
 }
