@@ -17,8 +17,10 @@ namespace lightnav::vslam {
 
 // Two versions chosen when the library loads (GCC/clang function multi-versioning): the POPCNT
 // instruction where the CPU has it, else the generic bit count (baseline x86-64 has no POPCNT, and
-// without it __builtin_popcountll is a libgcc call, 3 % of a tracked frame).
-#if defined(__x86_64__) && defined(__GNUC__)
+// without it __builtin_popcountll is a libgcc call, 3 % of a tracked frame). Not under
+// ThreadSanitizer: the loader runs the version resolver before TSan's runtime is up, and the
+// instrumented resolver crashes (scripts/tsan.sh).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_THREAD__)
 __attribute__((target_clones("popcnt", "default")))
 #endif
 int hammingDistance(const Descriptor& a, const Descriptor& b) {
