@@ -235,7 +235,7 @@ RENDER = [
 TRACKER = [
     ["`BM_TrackerFr1Rpy120`", "BM_TrackerFr1Rpy120", "the tracker on frames decoded beforehand (as a live camera delivers them), culling on"],
     ["`BM_TrackerFr1Rpy120NoCulling`", "BM_TrackerFr1Rpy120NoCulling", "the same without the epipolar culling"],
-    ["`BM_TrackerFr1Rpy120FromFiles`", "BM_TrackerFr1Rpy120FromFiles", "**everything included**: read both PNGs, decode, track (what `lightnav track --tum` does per frame)"],
+    ["`BM_TrackerFr1Rpy120FromFiles`", "BM_TrackerFr1Rpy120FromFiles", "**everything included**: read both PNGs, decode, track (what `lightnav track --tum --threads 1` does per frame)"],
     ["`BM_TrackFr1Rpy120Pipeline1Thread`", "BM_TrackFr1Rpy120Pipeline1Thread", "everything included on the frame pipeline, one thread (`lightnav track --tum --threads 1`)"],
     ["`BM_TrackFr1Rpy120Pipeline2Threads`", "BM_TrackFr1Rpy120Pipeline2Threads", "**everything included, two threads**: reading, decoding and ORB of the next frame on the second (`--threads 2`)"],
     ["`BM_FeatureExtraction`", "BM_FeatureExtraction", "ORB over the grid alone"],
