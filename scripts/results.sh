@@ -189,6 +189,18 @@ py table "$tables/render-bench.md" render "$out/render.json"
 gb vslam $B/vslam/bench_vslam --benchmark_enable_random_interleaving=true "${reps5[@]}"
 py table "$tables/tracker-bench.md" tracker "$out/vslam.json"
 
+step "lightnav track --tum, the whole command, with 1, 2 and 3 threads (3 runs each, interleaved)"
+tum=../shared/data/tum_fr1_rpy_head120
+if [[ -d $tum ]]; then
+  : >"$out/track-threads.txt"
+  for rep in 1 2 3; do
+    for n in 1 2 3; do
+      /usr/bin/time -f "$n %e" -a -o "$out/track-threads.txt" $L track --tum $tum --threads $n --out "$out/track-threads-$n" 2>/dev/null
+    done
+  done
+  py table "$tables/track-command.md" track-command "$out/track-threads-1/metrics.json" "$out/track-threads.txt"
+fi
+
 gb mapping $B/mapping/bench_mapping "${reps5[@]}"
 py table "$tables/mapping-bench.md" mapping-bench "$out/mapping.json"
 

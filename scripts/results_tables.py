@@ -237,7 +237,8 @@ TRACKER = [
     ["`BM_TrackerFr1Rpy120NoCulling`", "BM_TrackerFr1Rpy120NoCulling", "the same without the epipolar culling"],
     ["`BM_TrackerFr1Rpy120FromFiles`", "BM_TrackerFr1Rpy120FromFiles", "**everything included**: read both PNGs, decode, track (what `lightnav track --tum --threads 1` does per frame)"],
     ["`BM_TrackFr1Rpy120Pipeline1Thread`", "BM_TrackFr1Rpy120Pipeline1Thread", "everything included on the frame pipeline, one thread (`lightnav track --tum --threads 1`)"],
-    ["`BM_TrackFr1Rpy120Pipeline2Threads`", "BM_TrackFr1Rpy120Pipeline2Threads", "**everything included, two threads**: reading, decoding and ORB of the next frame on the second (`--threads 2`)"],
+    ["`BM_TrackFr1Rpy120Pipeline2Threads`", "BM_TrackFr1Rpy120Pipeline2Threads", "everything included, two threads: reading, decoding and ORB of the next frame on the second (`--threads 2`)"],
+    ["`BM_TrackFr1Rpy120Pipeline3Threads`", "BM_TrackFr1Rpy120Pipeline3Threads", "**everything included, three threads** (the default on two cores): two prepare frames in turn, one tracks (`--threads 3`)"],
     ["`BM_FeatureExtraction`", "BM_FeatureExtraction", "ORB over the grid alone"],
     ["`BM_DecodeTumFrame`", "BM_DecodeTumFrame", "reading and decoding one frame's two PNGs (`TumSequence::loadInto`, buffers reused)"],
     ["`BM_DecodeTumFrameOpenCv`", "BM_DecodeTumFrameOpenCv", "the same two files through `cv::imread` (libpng + zlib)"],
@@ -327,6 +328,24 @@ def make_teb_truth(*runs):
     return table(["run", "target", "reason", "collisions", "time (s)", "min clearance (m)", "wall (s)", "real-time factor"], rows)
 
 
+def make_track_command(metrics, times_file):
+    """metrics: the metrics.json of one of the runs (its frame count); times_file: lines 'THREADS SECONDS' of the whole command's
+    wall clock (loading and writing included): per thread count the median, frames/s and the ratio to
+    one thread."""
+    runs = {}
+    for line in open(times_file):
+        parts = line.split()
+        if len(parts) == 2:
+            runs.setdefault(int(parts[0]), []).append(float(parts[1]))
+    frames = load(metrics)["frames"]
+    one = statistics.median(runs[1])
+    rows = []
+    for n in sorted(runs):
+        m = statistics.median(runs[n])
+        rows.append([f"`--threads {n}`", f"{m:.2f} s", f"{frames / m:.1f}", f"{one / m:.2f}x"])
+    return table(["threads", "median wall clock (3 runs)", "frames/s", "speed-up over one thread"], rows)
+
+
 def make_movers(bench_csv):
     """bench_csv: a lightnav bench.csv of scenarios swept over obstacle.mover.speed (and seeds): per
     scenario, the runs at the goal, contacts, contacts begun while the car moved, and the speeds of
@@ -396,6 +415,7 @@ MAKERS = {
     "teb-truth": make_teb_truth,
     "reloc-study": make_reloc_study,
     "movers": make_movers,
+    "track-command": make_track_command,
 }
 
 

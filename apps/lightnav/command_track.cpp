@@ -44,7 +44,8 @@ std::vector<OptionSpec> trackOptionSpecs() {
       {"seed", true, false, "N: seed of the tracker's random draws (RANSAC); default 1"},
       {"threads", true, false, "N: with N >= 2 the next frames are read, decoded and their features extracted on N - 1 "
                                "threads while one is tracked (same results as 1); with --rawlog at most 2 are used; "
-                               "default: all cores"},
+                               "default: one more than the cores (preparing a frame takes about twice as long as "
+                               "tracking it, so the preparing threads keep the cores busy)"},
       {"known-start", false, false, "with --rawlog: start where the recorded run started its tracker (the log's start "
                                     "comment), not at the origin: the run's tracker trajectory is reproduced exactly"},
       {"out", true, false, "DIR for trajectory.txt, metrics.json, frames.csv, trajectory.png (default runs/track-<folder>)"},
@@ -55,11 +56,17 @@ std::vector<OptionSpec> trackOptionSpecs() {
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
-// --threads: at least 1; more threads than frames ahead could use are refused, not started.
+// --threads: at least 1; more threads than frames ahead could use are refused, not started. The
+// default is one more than the cores: the tracking thread needs about half the time a preparing
+// thread needs per frame (docs/PERFORMANCE.md), so with one preparing thread per core the tracking
+// thread fills the gaps (on two cores, 3 threads gave 1.48x the speed of 1; 2 threads 1.29x).
 int threadsOption(const Args& args) {
   constexpr long long kMaxThreads = 64;
   const auto v = args.value("threads");
-  if (!v) return int(std::max(1u, std::thread::hardware_concurrency()));
+  if (!v) {
+    const unsigned cores = std::thread::hardware_concurrency();
+    return cores <= 1 ? 1 : int(std::min<unsigned>(cores + 1, kMaxThreads));
+  }
   const auto n = parseInteger(*v);
   if (!n || *n < 1 || *n > kMaxThreads)
     throw Error("track: --threads " + *v + ": expected an integer from 1 to " + std::to_string(kMaxThreads));

@@ -103,8 +103,10 @@ void pipelineSequence(benchmark::State& state, int threads) {
 
 void BM_TrackFr1Rpy120Pipeline1Thread(benchmark::State& s) { pipelineSequence(s, 1); }
 void BM_TrackFr1Rpy120Pipeline2Threads(benchmark::State& s) { pipelineSequence(s, 2); }
+void BM_TrackFr1Rpy120Pipeline3Threads(benchmark::State& s) { pipelineSequence(s, 3); }
 BENCHMARK(BM_TrackFr1Rpy120Pipeline1Thread)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TrackFr1Rpy120Pipeline2Threads)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TrackFr1Rpy120Pipeline3Threads)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // ORB over the grid alone (one frame).
 void BM_FeatureExtraction(benchmark::State& state) {
