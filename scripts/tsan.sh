@@ -2,24 +2,32 @@
 # ThreadSanitizer over the tracker's threaded code: builds build-tsan/ (RelWithDebInfo,
 # -fsanitize=thread; only the targets below) and runs the frame pipeline's tests, the tracker's
 # (frames prepared on other threads among them, and the real TUM frames read and decoded on the
-# pipeline's thread when ../shared/data is there) and the loop-closing tests. Exits non-zero at a
-# data race, a failed test or a build error.
+# pipeline's thread when ../shared/data is there). Exits non-zero at a data race, a failed test or a
+# build error. Loop closing runs on the tracking thread (no thread of its own yet), so its tests add
+# nothing here but time (their rendered drives take minutes under TSan): --loop adds them.
 #   scripts/tsan.sh          the library tests (no lightnav binary)
+#   scripts/tsan.sh --loop   also the loop-closing tests
 #   scripts/tsan.sh --cli    also lightnav and `lightnav track` end to end (test_vslam_track_cli:
 #                            --threads 2 against 1, a damaged PNG on the pipeline's thread); builds
 #                            every module, several times longer
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cli=false
+loop=false
 for a in "$@"; do
   case "$a" in
     --cli) cli=true ;;
-    *) echo "tsan: unknown argument '$a' (expected --cli)" >&2; exit 2 ;;
+    --loop) loop=true ;;
+    *) echo "tsan: unknown argument '$a' (expected --cli or --loop)" >&2; exit 2 ;;
   esac
 done
 dir=build-tsan
-targets=(test_vslam_frame_pipeline test_vslam_tracker test_vslam_loop_closing)
-tests='FramePipeline|Tracker|LoopClosing'
+targets=(test_vslam_frame_pipeline test_vslam_tracker)
+tests='FramePipeline|Tracker'
+if $loop; then
+  targets+=(test_vslam_loop_closing)
+  tests="$tests|LoopClosing"
+fi
 if $cli; then
   targets+=(lightnav test_vslam_track_cli)
   tests="$tests|TrackCli"
