@@ -18,6 +18,7 @@
 #include "lightnav/common/error.h"
 #include "lightnav/common/interrupt.h"
 #include "lightnav/common/json_writer.h"
+#include "lightnav/common/stopwatch.h"
 #include "lightnav/common/text.h"
 #include "lightnav/render/rawlog_probe.h"
 #include "lightnav/vslam/frame_pipeline.h"
@@ -53,13 +54,11 @@ std::vector<OptionSpec> trackOptionSpecs() {
   };
 }
 
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 // --threads: at least 1; more threads than frames ahead could use are refused, not started. The
 // default is one more than the cores: the tracking thread needs about half the time a preparing
-// thread needs per frame (docs/PERFORMANCE.md), so with one preparing thread per core the tracking
-// thread fills the gaps (on two cores, 3 threads gave 1.48x the speed of 1; 2 threads 1.29x).
+// thread needs per frame, so with one preparing thread per core the tracking thread fills the gaps
+// (docs/PERFORMANCE.md has the figures for 1, 2 and 3 threads on two cores).
 int threadsOption(const Args& args) {
   constexpr long long kMaxThreads = 64;
   const auto v = args.value("threads");
@@ -162,7 +161,7 @@ int trackCommand(const std::vector<std::string>& argv) {
   vslam::RgbdInput firstRawlogFrame;
   double firstRawlogLoadMs = 0;
   if (!tum) {
-    const auto t0 = Clock::now();
+    const auto t0 = SteadyClock::now();
     vslam::RgbdCamera c;
     if (!rawlog->next(firstRawlogFrame, c))
       throw Error(input + ": no RGB-D observation (expected CObservation3DRangeScan frames)");
@@ -188,7 +187,7 @@ int trackCommand(const std::vector<std::string>& argv) {
         f.input = std::move(firstRawlogFrame);
         f.load_ms = firstRawlogLoadMs;
       } else {
-        const auto t0 = Clock::now();
+        const auto t0 = SteadyClock::now();
         vslam::RgbdCamera c;
         if (!rawlog->next(f.input, c)) return false;
         f.load_ms = msSince(t0);

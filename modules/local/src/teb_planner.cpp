@@ -9,6 +9,7 @@
 #include "ipopt_band_solver.h"
 #include "lightnav/common/error.h"
 #include "lightnav/common/text.h"
+#include "lightnav/common/stopwatch.h"
 #include "lightnav/local/teb_nlp.h"
 
 namespace lightnav::local {
@@ -346,7 +347,7 @@ LocalPlan TebPlanner::plan(const LocalProblem& problem) {
       out.v = out.omega = 0;
       impl_->warm = WarmStart{};
     }
-    out.solve_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    out.solve_ms = msSince(t0);
     return out;
   };
 

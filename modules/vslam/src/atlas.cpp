@@ -12,6 +12,7 @@
 #include "relocalizer.h"
 #include "lightnav/common/atomic_file.h"
 #include "lightnav/common/error.h"
+#include "lightnav/common/stopwatch.h"
 
 namespace lightnav::vslam {
 
@@ -119,7 +120,7 @@ RevisitReport Atlas::closeRevisits(const TrackerOptions& options, std::uint64_t 
   RevisitReport rep = detail::LoopCloser(d.camera, o, invSigma2).closeRevisits(d.map, check, seed);
   d.map = detail::compactMap(d.map);
   d.reloc_index.reset();
-  rep.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  rep.ms = msSince(t0);
   return rep;
 }
 
@@ -142,7 +143,7 @@ GlobalBaReport Atlas::globalBundleAdjustment(const GlobalBaOptions& o) {
   rep.cost_before = r.chi2_before;
   rep.cost_first_pass = r.chi2_first_pass;
   rep.cost_after = r.chi2_after;
-  rep.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  rep.ms = msSince(t0);
   return rep;
 }
 

@@ -12,6 +12,7 @@
 #include <cstring>
 
 #include "lightnav/common/error.h"
+#include "lightnav/common/stopwatch.h"
 
 namespace lightnav::vslam {
 
@@ -252,7 +253,7 @@ FeatureSet FeatureExtractor::extract(const RgbdInput& frame) const {
 void prepareFeatures(const FeatureExtractor& extractor, PreparedFrame& frame) {
   const auto t0 = std::chrono::steady_clock::now();
   frame.features = extractor.extract(frame.input);
-  frame.extract_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  frame.extract_ms = msSince(t0);
 }
 
 }  // namespace lightnav::vslam

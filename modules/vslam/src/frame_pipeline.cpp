@@ -7,6 +7,7 @@
 #include <thread>
 #include <vector>
 
+#include "lightnav/common/stopwatch.h"
 #include "lightnav/vslam/tum_reader.h"
 
 namespace lightnav::vslam {
@@ -35,7 +36,7 @@ FrameSource tumFrameSource(const TumSequence& seq, std::size_t count, const Rgbd
     if (i >= count) return false;
     const auto t0 = std::chrono::steady_clock::now();
     seq.loadInto(i, camera, f.input);
-    f.load_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    f.load_ms = msSince(t0);
     prepareFeatures(*extractor, f);
     return true;
   };

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "lightnav/common/error.h"
+#include "lightnav/common/stopwatch.h"
 #include "atlas_data.h"
 #include "tracker_impl.h"
 
@@ -94,7 +95,7 @@ FrameResult Tracker::Impl::trackedFrame(Frame& cur, FrameResult& res, Clock::tim
   lostInRow = 0;
   anchor(res);
   last = std::move(cur);
-  res.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  res.ms = msSince(t0);
   return res;
 }
 
@@ -120,7 +121,7 @@ FrameResult Tracker::Impl::lostFrame(FrameResult& res, const Prediction& pred, c
   res.T_wc = pred.T_cw.inverse();
   ++lostInRow;
   haveVelocity = false;
-  res.ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  res.ms = msSince(t0);
   return res;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "lightnav/common/stopwatch.h"
 #include "local_ba.h"
 #include "tracker_impl.h"
 
@@ -124,7 +125,7 @@ void Tracker::Impl::localBundleAdjustment(Frame& cur, int kf) {
     for (std::size_t i = 0; i < points.size(); ++i) map.points[i].X = points[i];
     ++stats.local_ba_dropped;
   }
-  stats.local_ba_ms_total += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - b0).count();
+  stats.local_ba_ms_total += msSince(b0);
   ++stats.local_ba_runs;
   // The frame is the keyframe: it takes the corrected pose (the motion model keeps its step).
   cur.T_cw = map.keyframes[std::size_t(kf)].T_cw;
@@ -185,7 +186,7 @@ void Tracker::Impl::closeLoop(Frame& f, int kf, FrameResult& res) {
     ++stats.loop_closures;
     res.loop_closed = true;
   }
-  stats.loop_ms_total += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  stats.loop_ms_total += msSince(t0);
 }
 
 // A new map with `f` as its first keyframe at pose T.

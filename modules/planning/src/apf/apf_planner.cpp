@@ -2,6 +2,7 @@
 // gradient-following ApfController on the unicycle model from start to target at a fixed dt.
 #include <chrono>
 
+#include "lightnav/common/stopwatch.h"
 #include "lightnav/planning/apf/apf_controller.h"
 #include "lightnav/planning/planner.h"
 #include "lightnav/planning/rollout.h"
@@ -21,7 +22,7 @@ class ApfPlanner : public GlobalPlanner {
     // APF has no escape strategy: a stall here is a local minimum of the potential (or an oscillation
     // around one), reported as such rather than hidden.
     if (r.status == PlanStatus::Deadlock) r.message += " (APF stalled in a local minimum of its potential)";
-    r.plan_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    r.plan_time_ms = msSince(t0);
     return r;
   }
 

@@ -2,6 +2,7 @@
 // unicycle model from start to target at a fixed dt (section III.D-E).
 #include <chrono>
 
+#include "lightnav/common/stopwatch.h"
 #include "lightnav/planning/cbf/clf_cbf_qp.h"
 #include "lightnav/planning/planner.h"
 #include "lightnav/planning/rollout.h"
@@ -26,7 +27,7 @@ class CbfPlanner : public GlobalPlanner {
     } else {
       r = rollout(controller, problem, RolloutOptions{o_.dt});
     }
-    r.plan_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    r.plan_time_ms = msSince(t0);
     return r;
   }
 

@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "lightnav/common/error.h"
+#include "lightnav/common/stopwatch.h"
 #include "lightnav/planning/planner.h"
 #include "lightnav/planning/rollout.h"
 #include "lightnav/planning/voronoi/path_follower.h"
@@ -27,7 +28,7 @@ class VoronoiPlanner : public GlobalPlanner {
     } else {
       r.trajectory.push_back({0.0, problem.start, 0.0, 0.0});
     }
-    r.plan_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    r.plan_time_ms = msSince(t0);
     return r;
   }
 
