@@ -7,7 +7,7 @@
 
 namespace lightnav::mapping {
 
-Circle enclosingCircle(const OrientedRect& r) { return {r.center, std::hypot(r.length / 2, r.width / 2)}; }
+Circle enclosingCircle(const OrientedRect& r) { return {r.center, halfDiagonal(r.length, r.width)}; }
 
 std::vector<Circle> coverWithCircles(const OrientedRect& r, int n) {
   if (n < 1) throw std::invalid_argument("coverWithCircles: n must be at least 1");

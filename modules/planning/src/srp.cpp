@@ -7,7 +7,7 @@
 namespace lightnav::planning {
 
 Circle enclosingCircle(const MapObstacle& o) {
-  const double r = o.round ? o.rect.length / 2 : std::hypot(o.rect.length / 2, o.rect.width / 2);
+  const double r = o.round ? o.rect.length / 2 : halfDiagonal(o.rect.length, o.rect.width);
   return {o.rect.center, r};
 }
 

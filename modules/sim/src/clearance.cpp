@@ -113,7 +113,7 @@ double carTimeToCollision(const world::Scenario& s, const Pose2& pose, const Vec
   // Obstacles: in the obstacle's frame the car translates with the relative velocity. Their
   // enclosing circles tell cheaply which ones the sweep can reach, and from when.
   const double dt = 0.01;
-  const double carRadius = 0.5 * std::hypot(car.length, car.width);
+  const double carRadius = halfDiagonal(car.length, car.width);
   const Quad carCorners = car.corners();
   const double cosYaw = std::cos(car.yaw), sinYaw = std::sin(car.yaw);
   for (const auto& o : s.obstacles) {

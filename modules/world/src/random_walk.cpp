@@ -8,14 +8,13 @@
 namespace lightnav::world {
 namespace {
 
-constexpr double kMinLeg = 0.3;        // shorter legs look like jitter, not walking (m)
 constexpr int kTriesPerLeg = 200;      // rejection sampling of one leg's end point
 constexpr std::size_t kMaxLegs = 20000;  // a walk longer than this shuttles back along itself
 
 // Whether the walker's footprint, swept along [a, b], stays clear of every static obstacle: checked
 // every 5 cm with the footprint's enclosing circle.
 bool legIsClear(const Obstacle& walker, const std::vector<Obstacle>& others, const Vec2& a, const Vec2& b) {
-  const double reach = 0.5 * std::hypot(walker.length, walker.width);
+  const double reach = halfDiagonal(walker.length, walker.width);
   const double len = (b - a).norm();
   const int steps = std::max(1, int(std::ceil(len / 0.05)));
   for (int i = 0; i <= steps; ++i) {
@@ -33,7 +32,7 @@ std::vector<Vec2> randomWalkPath(const Obstacle& walker, const std::vector<Obsta
   const double R = walker.walk_radius;
   std::vector<Vec2> path{walker.center};
   double length = 0;
-  const double wanted = walker.speed * duration + kMinLeg;
+  const double wanted = walker.speed * duration + kMinWalkLeg;
   while (length < wanted && path.size() < kMaxLegs) {
     const Vec2 from = path.back();
     bool found = false;
@@ -41,13 +40,13 @@ std::vector<Vec2> randomWalkPath(const Obstacle& walker, const std::vector<Obsta
       // Uniform over the disc: radius by the square root of a uniform draw.
       const double r = R * std::sqrt(rng.uniform()), a = rng.uniform(-M_PI, M_PI);
       const Vec2 to = walker.center + Vec2{r * std::cos(a), r * std::sin(a)};
-      if ((to - from).norm() < kMinLeg || !legIsClear(walker, others, from, to)) continue;
+      if ((to - from).norm() < kMinWalkLeg || !legIsClear(walker, others, from, to)) continue;
       length += (to - from).norm();
       path.push_back(to);
       found = true;
     }
     if (!found)
-      config.fail(section, "walk", "no leg of at least " + formatNumber(kMinLeg) + " m from (" + formatNumber(from.x) +
+      config.fail(section, "walk", "no leg of at least " + formatNumber(kMinWalkLeg) + " m from (" + formatNumber(from.x) +
                   ", " + formatNumber(from.y) + ") stays clear of the static obstacles within " + formatNumber(R) +
                   " m of the centre (expected room to walk: move the centre or change walk)");
   }

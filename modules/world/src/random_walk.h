@@ -12,6 +12,10 @@
 
 namespace lightnav::world {
 
+// A walk's legs are at least this long (m): shorter ones look like jitter, not walking. A walk's
+// radius below it leaves no room for legs.
+constexpr double kMinWalkLeg = 0.3;
+
 // The walk of `walker` (centre, walk_radius, speed, footprint set) long enough to last `duration`
 // seconds at its speed, among the static obstacles of `others`. When no leg from some waypoint stays
 // clear of them, fails as `config`'s [section] walk.

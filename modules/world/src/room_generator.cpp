@@ -44,7 +44,7 @@ Scenario generateRandomRoom(const RoomGeneratorOptions& o, std::uint64_t seed, i
     t.width = mm(rng.uniform(o.min_table_size, o.max_table_size));
     t.height = 0.75;
     t.yaw = deg2rad(centiDeg(rng.uniform(0, 180)));
-    const double r = std::hypot(t.length / 2, t.width / 2) + rs;  // the SRP safety circle
+    const double r = halfDiagonal(t.length, t.width) + rs;  // the SRP safety circle
     // Circle edge at least r_s + min_gap from each wall: clear of the centre's wall margin by min_gap.
     const double lim = half - r - rs - o.min_gap;
     if (lim <= 0) continue;

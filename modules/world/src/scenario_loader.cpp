@@ -42,7 +42,7 @@ void readCar(ConfigSection sec, CarSpec& c) {
   c.omega_max = sec.number("omega_max", c.omega_max, pos);
   const auto start = sec.requiredNumbers("start", 3, 3, "x y yaw_deg");
   c.start = {start[0], start[1], wrapToPi(deg2rad(start[2]))};
-  const double halfDiag = std::hypot(c.length / 2, c.width / 2);
+  const double halfDiag = halfDiagonal(c.length, c.width);
   if (c.safe_radius < halfDiag)
     sec.fail("safe_radius", formatNumber(c.safe_radius) + " does not enclose the car body (expected >= " +
                                 formatNumber(halfDiag) + ", half its diagonal)");
@@ -89,8 +89,9 @@ Obstacle readObstacle(ConfigSection sec) {
   const bool moves = !o.path.empty() || o.walk_radius > 0;
   if (moves && o.speed <= 0) sec.fail("speed", "missing or 0 for an obstacle with a path or a walk (expected > 0 m/s)");
   if (!moves && o.speed > 0) sec.fail("speed", "set but there is no path or walk (expected a path = x1 y1 x2 y2 ... or walk = R)");
-  if (o.walk_radius > 0 && o.walk_radius < 0.3)
-    sec.fail("walk", formatNumber(o.walk_radius) + " m leaves no room for legs of 0.3 m (expected 0 or >= 0.3 m)");
+  if (o.walk_radius > 0 && o.walk_radius < kMinWalkLeg)
+    sec.fail("walk", formatNumber(o.walk_radius) + " m leaves no room for legs of " + formatNumber(kMinWalkLeg) +
+                         " m (expected 0 or >= " + formatNumber(kMinWalkLeg) + " m)");
   // A moving obstacle starts at its first waypoint; a static one needs a centre.
   if (o.path.empty()) {
     const auto c = sec.requiredNumbers("center", 2, 2, "x y in metres");
@@ -155,7 +156,7 @@ double wallClearance(const Room& room, const Vec2& p) {
 void checkWalksInsideRoom(const Scenario& s) {
   for (const Obstacle& o : s.obstacles) {
     if (o.walk_radius <= 0) continue;
-    const double reach = o.walk_radius + 0.5 * std::hypot(o.length, o.width);
+    const double reach = o.walk_radius + halfDiagonal(o.length, o.width);
     if (wallClearance(s.room, o.center) < reach)
       s.config.fail(kObstaclePrefix + o.name, "walk",
                     formatNumber(o.walk_radius) + " m around (" + formatNumber(o.center.x) + ", " + formatNumber(o.center.y) +
@@ -164,8 +165,8 @@ void checkWalksInsideRoom(const Scenario& s) {
   }
 }
 
-// Every walker's path, each from its own random stream (the scenario seed and the walker's place in
-// the file), so that adding a walker leaves the others' walks as they were.
+// Every walker's path, each from its own random stream (the scenario seed and the walker's index
+// among the obstacles), so that the draws of one walk never depend on how many another made.
 void drawWalks(Scenario& s) {
   constexpr std::uint64_t kWalkStream = 0x7761'6c6b;  // "walk"
   const Random walks = Random(s.seed).split(kWalkStream);

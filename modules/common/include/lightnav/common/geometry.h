@@ -46,6 +46,9 @@ struct Circle {
   double radius = 0;
 };
 
+// Half the diagonal of a length x width rectangle: the radius of the circle that encloses it.
+inline double halfDiagonal(double length, double width) { return std::hypot(length / 2, width / 2); }
+
 // The point of segment [a, b] nearest to p: its parameter t in [0, 1] from a to b (0 for a
 // degenerate segment) and its distance from p.
 struct SegmentProjection {
