@@ -119,6 +119,9 @@ TEST(TumReader, MissingAndUnreadableImages) {
   const TumSequence s = TumSequence::open(d);
   EXPECT_EQ(errorMessageOf([&] { s.load(1, tumCamera("fr1")); }),
             d + "/rgb/2.png (rgb.txt line 4): cannot decode the image: truncated PNG (no IEND chunk)");
+  write(d + "/rgb/2.png", "");
+  EXPECT_EQ(errorMessageOf([&] { s.load(1, tumCamera("fr1")); }),
+            d + "/rgb/2.png (rgb.txt line 4): cannot decode the image: empty file");
   write(d + "/rgb/2.png", "GIF89a not an image");
   EXPECT_EQ(errorMessageOf([&] { s.load(1, tumCamera("fr1")); }),
             d + "/rgb/2.png (rgb.txt line 4): cannot decode the image: not a PNG or JPEG file");

@@ -43,7 +43,7 @@ std::string imageFileProblem(const std::string& b) {
       return "truncated JPEG (no end-of-image marker)";
     return "";
   }
-  return "not a PNG or JPEG file";
+  return b.empty() ? "empty file" : "not a PNG or JPEG file";
 }
 
 }  // namespace lightnav::render

@@ -76,7 +76,7 @@ cv::Mat decodeExternalImage(const std::string& file, const std::string& context)
   } catch (const Error&) {
     throw Error(file + ": cannot read the external intensity image of " + context);
   }
-  const std::string problem = bytes.empty() ? "empty file" : imageFileProblem(bytes);
+  const std::string problem = imageFileProblem(bytes);
   if (!problem.empty()) throw Error(file + ": damaged external intensity image of " + context + ": " + problem);
   cv::Mat img;
   try {

@@ -9,7 +9,7 @@ namespace lightnav::render {
 // "" when `bytes` is a complete PNG chunk chain (signature, IHDR first, every CRC right, IEND) or a
 // JPEG from its start-of-image to its end-of-image marker (trailing padding allowed); else what is
 // wrong, e.g. "damaged PNG (CRC error in chunk IDAT)", "truncated JPEG (no end-of-image marker)",
-// "not a PNG or JPEG file".
+// "not a PNG or JPEG file", "empty file".
 std::string imageFileProblem(const std::string& bytes);
 
 }  // namespace lightnav::render
