@@ -32,14 +32,11 @@ if $cli; then
   targets+=(lightnav test_vslam_track_cli)
   tests="$tests|TrackCli"
 fi
-gen=()
-command -v ninja >/dev/null 2>&1 && gen=(-G Ninja)
 launcher=()
 command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-cmake -S . -B "$dir" "${gen[@]}" "${launcher[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+LIGHTNAV_BUILD_TARGETS="${targets[*]}" bash scripts/build.sh "$dir" "${launcher[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS="-fsanitize=thread -fno-omit-frame-pointer" -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread \
-  -DLIGHTNAV_BUILD_TESTS=ON -DLIGHTNAV_BUILD_BENCH=OFF >/dev/null
-cmake --build "$dir" -j"$(nproc)" --target "${targets[@]}"
+  -DLIGHTNAV_BUILD_TESTS=ON -DLIGHTNAV_BUILD_BENCH=OFF
 # halt_on_error: the first race fails its test (and a lightnav run under the CLI tests exits 66,
 # which those tests see as a wrong exit code).
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:${TSAN_OPTIONS:-}"
