@@ -154,5 +154,56 @@ TEST(MrptObservation, FlagsWithDamagedBytesCountAsSet) {
   EXPECT_EQ(f.rgb.size(), 3u * 2u * 3u);
 }
 
+// The "externally stored" flags and names are protected; a derived type names them to damage them.
+struct DamageableScan : mrpt::obs::CObservation3DRangeScan {
+  static bool& externalFlag(mrpt::obs::CObservation3DRangeScan& o) {
+    return o.*(&DamageableScan::m_rangeImage_external_stored);
+  }
+  static std::string& externalName(mrpt::obs::CObservation3DRangeScan& o) {
+    return o.*(&DamageableScan::m_rangeImage_external_file);
+  }
+};
+struct DamageableImage : mrpt::img::CImage {
+  static bool& externalFlag(mrpt::img::CImage& img) { return img.*(&DamageableImage::m_imgIsExternalStorage); }
+  static std::string& externalName(mrpt::img::CImage& img) { return img.*(&DamageableImage::m_externalFile); }
+};
+
+mrpt::obs::CObservation3DRangeScan smallScan() {
+  mrpt::obs::CObservation3DRangeScan obs;
+  obs.rangeImage_setSize(2, 3);
+  obs.hasRangeImage = true;
+  obs.cameraParams.setIntrinsicParamsFromValues(2.0, 2.0, 1.0, 0.5);
+  obs.intensityImage = mrpt::img::CImage(3, 2, mrpt::img::CH_GRAY);
+  obs.hasIntensityImage = true;
+  return obs;
+}
+
+std::string conversionError(const mrpt::obs::CObservation3DRangeScan& obs) {
+  try {
+    frameFromObservation(obs, "frame 4");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+// A fuzzed rawlog left 7 in the range image's flag; MRPT then reads an external name, possibly empty.
+TEST(MrptObservation, DamagedExternalStorageFlagsCountAsSetAndEachProblemIsOneLine) {
+  const unsigned char damaged = 7;
+  mrpt::obs::CObservation3DRangeScan range = smallScan();
+  std::memcpy(&DamageableScan::externalFlag(range), &damaged, 1);
+  EXPECT_EQ(conversionError(range),
+            "frame 4: range image is marked as stored in an external file but names '' (expected a file name)");
+  DamageableScan::externalName(range) = "/nonexistent/r.bin";
+  EXPECT_EQ(conversionError(range), "/nonexistent/r.bin: missing external range image of frame 4");
+
+  mrpt::obs::CObservation3DRangeScan colour = smallScan();
+  std::memcpy(&DamageableImage::externalFlag(colour.intensityImage), &damaged, 1);
+  EXPECT_EQ(conversionError(colour),
+            "frame 4: colour image is marked as stored in an external file but names '' (expected a file name)");
+  DamageableImage::externalName(colour.intensityImage) = "/nonexistent/c.png";
+  EXPECT_EQ(conversionError(colour), "/nonexistent/c.png: missing external intensity image of frame 4");
+}
+
 }  // namespace
 }  // namespace lightnav::render

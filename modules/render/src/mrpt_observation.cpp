@@ -43,6 +43,25 @@ bool flagOf(const bool& b) {
   return byte != 0;
 }
 
+// The "externally stored" flags of a range scan and of an image are protected members read the same
+// way: a derived type may name them, and the pointer to member it forms applies to any object.
+struct RangeScanFlags : mrpt::obs::CObservation3DRangeScan {
+  static bool rangeImageExternal(const mrpt::obs::CObservation3DRangeScan& obs) {
+    return flagOf(obs.*(&RangeScanFlags::m_rangeImage_external_stored));
+  }
+};
+struct ImageFlags : mrpt::img::CImage {
+  static bool external(const mrpt::img::CImage& img) { return flagOf(img.*(&ImageFlags::m_imgIsExternalStorage)); }
+};
+
+// MRPT asserts (an mrpt::ExceptionWithCallBack, not a lightnav::Error) on external names of fewer
+// than three characters when it makes them absolute; a damaged rawlog can hold any name.
+void requireExternalName(const std::string& name, const std::string& what, const std::string& context) {
+  if (name.size() < 3)
+    throw Error(context + ": " + what + " is marked as stored in an external file but names '" + name +
+                "' (expected a file name)");
+}
+
 bool isRegularFile(const std::string& p) {
   struct stat st {};
   return ::stat(p.c_str(), &st) == 0 && S_ISREG(st.st_mode);
@@ -129,7 +148,8 @@ std::shared_ptr<mrpt::obs::CObservation3DRangeScan> makeObservation(const RgbdFr
 
 RgbdObservation readObservation(const mrpt::obs::CObservation3DRangeScan& obs, const std::string& context, double epoch,
                                 bool decodeExternalIntensity) {
-  if (flagOf(obs.hasRangeImage) && obs.rangeImage_isExternallyStored()) {
+  if (flagOf(obs.hasRangeImage) && RangeScanFlags::rangeImageExternal(obs)) {
+    requireExternalName(obs.rangeImage_getExternalStorageFile(""), "range image", context);
     const std::string file = obs.rangeImage_getExternalStorageFileAbsolutePath("");
     if (!isRegularFile(file)) throw Error(file + ": missing external range image of " + context);
     const bool text = file.size() > 4 && file.compare(file.size() - 4, 4, ".txt") == 0;
@@ -200,7 +220,8 @@ RgbdObservation readObservation(const mrpt::obs::CObservation3DRangeScan& obs, c
   if (!flagOf(obs.hasIntensityImage)) return out;
   cv::Mat external;
   const cv::Mat* img = nullptr;
-  if (obs.intensityImage.isExternallyStored()) {
+  if (ImageFlags::external(obs.intensityImage)) {
+    requireExternalName(obs.intensityImage.getExternalStorageFile(), "colour image", context);
     out.intensity_file = obs.intensityImage.getExternalStorageFileAbsolutePath();
     if (!isRegularFile(out.intensity_file)) throw Error(out.intensity_file + ": missing external intensity image of " + context);
     if (!decodeExternalIntensity) return out;
