@@ -15,6 +15,9 @@
 #
 # Outputs of the experiments land in build/results/ (RESULTS_DIR); tables a mode does not run keep
 # their previous text. Builds build/ with the benchmarks first if a program is missing.
+# The real TUM sequences are read from ../shared/data beside the repository, or LIGHTNAV_DATA=DIR
+# (a folder holding tum_fr1_rpy_head120/ and tum_fr3_cabinet_kf58/); without them the tables that
+# need them keep their text, and the script says so.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -39,6 +42,11 @@ mkdir -p "$out/tables"
 tables="$out/tables"
 py() { python3 scripts/results_tables.py "$@"; }
 step() { echo "results.sh: $(date +%T) $*" >&2; }
+data="${LIGHTNAV_DATA:-../shared/data}"
+fr1="$data/tum_fr1_rpy_head120" fr3="$data/tum_fr3_cabinet_kf58"
+have_tum=0
+[[ -d $fr1 && -d $fr3 ]] && have_tum=1
+((have_tum)) || step "no TUM data in $data (set LIGHTNAV_DATA=DIR): the tracker's TUM tables keep their text"
 started=$(date +%s)
 
 if ((full)); then
@@ -75,31 +83,33 @@ if ((full)); then
   py table "$tables/scaling.md" scaling "$out/scaling.txt"
 fi
 
-step "tracker on the TUM folders, culling on (seeds 1-8) and off"
-for s in 1 2 3 4 5 6 7 8; do
-  $L track --tum ../shared/data/tum_fr1_rpy_head120 --seed $s --out "$out/track/fr1-on-$s" 2>>"$out/track.log"
-done
-$L track --tum ../shared/data/tum_fr1_rpy_head120 --no-epipolar-culling --out "$out/track/fr1-off-1" 2>>"$out/track.log"
-$L track --tum ../shared/data/tum_fr3_cabinet_kf58 --out "$out/track/fr3-on-1" 2>>"$out/track.log"
-$L track --tum ../shared/data/tum_fr3_cabinet_kf58 --no-epipolar-culling --out "$out/track/fr3-off-1" 2>>"$out/track.log"
-
-step "rendered drives recorded by run --record, tracked with and without culling"
-mover="$out/paper_room_mover.ini"
-{ cat scenarios/paper_room.ini; printf '\n[obstacle.mover]\nshape = box\nsize = 0.4 0.4 0.8\nmapped = false\npath = 1.5 -4.6 1.5 -3.4\nspeed = 0.4\n'; } >"$mover"
-$L run scenarios/paper_room.ini --target t1 --local-planner none --record --out "$out/rec-static" 2>>"$out/track.log"
-$L run "$mover" --target t1 --local-planner none --record --out "$out/rec-mover" 2>>"$out/track.log" || true
-for r in static mover; do
-  for s in 1 2 3; do
-    $L track --rawlog "$out/rec-$r/run.rawlog" --seed $s --out "$out/track/rec-$r-on-$s" 2>>"$out/track.log"
+if ((have_tum)); then
+  step "tracker on the TUM folders, culling on (seeds 1-8) and off"
+  for s in 1 2 3 4 5 6 7 8; do
+    $L track --tum "$fr1" --seed $s --out "$out/track/fr1-on-$s" 2>>"$out/track.log"
   done
-  $L track --rawlog "$out/rec-$r/run.rawlog" --no-epipolar-culling --out "$out/track/rec-$r-off-1" 2>>"$out/track.log"
-  rm -f "$out/rec-$r/run.rawlog"  # about 0.4 GB each
-done
-py table "$tables/track-culling.md" track \
-  "TUM fr1_rpy_head120 (real Kinect)=$out/track/fr1-on-*" "TUM fr1_rpy_head120 (real Kinect)=$out/track/fr1-off-*" \
-  "TUM fr3_cabinet_kf58 (real, keyframes 0.67 s apart)=$out/track/fr3-on-*" "TUM fr3_cabinet_kf58 (real, keyframes 0.67 s apart)=$out/track/fr3-off-*" \
-  "paper room t1 drive (run --record, noise on)=$out/track/rec-static-on-*" "paper room t1 drive (run --record, noise on)=$out/track/rec-static-off-*" \
-  "the same with a box shuttling across the view=$out/track/rec-mover-on-*" "the same with a box shuttling across the view=$out/track/rec-mover-off-*"
+  $L track --tum "$fr1" --no-epipolar-culling --out "$out/track/fr1-off-1" 2>>"$out/track.log"
+  $L track --tum "$fr3" --out "$out/track/fr3-on-1" 2>>"$out/track.log"
+  $L track --tum "$fr3" --no-epipolar-culling --out "$out/track/fr3-off-1" 2>>"$out/track.log"
+
+  step "rendered drives recorded by run --record, tracked with and without culling"
+  mover="$out/paper_room_mover.ini"
+  { cat scenarios/paper_room.ini; printf '\n[obstacle.mover]\nshape = box\nsize = 0.4 0.4 0.8\nmapped = false\npath = 1.5 -4.6 1.5 -3.4\nspeed = 0.4\n'; } >"$mover"
+  $L run scenarios/paper_room.ini --target t1 --local-planner none --record --out "$out/rec-static" 2>>"$out/track.log"
+  $L run "$mover" --target t1 --local-planner none --record --out "$out/rec-mover" 2>>"$out/track.log" || true
+  for r in static mover; do
+    for s in 1 2 3; do
+      $L track --rawlog "$out/rec-$r/run.rawlog" --seed $s --out "$out/track/rec-$r-on-$s" 2>>"$out/track.log"
+    done
+    $L track --rawlog "$out/rec-$r/run.rawlog" --no-epipolar-culling --out "$out/track/rec-$r-off-1" 2>>"$out/track.log"
+    rm -f "$out/rec-$r/run.rawlog"  # about 0.4 GB each
+  done
+  py table "$tables/track-culling.md" track \
+    "TUM fr1_rpy_head120 (real Kinect)=$out/track/fr1-on-*" "TUM fr1_rpy_head120 (real Kinect)=$out/track/fr1-off-*" \
+    "TUM fr3_cabinet_kf58 (real, keyframes 0.67 s apart)=$out/track/fr3-on-*" "TUM fr3_cabinet_kf58 (real, keyframes 0.67 s apart)=$out/track/fr3-off-*" \
+    "paper room t1 drive (run --record, noise on)=$out/track/rec-static-on-*" "paper room t1 drive (run --record, noise on)=$out/track/rec-static-off-*" \
+    "the same with a box shuttling across the view=$out/track/rec-mover-on-*" "the same with a box shuttling across the view=$out/track/rec-mover-off-*"
+fi
 
 step "true localisation: t0..t3"
 $L run scenarios/paper_room.ini --target all --out "$out/truth" >"$out/truth.txt" 2>"$out/truth.log"
@@ -190,8 +200,8 @@ gb vslam $B/vslam/bench_vslam --benchmark_enable_random_interleaving=true "${rep
 py table "$tables/tracker-bench.md" tracker "$out/vslam.json"
 
 step "lightnav track --tum, the whole command, with 1, 2 and 3 threads (3 runs each, interleaved)"
-tum=../shared/data/tum_fr1_rpy_head120
-if [[ -d $tum ]]; then
+tum="$fr1"
+if ((have_tum)); then
   : >"$out/track-threads.txt"
   for rep in 1 2 3; do
     for n in 1 2 3; do
