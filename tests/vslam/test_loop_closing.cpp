@@ -102,6 +102,75 @@ TEST(LoopClosing, ClosedDriveIsDetectedAndCorrected) {
   EXPECT_LT(onMax, 0.045);
 }
 
+// A car's loop counter-clockwise around the rectangle x, y = +-hx, +-hy from (-hx, -hy) heading +x: straight
+// legs at 0.4 m/s joined by quarter arcs of radius r (0.8 rad/s at r = 0.5 m), `laps` times round
+// (a fraction ends on the first leg), 15 frames per second. Unlike routePoses' stop-and-turn, the
+// speeds change smoothly, as a car's do.
+std::vector<Pose2> roundedLoop(double hx, double hy, double r, double laps) {
+  const double v = 0.4, ds = v / 15.0;
+  const double sx = 2 * (hx - r), sy = 2 * (hy - r), arc = 0.5 * kPi * r;
+  const double lap = 2 * sx + 2 * sy + 4 * arc;
+  std::vector<Pose2> out;
+  for (double s = 0; s <= laps * lap + 1e-9; s += ds) {
+    double u = std::fmod(s, lap);
+    // Legs in order: bottom (+x), arc, right (+y), arc, top (-x), arc, left (-y), arc; start at the
+    // bottom leg's start (-hx + r, -hy).
+    Vec2 p{-hx + r, -hy};
+    double yaw = 0;
+    const double legs[4] = {sx, sy, sx, sy};
+    Vec2 corner_centres[4] = {{hx - r, -hy + r}, {hx - r, hy - r}, {-hx + r, hy - r}, {-hx + r, -hy + r}};
+    for (int i = 0; i < 4; ++i) {
+      const Vec2 dir{std::cos(yaw), std::sin(yaw)};
+      if (u <= legs[i]) {
+        p = p + dir * u;
+        u = -1;
+        break;
+      }
+      u -= legs[i];
+      p = p + dir * legs[i];
+      if (u <= arc) {
+        const double a = u / r, start = yaw - kPi / 2;
+        p = corner_centres[i] + Vec2{r * std::cos(start + a), r * std::sin(start + a)};
+        yaw += a;
+        u = -1;
+        break;
+      }
+      u -= arc;
+      yaw += kPi / 2;
+      p = corner_centres[i] + Vec2{r * std::cos(yaw - kPi / 2), r * std::sin(yaw - kPi / 2)};
+    }
+    out.push_back({p.x, p.y, yaw});
+  }
+  return out;
+}
+
+// The same in a room lightnav was not tuned on (tests/data/scenarios/loop_room.ini: other sizes,
+// shapes, a turned table, another decoration seed), on a car's loop with rounded corners: closing
+// the loop brings the map (keyframes, and every frame at its keyframe anchor) nearer the truth than
+// the same drive without loop closing. The drift without it stays bounded: with keyframe_min_tracked
+// = 0 the tracker ran on a few dozen points facing the far walls and ended 1 m off (measured: keyframes
+// max 0.13 m without loop closing, 0.03 m with it).
+TEST(LoopClosing, AClosedLoopInAnotherRoomLowersTheMapError) {
+  const world::Scenario room = world::loadScenario(std::string(LIGHTNAV_SOURCE_DIR) + "/tests/data/scenarios/loop_room.ini");
+  render::Renderer renderer{room, render::RenderOptions{}};
+  const std::vector<Pose2> loop = roundedLoop(2.0, 1.8, 0.5, 1.25);
+  const paper_room::MappingRun off = paper_room::mapRoom(renderer, loop, 1, false, loopOptions(false));
+  const paper_room::MappingRun on = paper_room::mapRoom(renderer, loop, 1, false, loopOptions(true));
+  const auto [offRms, offMax] = keyframeErrors(off);
+  const auto [onRms, onMax] = keyframeErrors(on);
+  const double offAnchored = rmsError(off.anchored, off.truth), onAnchored = rmsError(on.anchored, on.truth);
+  std::printf("loop room: %d frames, %d / %d lost, loops closed %zu; keyframes RMS %.4f -> %.4f m, max %.4f -> %.4f m; "
+              "frames at their anchors RMS %.4f -> %.4f m\n",
+              on.frames, off.lost, on.lost, on.stats.loop_closures, offRms, onRms, offMax, onMax, offAnchored, onAnchored);
+  EXPECT_EQ(off.lost, 0);
+  EXPECT_EQ(on.lost, 0);
+  ASSERT_GE(on.stats.loop_closures, 1u);
+  EXPECT_LT(offMax, 0.3);
+  EXPECT_LT(onMax, 0.06);
+  EXPECT_LT(onRms, 0.8 * offRms);
+  EXPECT_LT(onAnchored, 0.8 * offAnchored);
+}
+
 // The revisit pass after the drive (Atlas::closeRevisits) closes the same loop on the map tracked
 // without loop closing: the keyframes come nearer the truth, and points are fused.
 TEST(LoopClosing, RevisitPassClosesTheLoopAfterTheDrive) {

@@ -22,20 +22,25 @@ bool Tracker::Impl::needKeyFrame(const Frame& f, int inliers) const {
   if (refKf >= 0)
     for (int p : map.keyframes[std::size_t(refKf)].points)
       if (p >= 0 && !map.points[std::size_t(p)].bad && weight(map.points[std::size_t(p)]) >= minObs) ++refMatches;
-  int trackedClose = 0, untrackedClose = 0;
+  int trackedClose = 0, untrackedClose = 0, untracked = 0;
   for (std::size_t i = 0; i < f.features.size(); ++i) {
     const float z = f.features.keypoints[i].depth;
-    if (!(z > 0 && z < opt.close_depth)) continue;
-    if (f.points[i] >= 0 && !f.outlier[i]) ++trackedClose;
+    if (!(z > 0)) continue;
+    const bool tracked = f.points[i] >= 0 && !f.outlier[i];
+    untracked += !tracked;
+    if (!(z < opt.close_depth)) continue;
+    if (tracked) ++trackedClose;
     else ++untrackedClose;
   }
   const bool needClose = trackedClose < opt.keyframe_close_tracked && untrackedClose > opt.keyframe_close_untracked;
+  // A view of far surfaces: few points tracked at all while features with depth go unused.
+  const bool starved = inliers < opt.keyframe_min_tracked && untracked > opt.keyframe_min_tracked;
   const double ratio = nKfs < 2 ? 0.4 : opt.keyframe_ratio;
   const long since = f.id - lastKfFrame;
   const bool c1a = since >= opt.keyframe_max_frames;
   const bool c1b = since >= opt.keyframe_min_frames;
-  const bool c1c = inliers < 0.25 * refMatches || needClose;
-  const bool c2 = (inliers < ratio * refMatches || needClose) && inliers > 15;
+  const bool c1c = inliers < 0.25 * refMatches || needClose || starved;
+  const bool c2 = (inliers < ratio * refMatches || needClose || starved) && inliers > 15;
   return (c1a || c1b || c1c) && c2;
 }
 

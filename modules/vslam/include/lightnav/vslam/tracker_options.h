@@ -103,6 +103,10 @@ struct TrackerOptions {
   int keyframe_min_observations = 3;
   int keyframe_close_tracked = 100; // ... or too few close points tracked while many are untracked
   int keyframe_close_untracked = 70;
+  // ... or fewer points than this tracked at all while more features with depth go untracked: a
+  // view of far surfaces has no close points, and a keyframe of few points yields no ratio to fall
+  // under, so without it the tracker could run for seconds on a few dozen points (0: off).
+  int keyframe_min_tracked = 100;
   int new_points_min = 100;         // a keyframe creates at least this many (closest) new points
 
   // Local bundle adjustment on keyframe insertion (paper eq. 8-9).
