@@ -41,6 +41,22 @@ TEST(TebRun, GoesAroundBoxesTheMapDoesNotHold) {
   EXPECT_GT(std::stod(teb["min_clearance_m"]), 0.0);
 }
 
+// The last line of safety: with the obstacle layer blinded (it keeps no point beyond 0.1 m) the band
+// follows the reference into the first box; the depth stop check alone, on the raw depth in the car's
+// frame, halts the car short of it (the run ends in a deadlock, not a contact); without it they collide.
+TEST(TebRun, TheDepthStopCheckHaltsTheCarBeforeABoxTheBandDoesNotSee) {
+  const std::string dir = scratchDir("teb_stop_check");
+  const std::string blind = scenario("paper_room_unmapped.ini") + " --target t1 --set local_layer.range=0.1";
+  auto off = run(blind + " --set stop_check.enabled=false", dir + "/off", 3);
+  EXPECT_EQ(off["reason"], "collision");
+  EXPECT_EQ(off["stop_check_cycles"], "0");
+  auto on = run(blind, dir + "/on", 3);
+  EXPECT_EQ(on["reason"], "deadlock");
+  EXPECT_EQ(on["collisions"], "0");
+  EXPECT_GT(std::stod(on["min_clearance_m"]), 0.02);  // measured 0.047 m (standoff 0.05 m)
+  EXPECT_GT(std::stoi(on["stop_check_cycles"]), 0);
+}
+
 TEST(TebRun, PassesAShuttlingBox) {
   const std::string dir = scratchDir("teb_moving");
   // The box crosses the reference as the car comes: without a local planner they collide.

@@ -34,6 +34,7 @@ JsonObject metricsObject(const rig::RunResult& r, std::uint64_t seed) {
       .add("max_abs_omega", r.omega.max_abs)
       .add("rms_omega_rate", r.omega.rms_rate)
       .add("fallback_cycles", r.fallback_cycles)
+      .add("stop_check_cycles", r.stop_check_cycles)
       .add("sim_time_s", r.sim_time_s)
       .add("plan_time_ms", r.plan_time_ms)
       .add("wall_time_s", r.wall_time_s)

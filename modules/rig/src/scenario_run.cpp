@@ -7,9 +7,11 @@
 
 #include "lightnav/common/error.h"
 #include "lightnav/common/interrupt.h"
+#include "lightnav/nav/depth_stop_check.h"
 #include "lightnav/nav/local_obstacle_layer.h"
 #include "lightnav/nav/mapped_obstacles.h"
 #include "lightnav/nav/navigator.h"
+#include "lightnav/nav/stop_checked_robot.h"
 #include "lightnav/rig/run_recorder.h"
 #include "lightnav/nav/local_planner.h"
 #include "lightnav/planning/planner_registry.h"
@@ -112,12 +114,21 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
         if (e.ok) layer->addFrame(frame, render::composeOnCar(e.car, frame.sensor_on_car));
       });
   }
-  if (recorder || (layer && !vslamLocalization))
+  // The depth stop check sees every raw frame as it is captured (a car with a camera: recording, the
+  // obstacle layer or the tracker), in the car's own frame; it caps the commands the navigator sends.
+  const bool camera = !options.record_dir.empty() || useLayer || vslamLocalization;
+  nav::DepthStopCheck stopCheck(s.car.length, s.car.width, nav::DepthStopOptions::load(s.config));
+  const bool checkStops = camera && stopCheck.enabled();
+  if (recorder || (layer && !vslamLocalization) || checkStops)
     rig.setStepHook([&](const sim::Simulator& sm, double dt, const render::RgbdFrame* frame) {
       if (recorder) recorder->onPhysicsStep(sm, dt, frame);
       if (frame && layer && !vslamLocalization) layer->addFrame(*frame, frame->sensor_in_world);
+      if (frame && checkStops) stopCheck.addFrame(*frame, sm.carPose());
     });
-  nav::RobotInterface& robot = rig.robot();
+  // The simulator's car pose is the car's wheel odometry here (exact; a real car's drifts slowly,
+  // which over the check's half second of memory does not matter).
+  nav::StopCheckedRobot stopChecked(rig.robot(), stopCheck, [&simulator] { return simulator.carPose(); });
+  nav::RobotInterface& robot = checkStops ? static_cast<nav::RobotInterface&>(stopChecked) : rig.robot();
   r.min_h = std::numeric_limits<double>::infinity();
   const auto t0 = std::chrono::steady_clock::now();
 
@@ -180,6 +191,7 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
       break;
     }
   }
+  r.stop_check_cycles = stopChecked.cappedCommands();
   for (const nav::RunSample& p : r.trajectory) r.min_h = std::min(r.min_h, p.min_h);
   if (recorder) {
     recorder->finish();

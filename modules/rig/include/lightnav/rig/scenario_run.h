@@ -40,6 +40,7 @@ struct RunResult {
   double min_h = 0;            // over every control cycle and SRP circle
   nav::OmegaStats omega;
   int fallback_cycles = 0;     // cycles where the controller's QP was infeasible
+  int stop_check_cycles = 0;   // commands the depth stop check slowed down (nav::DepthStopCheck)
   std::size_t recorded_frames = 0;  // RGB-D frames written with --record
   // With localization = vslam (NaN / 0 otherwise): the tracker over the run's camera frames.
   double ate_rmse_m = 0;       // camera positions, TUM ATE (after the rigid alignment)
