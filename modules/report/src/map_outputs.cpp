@@ -67,6 +67,7 @@ std::string mapMetricsJson(const world::Scenario& s, const studies::MappingDrive
       .add("coverage", e.coverage)
       .add("max_centre_error_m", e.max_centre_error_m)
       .add("max_size_error_m", e.max_size_error_m)
+      .add("stop_check_cycles", (long long)r.stop_check_cycles)
       .add("loops_detected", (long long)r.loops_detected)
       .add("loop_closures", (long long)r.loop_closures)
       .add("revisit_detections", (long long)r.revisit_detections)

@@ -24,8 +24,18 @@ world::Scenario withMappingDefaults(world::Scenario s) {
 
 MappingSession::MappingSession(const world::Scenario& scenario, const mapping::MappingOptions& options,
                                std::function<void(const render::RgbdFrame&, const nav::CameraPoseEstimate&)> onFrame)
-    : s_(withMappingDefaults(scenario)), options_(options), rig_(s_, true, true), t0_(std::chrono::steady_clock::now()) {
+    : s_(withMappingDefaults(scenario)),
+      options_(options),
+      rig_(s_, true, true),
+      stop_check_(s_.car.length, s_.car.width, nav::DepthStopOptions::load(s_.config)),
+      stop_checked_(rig_.robot(), stop_check_, [this] { return rig_.simulator().carPose(); }),
+      t0_(std::chrono::steady_clock::now()) {
   r_.reason = "done";
+  // The stop check sees every raw frame as it is captured; the simulator's pose is the wheel odometry.
+  if (stop_check_.enabled())
+    rig_.setStepHook([this](const sim::Simulator& sm, double, const render::RgbdFrame* frame) {
+      if (frame) stop_check_.addFrame(*frame, sm.carPose());
+    });
   // Every tracked frame's depth (the pixels the grid reads) and its estimate's index: the grid is
   // built after the drive, each frame at where the finished map puts it (finish()).
   rig_.localized()->setTrackedFrameObserver(
@@ -45,7 +55,7 @@ bool MappingSession::cycle(nav::Navigator& navigator, nav::NavStatus& status) {
   r_.max_pose_error_m = std::max(r_.max_pose_error_m, (truePose.position() - c.state.pose.position()).norm());
   r_.trajectory.push_back({c.state.t, truePose, c.v, c.omega, 0.0, simulator.clearance(), true, c.state.pose});
   if (simulator.collisionCount() > 0 && s_.run.stop_on_collision) {
-    rig_.robot().stop();
+    robot().stop();
     r_.reason = "collision";
     return false;
   }
@@ -64,6 +74,7 @@ MappingDriveResult MappingSession::finish() {
   r_.lost_frames = localizer.lostFrames();
   r_.ate_rmse_m = rig_.trackerAteRmse();
   r_.path_length_m = nav::drivenPathLength(r_.trajectory);
+  r_.stop_check_cycles = stop_checked_.cappedCommands();
   r_.loops_detected = localizer.loopDetections();
   r_.loop_closures = localizer.loopClosures();
   r_.loops = localizer.loopEvents();

@@ -58,6 +58,7 @@ struct MappingDriveResult {
   double max_pose_error_m = 0;  // largest planar error of the pose the car drove on
   double sim_time_s = 0, wall_time_s = 0, real_time_factor = 0;
   double path_length_m = 0;
+  int stop_check_cycles = 0;    // commands the depth stop check slowed down (nav::DepthStopCheck)
   std::size_t loops_detected = 0, loop_closures = 0;  // the tracker's (docs/tracker.md "Loop closing")
   // The revisit pass over the atlas before the full BA (vslam::Atlas::closeRevisits): matched
   // keyframes, those confirmed (the loop edges), points fused.
