@@ -51,14 +51,19 @@ void renderDrive(benchmark::State& state, const render::RenderOptions& options) 
   state.counters["poses"] = double(poses.size());
 }
 
-void BM_PaperRoom_640x480_Noise(benchmark::State& state) { renderDrive(state, render::RenderOptions{}); }
+render::RenderOptions oneThread(render::RenderOptions o) {
+  o.threads = 1;
+  return o;
+}
+
+void BM_PaperRoom_640x480_Noise(benchmark::State& state) { renderDrive(state, oneThread(render::RenderOptions{})); }
 BENCHMARK(BM_PaperRoom_640x480_Noise)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
-void BM_PaperRoom_640x480_Exact(benchmark::State& state) { renderDrive(state, render::RenderOptions::exact()); }
+void BM_PaperRoom_640x480_Exact(benchmark::State& state) { renderDrive(state, oneThread(render::RenderOptions::exact())); }
 BENCHMARK(BM_PaperRoom_640x480_Exact)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
-// The optional parallelism ([render] threads = 2): both cores of the development machine, for the
-// record; the target above is for one core.
+// Both cores of the development machine ([render] threads = 2; the default, 0, takes every hardware
+// thread), for the record; the target above is for one core.
 void BM_PaperRoom_640x480_Noise_2Threads(benchmark::State& state) {
   render::RenderOptions options;
   options.threads = 2;

@@ -202,8 +202,10 @@ TEST(Renderer, SameSeedRendersByteIdenticalFramesAndOtherSeedsDiffer) {
 TEST(Renderer, RendersTheSameFrameOnAnyNumberOfThreads) {
   const world::Scenario s = world::loadScenario(test::paperRoomPath());
   const Pose2 car{-4.2, -2.0, 0.5};
-  const RgbdFrame one = renderAt(s, RenderOptions{}, car, 0.5, 9);
-  for (int threads : {2, 3, 7}) {
+  RenderOptions single;
+  single.threads = 1;
+  const RgbdFrame one = renderAt(s, single, car, 0.5, 9);
+  for (int threads : {0, 2, 3, 7}) {
     RenderOptions o;
     o.threads = threads;
     const RgbdFrame f = renderAt(s, o, car, 0.5, 9);

@@ -21,8 +21,9 @@ struct RenderOptions {
   double edge_jump = 0.05;  // (fraction of the pixel's depth)
   double image_noise = 2.0;  // (grey levels of 255, at most 40) sigma of Gaussian noise added to each colour channel
   // Threads that render a frame, each a band of rows (1: the calling thread only; 0: one per
-  // hardware thread). The frame is byte-identical whatever the count.
-  int threads = 1;
+  // hardware thread, the default: the simulated loop waits for each frame). The frame is
+  // byte-identical whatever the count.
+  int threads = 0;
 
   // Options with every random part and every invalidation switched off except the range limits:
   // depth is the exact z-depth, rounded to the millimetre (for tests and ground-truth renders).
