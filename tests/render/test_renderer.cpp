@@ -342,7 +342,7 @@ TEST(RenderOptions, LoadsAndValidatesTheRenderSection) {
   const RenderOptions defaults = RenderOptions::fromConfig(Config::fromText("[scenario]\nname = x\n", "d.ini"));
   EXPECT_TRUE(defaults.noise);
   EXPECT_DOUBLE_EQ(defaults.max_depth, 10);
-  EXPECT_EQ(defaults.threads, 1);
+  EXPECT_EQ(defaults.threads, 0);  // one per hardware thread
 
   auto message = [](const std::string& text) {
     try {
