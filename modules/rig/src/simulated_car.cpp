@@ -45,7 +45,7 @@ void SimulatedCar::waitForNextCycle(double period) {
   // A frame due now (the first, at the start time) is taken before the car moves. Rendered after the
   // first physics step of a car turning on the spot, it had shown the tracker, started at the start
   // pose, a view already 0.4 degrees further round: `lightnav map`'s whole map came out rotated by
-  // that about the start (2026-12-21, docs/mapping.md).
+  // that about the start (docs/mapping.md).
   captureAndObserve(0.0, false);
   const int steps = std::max(1, int(std::lround(period / physics_dt_)));
   for (int i = 0; i < steps; ++i) {
