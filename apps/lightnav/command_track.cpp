@@ -54,7 +54,6 @@ std::vector<OptionSpec> trackOptionSpecs() {
   };
 }
 
-
 // --threads: at least 1; more threads than frames ahead could use are refused, not started. The
 // default is one more than the cores: the tracking thread needs about half the time a preparing
 // thread needs per frame, so with one preparing thread per core the tracking thread fills the gaps

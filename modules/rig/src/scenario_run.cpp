@@ -125,8 +125,8 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
       if (frame && layer && !vslamLocalization) layer->addFrame(*frame, frame->sensor_in_world);
       if (frame && checkStops) stopCheck.addFrame(*frame, sm.carPose());
     });
-  // The simulator's car pose is the car's wheel odometry here (exact; a real car's drifts slowly,
-  // which over the check's half second of memory does not matter).
+  // The simulator's car pose is the car's wheel odometry here (exact; a real car's drifts slowly, and
+  // the check keeps only points within 1.5 m ahead, each until a frame sees its place again).
   nav::StopCheckedRobot stopChecked(rig.robot(), stopCheck, [&simulator] { return simulator.carPose(); });
   nav::RobotInterface& robot = checkStops ? static_cast<nav::RobotInterface&>(stopChecked) : rig.robot();
   r.min_h = std::numeric_limits<double>::infinity();
