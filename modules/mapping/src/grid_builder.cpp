@@ -10,6 +10,7 @@
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt/poses/CPose3D.h>
 
+#include "lightnav/render/camera_model.h"
 #include "mrpt_grid.h"
 
 namespace lightnav::mapping {
@@ -25,33 +26,6 @@ std::array<double, 9> rotationOf(const render::Pose3& p) {
   return {cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
           sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
           -sp,     cp * sr,                cp * cr};
-}
-
-// World direction of the ray through pixel (c, r), scaled to unit z-depth.
-std::array<double, 3> rayDirection(const std::array<double, 9>& R, const render::PinholeIntrinsics& k, double c,
-                                   double r) {
-  const double body[3] = {1.0, -(c - k.cx) / k.fx, -(r - k.cy) / k.fy};
-  return {R[0] * body[0] + R[1] * body[1] + R[2] * body[2], R[3] * body[0] + R[4] * body[1] + R[5] * body[2],
-          R[6] * body[0] + R[7] * body[1] + R[8] * body[2]};
-}
-
-double elevation(const std::array<double, 3>& d) { return std::atan2(d[2], std::hypot(d[0], d[1])); }
-
-// The horizontal distance from which on the camera's view spans heights [z_min, z_max] (infinite if
-// it never does): the top image row (its lowest point, at a corner) must rise to z_max and the bottom
-// row (its highest point) fall to z_min.
-double fullBandDistance(const std::array<double, 9>& R, const render::PinholeIntrinsics& k, double zc, double z_min,
-                        double z_max) {
-  const double right = k.width - 1, bottom = k.height - 1;
-  const double top = std::min({elevation(rayDirection(R, k, 0, 0)), elevation(rayDirection(R, k, right, 0)),
-                               elevation(rayDirection(R, k, k.cx, 0))});
-  const double low = std::max({elevation(rayDirection(R, k, 0, bottom)), elevation(rayDirection(R, k, right, bottom)),
-                               elevation(rayDirection(R, k, k.cx, bottom))});
-  const double inf = std::numeric_limits<double>::infinity();
-  double d = 0;
-  if (z_max > zc) d = std::max(d, top > 0 ? (z_max - zc) / std::tan(top) : inf);
-  if (z_min < zc) d = std::max(d, low < 0 ? (zc - z_min) / std::tan(-low) : inf);
-  return d;
 }
 
 }  // namespace
@@ -167,7 +141,7 @@ void GridBuilder::insert(const render::RgbdFrame& frame, const render::Pose3& po
 
   // Free space along each bin's centre bearing, up to a cell short of its nearest hit (or to the
   // farthest point it saw), from where the view spans the whole band.
-  const double start = o.free_needs_full_band ? fullBandDistance(R, k, pose.z, o.z_min, o.z_max) : 0.0;
+  const double start = o.free_needs_full_band ? render::fullBandDistance(k, pose, o.z_min, o.z_max) : 0.0;
   const double step = 0.5 * o.resolution;
   for (int b = 0; b < bins; ++b) {
     const bool hit = std::isfinite(m.nearestHit[std::size_t(b)]);

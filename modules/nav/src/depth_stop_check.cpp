@@ -39,12 +39,7 @@ ViewRegion viewRegion(const render::RgbdFrame& frame, const DepthStopOptions& o)
   v.camera = {m.x, m.y};
   v.yaw = m.yaw;
   v.tan_half_width = std::min(k.cx, k.width - 1 - k.cx) / k.fx;
-  // Elevations of the top and bottom image rows' centres (a positive pitch looks down).
-  const double top = std::atan(k.cy / k.fy) - m.pitch, bottom = -std::atan((k.height - 1 - k.cy) / k.fy) - m.pitch;
-  const double inf = std::numeric_limits<double>::infinity();
-  v.near = o.min_depth;
-  if (o.z_max > m.z) v.near = std::max(v.near, top > 0 ? (o.z_max - m.z) / std::tan(top) : inf);
-  if (o.z_min < m.z) v.near = std::max(v.near, bottom < 0 ? (m.z - o.z_min) / std::tan(-bottom) : inf);
+  v.near = std::max(o.min_depth, render::fullBandDistance(k, m, o.z_min, o.z_max));
   return v;
 }
 

@@ -1,6 +1,8 @@
 #include "lightnav/render/camera_model.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace lightnav::render {
 
@@ -56,6 +58,42 @@ std::array<double, 3> backProject(const PinholeIntrinsics& k, const Pose3& pose,
   const double o[3] = {pose.x, pose.y, pose.z};
   for (int i = 0; i < 3; ++i) p[i] = o[i] + z * (a.forward[i] + x * a.right[i] + y * a.down[i]);
   return p;
+}
+
+namespace {
+
+// R = Rz(yaw) Ry(pitch) Rx(roll), row-major: its columns are the body's forward, left and up axes.
+std::array<double, 9> rotationOf(const Pose3& p) {
+  const OpticalAxes a = opticalAxes(p);
+  return {a.forward[0], -a.right[0], -a.down[0], a.forward[1], -a.right[1], -a.down[1],
+          a.forward[2], -a.right[2], -a.down[2]};
+}
+
+// World direction of the ray through pixel (c, r), scaled to unit z-depth.
+std::array<double, 3> rayDirection(const std::array<double, 9>& R, const PinholeIntrinsics& k, double c,
+                                   double r) {
+  const double body[3] = {1.0, -(c - k.cx) / k.fx, -(r - k.cy) / k.fy};
+  return {R[0] * body[0] + R[1] * body[1] + R[2] * body[2], R[3] * body[0] + R[4] * body[1] + R[5] * body[2],
+          R[6] * body[0] + R[7] * body[1] + R[8] * body[2]};
+}
+
+double elevation(const std::array<double, 3>& d) { return std::atan2(d[2], std::hypot(d[0], d[1])); }
+
+}  // namespace
+
+double fullBandDistance(const PinholeIntrinsics& k, const Pose3& sensor, double z_min, double z_max) {
+  const std::array<double, 9> R = rotationOf(sensor);
+  const double zc = sensor.z;
+  const double right = k.width - 1, bottom = k.height - 1;
+  const double top = std::min({elevation(rayDirection(R, k, 0, 0)), elevation(rayDirection(R, k, right, 0)),
+                               elevation(rayDirection(R, k, k.cx, 0))});
+  const double low = std::max({elevation(rayDirection(R, k, 0, bottom)), elevation(rayDirection(R, k, right, bottom)),
+                               elevation(rayDirection(R, k, k.cx, bottom))});
+  const double inf = std::numeric_limits<double>::infinity();
+  double d = 0;
+  if (z_max > zc) d = std::max(d, top > 0 ? (z_max - zc) / std::tan(top) : inf);
+  if (z_min < zc) d = std::max(d, low < 0 ? (zc - z_min) / std::tan(-low) : inf);
+  return d;
 }
 
 }  // namespace lightnav::render

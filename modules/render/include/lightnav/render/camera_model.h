@@ -30,4 +30,9 @@ OpticalAxes opticalAxes(const Pose3& sensorInWorld);
 std::array<double, 3> backProject(const PinholeIntrinsics& k, const Pose3& sensorInWorld, double c,
                                   double r, double z);
 
+// The horizontal distance from which on a camera at `sensor` (its z the height above the floor) sees
+// the whole height band [z_min, z_max] (infinite if it never does): the top image row (its lowest
+// point, at a corner) must rise to z_max and the bottom row (its highest point) fall to z_min.
+double fullBandDistance(const PinholeIntrinsics& k, const Pose3& sensor, double z_min, double z_max);
+
 }  // namespace lightnav::render
