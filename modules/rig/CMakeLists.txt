@@ -3,6 +3,7 @@
 # the [faults], the run recorder, and runScenario (one `lightnav run`).
 lightnav_add_module(rig
   SOURCES src/simulated_car.cpp src/simulated_rig.cpp src/scenario_run.cpp src/run_recorder.cpp
+    src/camera_thumbnails.cpp
   # vslam is public: SimulatedRig takes the atlas to relocalise in and reports the tracker's poses.
   PUBLIC_DEPS lightnav::nav lightnav::sim lightnav::render lightnav::vslam lightnav::world
   PRIVATE_DEPS lightnav::planning lightnav::local lightnav::mapping)

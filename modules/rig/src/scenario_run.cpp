@@ -7,6 +7,7 @@
 
 #include "lightnav/common/error.h"
 #include "lightnav/common/interrupt.h"
+#include "lightnav/common/period_bins.h"
 #include "lightnav/nav/depth_stop_check.h"
 #include "lightnav/nav/local_obstacle_layer.h"
 #include "lightnav/nav/mapped_obstacles.h"
@@ -63,8 +64,7 @@ bool relocalizeAtStart(nav::RobotInterface& robot, sim::Simulator& simulator, co
 // Keeps the cycle's band when it is the first one at or after the next multiple of kLocalPathPeriod.
 void recordLocalPath(const nav::CycleRecord& c, std::vector<LocalPathSample>& kept) {
   if (c.local_path.empty()) return;
-  if (!kept.empty() && std::floor(c.state.t / kLocalPathPeriod + 1e-6) <= std::floor(kept.back().t / kLocalPathPeriod + 1e-6))
-    return;
+  if (!startsNewPeriod(c.state.t, !kept.empty(), kept.empty() ? 0.0 : kept.back().t, kLocalPathPeriod)) return;
   LocalPathSample sample{c.state.t, {}};
   sample.points.reserve(c.local_path.size());
   for (const Pose2& p : c.local_path) sample.points.push_back(p.position());
@@ -122,6 +122,7 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
   if (recorder || (layer && !vslamLocalization) || checkStops)
     rig.setStepHook([&](const sim::Simulator& sm, double dt, const render::RgbdFrame* frame) {
       if (recorder) recorder->onPhysicsStep(sm, dt, frame);
+      if (frame && recorder) keepThumbnail(*frame, r.thumbnails);
       if (frame && layer && !vslamLocalization) layer->addFrame(*frame, frame->sensor_in_world);
       if (frame && checkStops) stopCheck.addFrame(*frame, sm.carPose());
     });

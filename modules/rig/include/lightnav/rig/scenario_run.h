@@ -8,6 +8,7 @@
 
 #include "lightnav/nav/run_metrics.h"
 #include "lightnav/planning/problem.h"
+#include "lightnav/rig/camera_thumbnails.h"
 #include "lightnav/world/scenario.h"
 
 namespace lightnav::nav {
@@ -71,6 +72,9 @@ struct RunResult {
   // With a local planner that makes a band (teb): the band of the first cycle at or after each
   // multiple of kLocalPathPeriod (cycles without a band are skipped).
   std::vector<LocalPathSample> local_paths;
+  // With a recording (RunOptions::record_dir): the camera's frames as thumbnails, one every
+  // kThumbnailPeriod (camera_thumbnails.h), for the report's replay.
+  std::vector<CameraThumbnail> thumbnails;
 };
 
 struct RunOptions {
