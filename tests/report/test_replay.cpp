@@ -1,12 +1,17 @@
 // The replay's data as the report embeds it: which trajectory rows it samples (the first of each
 // 0.1 s bin, and the last), rounding to 1 mm / 1 mrad, a moving obstacle's centre at each replay
 // time, the band of each time's bin, nulls where vslam had no estimate; the same bytes for the same
-// run; and the size of a 60 s vslam + TEB report (the real figures included) below 5 MB.
+// run; a recorded run's camera thumbnails as JPEGs that decode to their size and colour; and the
+// size of a 60 s vslam + TEB report (the real figures included) below 5 MB.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "lightnav/common/config.h"
+#include "lightnav/common/period_bins.h"
 #include "lightnav/report/html_report.h"
 #include "lightnav/report/replay.h"
 #include "lightnav/report/run_outputs.h"
@@ -46,7 +51,7 @@ rig::RunResult syntheticRun(double seconds, double rate_hz) {
     const double t = i / rate_hz, x = -3 + 6 * t / seconds, y = -2 + 0.7 * std::sin(t);
     nav::RunSample s{t, {x, y, 0.7 * std::cos(t)}, 0.3, 0.1, 0.2, 0.3, true, {x + 0.0123456, y - 0.0111111, 0.7 * std::cos(t) + 0.001}};
     r.trajectory.push_back(s);
-    if (std::floor(t / rig::kLocalPathPeriod + 1e-6) > (r.local_paths.empty() ? -1.0 : std::floor(r.local_paths.back().t / rig::kLocalPathPeriod + 1e-6))) {
+    if (startsNewPeriod(t, !r.local_paths.empty(), r.local_paths.empty() ? 0.0 : r.local_paths.back().t, rig::kLocalPathPeriod)) {
       rig::LocalPathSample band{t, {}};
       for (int k = 0; k < 40; ++k) band.points.push_back({x + 0.05 * k, y + 0.01 * k});
       r.local_paths.push_back(band);
@@ -63,6 +68,34 @@ std::string flatArray(const std::string& json, const std::string& key) {
   if (from == std::string::npos) return "(none)";
   const auto open = json.find('[', from);
   return json.substr(open + 1, json.find(']', open) - open - 1);
+}
+
+// RFC 4648 base64 back to bytes (the test's own, to check the report's encoder).
+std::string base64Decode(const std::string& text) {
+  const std::string alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  unsigned bits = 0;
+  int count = 0;
+  for (char ch : text) {
+    if (ch == '=') break;
+    bits = (bits << 6) | unsigned(alphabet.find(ch));
+    if ((count += 6) >= 8) out += char((bits >> (count -= 8)) & 0xFF);
+  }
+  return out;
+}
+
+// The strings of the JSON array after "key":[ (strings without escapes only).
+std::vector<std::string> stringArray(const std::string& json, const std::string& key) {
+  std::vector<std::string> out;
+  const auto from = json.find("\"" + key + "\":[");
+  if (from == std::string::npos) return out;
+  for (auto p = json.find('[', from) + 1; json[p] == '"' || json[p] == ',';) {
+    if (json[p] == ',') { ++p; continue; }
+    const auto end = json.find('"', p + 1);
+    out.push_back(json.substr(p + 1, end - p - 1));
+    p = end + 1;
+  }
+  return out;
 }
 
 }  // namespace
@@ -115,12 +148,43 @@ TEST(ReplayJson, TruthRunsHaveNoEstimateNorBandAndTheBytesRepeat) {
   EXPECT_EQ(json, replayJson(s, r));
 }
 
+TEST(ReplayJson, ARecordedRunCarriesItsThumbnailsAsJpegsOfTheirSizeAndColour) {
+  const world::Scenario s = roomWithAMover();
+  rig::RunResult r = syntheticRun(1.0, 20);
+  EXPECT_EQ(replayJson(s, r).find("\"frames\""), std::string::npos);  // no recording, no frames
+  const std::vector<std::array<int, 3>> colours = {{200, 40, 40}, {40, 200, 40}, {40, 40, 200}};
+  for (std::size_t k = 0; k < colours.size(); ++k) {
+    rig::CameraThumbnail th{0.25 * k + 0.0167, 96, 72, {}};
+    for (int i = 0; i < 96 * 72; ++i)
+      for (int c : colours[k]) th.rgb.push_back(std::uint8_t(c));
+    r.thumbnails.push_back(th);
+  }
+  const std::string json = replayJson(s, r);
+  const auto frames = json.find("\"frames\":{");
+  ASSERT_NE(frames, std::string::npos);
+  EXPECT_EQ(flatArray(json.substr(frames), "t"), "0.017,0.267,0.517");
+  const std::vector<std::string> images = stringArray(json.substr(frames), "image");
+  ASSERT_EQ(images.size(), 3u);
+  const std::string prefix = "data:image/jpeg;base64,";
+  for (std::size_t k = 0; k < images.size(); ++k) {
+    ASSERT_EQ(images[k].substr(0, prefix.size()), prefix);
+    const std::string jpeg = base64Decode(images[k].substr(prefix.size()));
+    const cv::Mat bgr = cv::imdecode(std::vector<unsigned char>(jpeg.begin(), jpeg.end()), cv::IMREAD_COLOR);
+    ASSERT_EQ(bgr.cols, 96) << k;
+    ASSERT_EQ(bgr.rows, 72) << k;
+    const cv::Scalar mean = cv::mean(bgr);  // B G R
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(mean[2 - c], colours[k][c], 4.0) << "frame " << k << " channel " << c;
+  }
+  EXPECT_EQ(json, replayJson(s, r));
+}
+
 TEST(ReplaySectionHtml, KeepsTheDataInsideItsScriptElement) {
   const std::string html = replaySectionHtml("{\"x\":\"</script><b>\"}");
   EXPECT_EQ(html.find("</script><b>"), std::string::npos);
   EXPECT_NE(html.find("<\\/script><b>"), std::string::npos);
   EXPECT_NE(html.find("<input id=\"replay-slider\" type=\"range\""), std::string::npos);
   EXPECT_NE(html.find("<canvas id=\"replay-canvas\""), std::string::npos);
+  EXPECT_NE(html.find("<img id=\"replay-frame\""), std::string::npos);
 }
 
 TEST(RunReportHtml, ASixtySecondVslamTebReportStaysBelowFiveMegabytes) {

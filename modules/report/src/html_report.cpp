@@ -20,14 +20,17 @@ const char* kStyle =
     "figure{margin:1em 0}img{max-width:100%;height:auto;border:1px solid #ddd}figcaption{color:#555;font-size:.9em}"
     "pre{background:#f7f7f7;border:1px solid #ddd;padding:.8em;overflow-x:auto;font-size:.85em}"
     ".replay-controls{display:flex;gap:.8em;align-items:center;margin:.5em 0}#replay-slider{flex:1}"
-    "#replay-canvas{border:1px solid #ddd;max-width:100%;height:auto}.replay-legend{font-size:.9em;color:#333}"
+    ".replay-view{display:flex;gap:1em;align-items:flex-start;flex-wrap:wrap}"
+    "#replay-canvas{border:1px solid #ddd;max-width:100%;height:auto}#replay-camera{margin:0}"
+    "#replay-frame{width:288px;border:1px solid #ddd}#replay-frame-clock{font-size:.9em;color:#333}.replay-legend{font-size:.9em;color:#333}"
     "footer{margin-top:2em;color:#666;font-size:.9em;border-top:1px solid #ddd;padding-top:.5em}";
 
-// Counts the figures that decoded (naturalWidth > 0) once the page has loaded.
+// Counts the figures that decoded (naturalWidth > 0) once the page has loaded (the replay's camera
+// frame is no figure: it changes with the slider, and a run without a recording has none).
 const char* kFigureCheckScript =
     "<script>\n"
     "window.addEventListener('load', function () {\n"
-    "  var images = document.images, loaded = 0;\n"
+    "  var images = document.querySelectorAll('img:not(#replay-frame)'), loaded = 0;\n"
     "  for (var i = 0; i < images.length; ++i) if (images[i].complete && images[i].naturalWidth > 0) ++loaded;\n"
     "  document.getElementById('figures-status').textContent = 'figures: ' + loaded + ' of ' + images.length + ' loaded';\n"
     "});\n"

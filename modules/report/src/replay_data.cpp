@@ -1,7 +1,13 @@
 #include <cmath>
 #include <cstdio>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
+#include "lightnav/common/error.h"
 #include "lightnav/common/json_writer.h"
+#include "lightnav/common/period_bins.h"
+#include "lightnav/report/html_report.h"
 #include "lightnav/report/replay.h"
 
 namespace lightnav::report {
@@ -26,9 +32,6 @@ void appendNumbers(std::string& out, std::initializer_list<double> values) {
     out += milli(v);
   }
 }
-
-// The replay bin of a time: replay samples and kept bands are the first of each bin.
-long long periodBin(double t, double period) { return (long long)std::floor(t / period + 1e-6); }
 
 // The trajectory rows the replay shows: the first of each kReplayPeriod bin, and the last row.
 std::vector<std::size_t> replayRows(const std::vector<nav::RunSample>& trajectory) {
@@ -73,6 +76,25 @@ std::string bandsJson(const std::vector<rig::LocalPathSample>& bands, const std:
   return j + "]";
 }
 
+// A thumbnail as a JPEG data URI (quality 80: a 96 x 72 frame is 2-3 kB).
+std::string jpegDataUri(const rig::CameraThumbnail& th) {
+  cv::Mat rgb(th.height, th.width, CV_8UC3, const_cast<std::uint8_t*>(th.rgb.data())), bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  std::vector<unsigned char> jpeg;
+  if (!cv::imencode(".jpg", bgr, jpeg, {cv::IMWRITE_JPEG_QUALITY, 80})) throw Error("cannot encode a camera thumbnail as JPEG");
+  return "data:image/jpeg;base64," + base64Encode(std::string(jpeg.begin(), jpeg.end()));
+}
+
+// The camera thumbnails: their times and JPEG data URIs (the replay shows the last one at or before
+// its time).
+std::string framesJson(const std::vector<rig::CameraThumbnail>& thumbnails) {
+  std::string j = "{\"t\":[";
+  for (const auto& th : thumbnails) appendNumbers(j, {th.t});
+  j += "],\"image\":[";
+  for (std::size_t i = 0; i < thumbnails.size(); ++i) j += (i ? "," : "") + jsonQuote(jpegDataUri(thumbnails[i]));
+  return j + "]}";
+}
+
 }  // namespace
 
 std::string replayJson(const world::Scenario& s, const rig::RunResult& r) {
@@ -108,6 +130,7 @@ std::string replayJson(const world::Scenario& s, const rig::RunResult& r) {
   }
   j += "]";
   if (!r.local_paths.empty()) j += ",\"band\":" + bandsJson(r.local_paths, times);
+  if (!r.thumbnails.empty()) j += ",\"frames\":" + framesJson(r.thumbnails);
   return j + "}";
 }
 

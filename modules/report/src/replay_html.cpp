@@ -1,6 +1,7 @@
 // The replay section's markup and script. The script draws everything into one canvas: the parts
 // that never change (floor, walls, static obstacles, global plan) once into an off-screen canvas,
-// then per draw that image, the movers, the trail so far, the band and the footprints. Playing
+// then per draw that image, the movers, the trail so far, the band and the footprints, and beside it
+// a recorded run's camera thumbnail of that time. Playing
 // moves the slider and dispatches its input event, so play, drag and ?t= take the same path.
 #include "lightnav/report/replay.h"
 
@@ -12,7 +13,8 @@ const char* kReplayControls = R"(<div id="replay">
 <input id="replay-slider" type="range" min="0" max="0" step="any" value="0" aria-label="replay time">
 <span id="replay-clock">t = 0.00 s</span>
 <label>speed <select id="replay-speed"><option value="1">1x</option><option value="2">2x</option><option value="4" selected>4x</option><option value="8">8x</option></select></label></div>
-<canvas id="replay-canvas" width="400" height="300"></canvas>
+<div class="replay-view"><canvas id="replay-canvas" width="400" height="300"></canvas>
+<figure id="replay-camera" hidden><img id="replay-frame" alt="camera frame"><figcaption id="replay-frame-clock"></figcaption></figure></div>
 <p class="replay-legend"><span style="color:#969696">&#9632; obstacle (mapped)</span> <span style="color:#e6a078">&#9632; obstacle (not in map)</span>
 <span style="color:#285adc">- - global plan</span> <span style="color:#10a050">&#9473; local band</span>
 <span style="color:#c81e1e">&#9473; true pose, trail</span> <span style="color:#1e64c8">&#9632; estimated pose, trail (vslam)</span></p>
@@ -124,6 +126,27 @@ const char* kReplayScript = R"(<script>
     s.stroke();
   });
 
+  // A recorded run's camera: the last thumbnail at or before the replay time (a frame is kept every
+  // quarter second, the replay steps every tenth). Its <img> says which one it shows (data-time) and,
+  // once decoded, its size (data-decoded), the test hook.
+  var frames = data.frames, frameImg = document.getElementById('replay-frame'), shownFrame = -1;
+  if (frames && frames.t.length) {
+    document.getElementById('replay-camera').hidden = false;
+    frameImg.addEventListener('load', function () {
+      frameImg.setAttribute('data-decoded', frameImg.naturalWidth + 'x' + frameImg.naturalHeight);
+    });
+  }
+  function showFrame(t) {
+    if (!frames || !frames.t.length) return;
+    var lo = 0, hi = frames.t.length - 1;
+    while (lo < hi) { var mid = (lo + hi + 1) >> 1; if (frames.t[mid] <= t + 1e-9) lo = mid; else hi = mid - 1; }
+    if (lo === shownFrame) return;
+    shownFrame = lo;
+    frameImg.src = frames.image[lo];
+    frameImg.setAttribute('data-time', frames.t[lo]);
+    document.getElementById('replay-frame-clock').textContent = 'camera at t = ' + frames.t[lo].toFixed(2) + ' s';
+  }
+
   function draw(i) {
     ctx.drawImage(still, 0, 0);
     movers.forEach(function (o) { drawObstacle(ctx, o, i); });
@@ -152,6 +175,7 @@ const char* kReplayScript = R"(<script>
     canvas.setAttribute('data-y', pose[3 * i + 1]);
     canvas.setAttribute('data-yaw', pose[3 * i + 2]);
     clock.textContent = 't = ' + data.t[i].toFixed(2) + ' s';
+    showFrame(data.t[i]);
   }
   // The replay time nearest to t.
   function nearest(t) {
