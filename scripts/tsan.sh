@@ -2,7 +2,8 @@
 # ThreadSanitizer over the tracker's threaded code: builds build-tsan/ (RelWithDebInfo,
 # -fsanitize=thread; only the targets below) and runs the frame pipeline's tests, the tracker's
 # (frames prepared on other threads among them, and the real TUM frames read and decoded on the
-# pipeline's thread when ../shared/data is there). Exits non-zero at a data race, a failed test or a
+# pipeline's thread when ../shared/data is there), and the loop's tracking thread (LocalizedRobot: a
+# drive tracked on the worker against the control thread). Exits non-zero at a data race, a failed test or a
 # build error. Loop closing runs on the tracking thread (no thread of its own yet), so its tests add
 # nothing here but time (their rendered drives take minutes under TSan): --loop adds them.
 #   scripts/tsan.sh          the library tests (no lightnav binary)
@@ -22,8 +23,8 @@ for a in "$@"; do
   esac
 done
 dir=build-tsan
-targets=(test_vslam_frame_pipeline test_vslam_tracker)
-tests='FramePipeline|Tracker'
+targets=(test_vslam_frame_pipeline test_vslam_tracker test_nav)
+tests='FramePipeline|Tracker|LocalizedRobot'
 if $loop; then
   targets+=(test_vslam_loop_closing)
   tests="$tests|LoopClosing"

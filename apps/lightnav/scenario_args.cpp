@@ -17,6 +17,8 @@ std::vector<OptionSpec> scenarioOptionSpecs() {
       {"localization", true, false, "truth | vslam (overrides [run] localization)"},
       {"local-planner", true, false, "teb | none (overrides [run] local_planner)"},
       {"seed", true, false, "N (overrides [scenario] seed)"},
+      {"threads", true, false, "N: threads of the loop and the renderer (overrides [run] threads and [render] threads; "
+                               "0 = one per core, 1 = one thread; the same results)"},
       {"set", true, true, "SECTION.KEY=VALUE: override any scenario key (repeatable)"},
   };
 }
@@ -82,6 +84,8 @@ world::Scenario loadScenarioFromArgs(const std::string& path, const Args& args, 
       {"localization", {"run", "localization", ""}},
       {"local-planner", {"run", "local_planner", ""}},
       {"seed", {"scenario", "seed", ""}},
+      {"threads", {"run", "threads", ""}},
+      {"threads", {"render", "threads", ""}},
   };
   for (auto [flag, o] : shorthandFlags) {
     if (!shorthands) break;

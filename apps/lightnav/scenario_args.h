@@ -1,6 +1,7 @@
 #pragma once
 // The scenario a subcommand works on: the INI file plus the command line's overrides
-// (--set SECTION.KEY=VALUE, and the shorthands --planner, --localization, --local-planner, --seed),
+// (--set SECTION.KEY=VALUE, and the shorthands --planner, --localization, --local-planner, --seed,
+// --threads),
 // fully validated, algorithm sections included, before anything runs or is written.
 #include <string>
 #include <vector>
@@ -13,7 +14,7 @@ namespace lightnav::cli {
 // The option specs the scenario loader understands (subcommands add their own).
 std::vector<OptionSpec> scenarioOptionSpecs();
 
-// `shorthands`: also apply --planner, --localization, --local-planner and --seed (run, plan).
+// `shorthands`: also apply --planner, --localization, --local-planner, --seed and --threads (run, plan).
 world::Scenario loadScenarioFromArgs(const std::string& path, const Args& args, bool shorthands = true);
 
 // `s` with the --set overrides of `args` applied and everything validated again (for generated rooms).

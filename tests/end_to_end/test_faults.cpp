@@ -81,9 +81,9 @@ TEST(Faults, FramesLostForGoodEndTheRunAsLost) {
   expectGoalOrCleanLost(r);
   EXPECT_EQ(r.cli.exit_code, 3);
   EXPECT_EQ(r.metrics.at("reason"), "lost");
-  // The pose invalid 0.1 s after the last frame (three camera periods), the run ends max_lost_time
-  // (3 s) later.
-  EXPECT_NEAR(std::stod(r.metrics.at("sim_time_s")), 1.0 + 0.1 + 3.0, 0.1);
+  // The last frame's estimate in use 0.05 s after it ([run] tracking_latency), the pose invalid 0.1 s
+  // after that (three camera periods), the run ends max_lost_time (3 s) later.
+  EXPECT_NEAR(std::stod(r.metrics.at("sim_time_s")), 1.0 + 0.05 + 0.1 + 3.0, 0.1);
 }
 
 TEST(Faults, RandomlyDroppedFrames) {

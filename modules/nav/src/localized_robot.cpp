@@ -1,26 +1,137 @@
 #include "lightnav/nav/localized_robot.h"
 
 #include <cmath>
+#include <condition_variable>
+#include <limits>
+#include <mutex>
+#include <thread>
+#include <utility>
 
 namespace lightnav::nav {
+
+// A frame taken from the car, and once tracked its estimate (or the exception tracking it threw).
+struct LocalizedRobot::Job {
+  render::RgbdFrame frame;
+  CameraPoseEstimate estimate;
+  std::exception_ptr error;
+  bool done = false;  // guarded by Worker::mutex when a worker runs
+};
+
+// One thread that tracks the pending frames in order. The caller only appends to and pops from the
+// front of `pending_` (a deque: the jobs' addresses stay put), under the mutex; the worker tracks job
+// `next` of the queue as it was given, never one the caller has not finished appending.
+struct LocalizedRobot::Worker {
+  std::mutex mutex;
+  std::condition_variable wake, tracked;
+  std::deque<Job*> queue;  // submitted, not yet taken by the thread
+  bool stopping = false;
+  std::thread thread;
+
+  explicit Worker(VisualLocalizer& localizer) {
+    thread = std::thread([this, &localizer] {
+      for (;;) {
+        Job* job = nullptr;
+        {
+          std::unique_lock<std::mutex> lock(mutex);
+          wake.wait(lock, [this] { return stopping || !queue.empty(); });
+          if (stopping) return;
+          job = queue.front();
+          queue.pop_front();
+        }
+        CameraPoseEstimate e;
+        std::exception_ptr error;
+        try {
+          e = localizer.addFrame(job->frame);
+        } catch (...) {
+          error = std::current_exception();
+        }
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          job->estimate = e;
+          job->error = error;
+          job->done = true;
+        }
+        tracked.notify_all();
+      }
+    });
+  }
+  ~Worker() {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      stopping = true;
+    }
+    wake.notify_all();
+    thread.join();
+  }
+  void submit(Job* job) {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      queue.push_back(job);
+    }
+    wake.notify_one();
+  }
+  void waitFor(const Job& job) {
+    std::unique_lock<std::mutex> lock(mutex);
+    tracked.wait(lock, [&job] { return job.done; });
+  }
+};
+
+LocalizedRobot::LocalizedRobot(RobotInterface& car, VisualLocalizer& localizer, const Pose2& start,
+                               const LocalizedRobotOptions& options)
+    : car_(car), localizer_(localizer), start_(start), options_(options) {
+  if (options_.worker) worker_ = std::make_unique<Worker>(localizer_);
+}
+
+LocalizedRobot::~LocalizedRobot() = default;
+
+void LocalizedRobot::catchUp(double cutoff) {
+  while (!pending_.empty() && pending_.front().frame.timestamp <= cutoff) {
+    Job& job = pending_.front();
+    if (worker_) {
+      worker_->waitFor(job);
+    } else {
+      try {
+        job.estimate = localizer_.addFrame(job.frame);
+      } catch (...) {
+        job.error = std::current_exception();
+      }
+    }
+    if (job.error) {
+      // The worker must not track on past a failure the caller reports: stop it first.
+      worker_.reset();
+      std::rethrow_exception(job.error);
+    }
+    if (observer_) observer_(job.frame, job.estimate);
+    current_ = job.estimate;
+    pending_.pop_front();
+  }
+}
+
+void LocalizedRobot::finish() {
+  catchUp(std::numeric_limits<double>::infinity());
+  worker_.reset();
+}
 
 RobotState LocalizedRobot::state() {
   RobotState s = car_.state();
   while (car_.nextCameraFrame(frame_)) {
-    const CameraPoseEstimate& e = localizer_.addFrame(frame_);
-    if (observer_) observer_(frame_, e);
+    pending_.emplace_back();
+    std::swap(pending_.back().frame, frame_);
+    if (worker_) worker_->submit(&pending_.back());
   }
-  if (!localizer_.hasEstimate()) {
+  // A microsecond of slack: a frame captured exactly `latency` ago is in use now.
+  catchUp(s.t - options_.latency + 1e-6);
+  if (!current_) {
     s.pose = start_;
     return s;
   }
-  const CameraPoseEstimate& e = localizer_.latest();
+  const CameraPoseEstimate& e = *current_;
   // Dead-reckon from the frame's time to now with the measured speeds (unicycle, midpoint heading).
   const double dt = std::max(0.0, s.t - e.t);
   const double mid = e.car.theta + 0.5 * s.omega * dt;
   s.pose = {e.car.x + s.v * dt * std::cos(mid), e.car.y + s.v * dt * std::sin(mid),
             wrapToPi(e.car.theta + s.omega * dt)};
-  s.pose_valid = e.ok && dt <= max_estimate_age_;
+  s.pose_valid = e.ok && dt <= options_.max_estimate_age;
   return s;
 }
 

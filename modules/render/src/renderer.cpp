@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "lightnav/common/random.h"
+#include "lightnav/common/thread_count.h"
 #include "lightnav/common/text.h"
 #include "lightnav/render/camera_model.h"
 #include "ray_caster.h"
@@ -51,7 +52,7 @@ struct Renderer::Impl {
         noise(Random(s.seed).split(kNoiseStream)),
         depth(std::size_t(intrinsics.width) * intrinsics.height),
         surface(depth.size()) {
-    const int threads = o.threads > 0 ? o.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+    const int threads = threadsOrCores(o.threads);
     for (int i = 0; i < std::min(threads, intrinsics.height); ++i) workers.emplace_back(o, intrinsics.width);
   }
 

@@ -96,7 +96,7 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
   const bool useLayer = localPlanner->usesObstacleLayer();
   std::optional<vslam::Atlas> atlas;
   if (vslamLocalization && !options.map_dir.empty()) atlas = vslam::Atlas::load(options.map_dir);
-  SimulatedRig rig(s, !options.record_dir.empty() || useLayer, vslamLocalization, atlas ? &*atlas : nullptr);
+  SimulatedRig rig(s, !options.record_dir.empty() || useLayer, vslamLocalization, atlas ? &*atlas : nullptr, true);
   sim::Simulator& simulator = rig.simulator();
   std::unique_ptr<RunRecorder> recorder;
   if (!options.record_dir.empty()) recorder = std::make_unique<RunRecorder>(s, options.record_dir);
@@ -153,8 +153,8 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
     }
   }
   if (located && !noPath) {
-    const nav::VisualLocalizer* loc = rig.localizer();
-    auto sigma = [loc]() { return loc && loc->hasEstimate() ? loc->latest().sigma_xy : 0.0; };
+    const nav::LocalizedRobot* localized = rig.localized();
+    auto sigma = [localized]() { return localized && localized->estimate() ? localized->estimate()->sigma_xy : 0.0; };
     controller = localPlanner->makeController({r.problem, r.plan, *planner, layer.get(), sigma});
     nav::NavigatorOptions navOptions{1.0 / s.run.control_rate_hz, s.run.max_time};
     // With an atlas a car lost mid-run can find itself again: it searches as at the start.
@@ -193,6 +193,7 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
     }
   }
   r.stop_check_cycles = stopChecked.cappedCommands();
+  if (nav::LocalizedRobot* localized = rig.localized()) localized->finish();
   for (const nav::RunSample& p : r.trajectory) r.min_h = std::min(r.min_h, p.min_h);
   if (recorder) {
     recorder->finish();

@@ -2,13 +2,15 @@
 
 #include <limits>
 
+#include "lightnav/common/thread_count.h"
 #include "lightnav/render/frame_faults.h"
 #include "lightnav/render/renderer.h"
 #include "lightnav/vslam/render_frames.h"
 
 namespace lightnav::rig {
 
-SimulatedRig::SimulatedRig(const world::Scenario& s, bool camera, bool localize, const vslam::Atlas* atlas)
+SimulatedRig::SimulatedRig(const world::Scenario& s, bool camera, bool localize, const vslam::Atlas* atlas,
+                           bool tracker_thread)
     : simulator_(s), physics_dt_(1.0 / s.run.physics_rate_hz), car_(simulator_, physics_dt_),
       faults_(world::FaultSpec::load(s.config)), min_clearance_(simulator_.clearance()), min_time_to_collision_(simulator_.timeToCollision()) {
   if (camera || localize) {
@@ -16,9 +18,13 @@ SimulatedRig::SimulatedRig(const world::Scenario& s, bool camera, bool localize,
     if (localize) {
       localizer_ = atlas ? std::make_unique<nav::VisualLocalizer>(s, renderer->intrinsics(), renderer->sensorOnCar(), *atlas)
                          : std::make_unique<nav::VisualLocalizer>(s, renderer->intrinsics(), renderer->sensorOnCar(), s.car.start);
-      // Three camera periods without a frame (frames lost): the car stops, so that it has barely
-      // moved from the view the tracker saw last when frames come back.
-      localized_ = std::make_unique<nav::LocalizedRobot>(car_, *localizer_, s.car.start, 3.0 / s.camera.rate_hz);
+      // Three camera periods without a frame (frames lost), beyond the tracking latency: the car
+      // stops, so that it has barely moved from the view the tracker saw last when frames come back.
+      nav::LocalizedRobotOptions lo;
+      lo.latency = s.run.tracking_latency;
+      lo.max_estimate_age = 3.0 / s.camera.rate_hz + lo.latency;
+      lo.worker = tracker_thread && threadsOrCores(s.run.threads) >= 2;
+      localized_ = std::make_unique<nav::LocalizedRobot>(car_, *localizer_, s.car.start, lo);
     }
     car_.attachCamera(std::move(renderer), s.camera.rate_hz);
     car_.setQueueFrames(localize);

@@ -63,6 +63,7 @@ bool MappingSession::cycle(nav::Navigator& navigator, nav::NavStatus& status) {
 }
 
 MappingDriveResult MappingSession::finish() {
+  rig_.localized()->finish();  // the frames of the last tracking_latency too
   sim::Simulator& simulator = rig_.simulator();
   const nav::VisualLocalizer& localizer = *rig_.localizer();
   r_.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();

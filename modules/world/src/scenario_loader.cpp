@@ -142,6 +142,8 @@ void readRun(ConfigSection sec, RunSpec& r, const ScenarioSchema& schema) {
                                             NumberRule::between(0.1, 180)));
   r.stop_on_collision = sec.flag("stop_on_collision", r.stop_on_collision);
   r.deadlock_time = sec.number("deadlock_time", r.deadlock_time, NumberRule::positiveValue());
+  r.tracking_latency = sec.number("tracking_latency", r.tracking_latency, NumberRule::between(0, 1));
+  r.threads = int(sec.integer("threads", r.threads, 0, 64));
   r.target = sec.text("target", "");  // checked, and defaulted to the first target, once those are read
   sec.rejectUnreadKeys();
 }

@@ -51,7 +51,8 @@ std::string scenarioToIni(const Scenario& s, const std::string& header_comment) 
        "\nmax_time = " + num(r.max_time) + "\ncontrol_rate_hz = " + num(r.control_rate_hz) + "\nphysics_rate_hz = " +
        num(r.physics_rate_hz) + "\ngoal_tolerance = " + num(r.goal_tolerance) + "\ngoal_yaw_tolerance_deg = " +
        num(rad2deg(r.goal_yaw_tolerance)) + "\nstop_on_collision = " + (r.stop_on_collision ? "true" : "false") +
-       "\ndeadlock_time = " + num(r.deadlock_time) + "\n";
+       "\ndeadlock_time = " + num(r.deadlock_time) + "\ntracking_latency = " + num(r.tracking_latency) +
+       "\nthreads = " + std::to_string(r.threads) + "\n";
   if (!r.target.empty()) o += "target = " + r.target + "\n";
   // Every other section ([planner.cbf], [render], [vslam], [teb], [mapping], [faults], ...) as it was
   // given: the model above owns only these, so a section added to the format is never dropped here.

@@ -22,8 +22,11 @@ namespace lightnav::rig {
 class SimulatedRig {
  public:
   // Throws lightnav::Error for a bad [render] or [vslam] section. With `atlas` (and `localize`) the
-  // localisation starts by relocalising in it instead of at the known start pose.
-  SimulatedRig(const world::Scenario& s, bool camera, bool localize, const vslam::Atlas* atlas = nullptr);
+  // localisation starts by relocalising in it instead of at the known start pose. `tracker_thread`:
+  // the tracker may run on a thread of its own ([run] threads >= 2 or 0); the caller then reads the
+  // localizer only through localized()->estimate() until localized()->finish().
+  SimulatedRig(const world::Scenario& s, bool camera, bool localize, const vslam::Atlas* atlas = nullptr,
+               bool tracker_thread = false);
 
   // What the navigator drives: the car itself, or the car seen through its camera localisation.
   nav::RobotInterface& robot() { return localized_ ? static_cast<nav::RobotInterface&>(*localized_) : car_; }

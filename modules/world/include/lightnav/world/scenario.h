@@ -86,6 +86,12 @@ struct RunSpec {
   double goal_yaw_tolerance = deg2rad(10);  // heading tolerance when the target has a yaw (rad)
   bool stop_on_collision = true;        // end the run at the first contact
   double deadlock_time = 5.0;           // no progress for this long counts as a deadlock (s)
+  // localization = vslam: from a camera frame's capture until its pose estimate is used (s): the time
+  // a tracker on the car's computer takes, simulated; it also lets the tracker run beside the loop.
+  double tracking_latency = 0.05;
+  // Threads of the drive's loop: 0 = one per hardware thread; with 2 or more the camera tracker runs
+  // on a thread of its own (the same results); 1 = tracking on the control thread.
+  int threads = 0;
   std::string target;                   // the target a run drives to unless told otherwise (default: the first)
 };
 
