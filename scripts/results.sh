@@ -129,6 +129,17 @@ for t in t0 t1 t2 t3; do
 done
 py table "$tables/vslam-loop.md" vslam-loop "$out/vslam/*"
 
+step "vslam + TEB, t0..t3: one thread against the default (one per core), twice each, interleaved"
+for rep in 1 2; do
+  for t in t0 t1 t2 t3; do
+    for n in 1 0; do
+      $L run scenarios/paper_room.ini --target $t --localization vslam --local-planner teb --threads $n \
+        --out "$out/loop-threads/$t-threads$n-$rep" 2>>"$out/loop-threads.log" || true
+    done
+  done
+done
+py table "$tables/loop-threads.md" loop-threads "$out/loop-threads"
+
 step "quadrant atlas, then TEB on the camera's pose"
 # a quarter of the room: an incomplete map (exit 3) that the TEB runs below relocalise and plan in
 $L map scenarios/paper_room.ini --set "mapping.route=-1.5 -4.25 -1.5 -1.5 -4.25 -1.5" --out "$out/atlas-quadrant" \

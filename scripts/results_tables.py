@@ -346,6 +346,31 @@ def make_track_command(metrics, times_file):
     return table(["threads", "median wall clock (3 runs)", "frames/s", "speed-up over one thread"], rows)
 
 
+def make_loop_threads(root):
+    """root: run folders TARGET-threadsN-REP (N 1 and 0, REP 1 and 2): per target the median real-time
+    factor with one thread and with the default, their ratio, and whether all four runs wrote the
+    same trajectory.csv."""
+    runs = {}
+    for d in sorted(glob.glob(os.path.join(root, "*-threads*-*"))):
+        target, threads, _ = os.path.basename(d).split("-")
+        m = load(os.path.join(d, "metrics.json"))
+        with open(os.path.join(d, "trajectory.csv"), "rb") as f:
+            csv = f.read()
+        runs.setdefault(target, {}).setdefault(threads, []).append((m, csv))
+    if not runs:
+        sys.exit(f"results_tables: no run output under {root}")
+    rows = []
+    for target in sorted(runs):
+        one = statistics.median(m["real_time_factor"] for m, _ in runs[target]["threads1"])
+        default = statistics.median(m["real_time_factor"] for m, _ in runs[target]["threads0"])
+        csvs = {csv for group in runs[target].values() for _, csv in group}
+        reason = runs[target]["threads0"][0][0]["reason"]
+        rows.append([target, reason, f"{one:.2f}", f"{default:.2f}", f"{default / one:.2f}x",
+                     "yes" if len(csvs) == 1 else f"no ({len(csvs)} different)"])
+    return table(["target", "reason", "real-time factor, `--threads 1`", "real-time factor, default", "ratio",
+                  "same trajectory.csv (4 runs)"], rows)
+
+
 def make_movers(bench_csv):
     """bench_csv: a lightnav bench.csv of scenarios swept over obstacle.mover.speed (and seeds): per
     scenario, the runs at the goal, contacts, contacts begun while the car moved, and the speeds of
@@ -416,6 +441,7 @@ MAKERS = {
     "reloc-study": make_reloc_study,
     "movers": make_movers,
     "track-command": make_track_command,
+    "loop-threads": make_loop_threads,
 }
 
 
