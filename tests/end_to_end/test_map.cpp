@@ -37,6 +37,10 @@ std::vector<Rect> obstacleRows(const std::string& csv) {
   return out;
 }
 
+// The extracted rectangles' sides are whole grid cells held as float (1.1 m reads back as
+// 1.10000014): a bound of whole cells is met with this much to spare.
+constexpr double kFloatSlack = 1e-6;
+
 // The rectangle of `found` nearest the 1 x 1 m table at (tx, ty): within `centre` of it, its sides
 // within `size` of 1 m.
 void expectTableMapped(const std::vector<Rect>& found, double tx, double ty, double centre, double size) {
@@ -45,8 +49,8 @@ void expectTableMapped(const std::vector<Rect>& found, double tx, double ty, dou
   for (const Rect& f : found)
     if (std::hypot(f.x - tx, f.y - ty) < best) best = std::hypot(f.x - tx, f.y - ty), nearest = f;
   EXPECT_LE(best, centre) << "table at " << tx << ", " << ty;
-  EXPECT_NEAR(nearest.length, 1.0, size) << "table at " << tx << ", " << ty;
-  EXPECT_NEAR(nearest.width, 1.0, size) << "table at " << tx << ", " << ty;
+  EXPECT_NEAR(nearest.length, 1.0, size + kFloatSlack) << "table at " << tx << ", " << ty;
+  EXPECT_NEAR(nearest.width, 1.0, size + kFloatSlack) << "table at " << tx << ", " << ty;
 }
 
 // Runs `lightnav map` on the paper room with `args` into `dir`: the metrics of a drive that drove
@@ -153,7 +157,7 @@ TEST(MapCommand, ExploringMapsTheWholeRoomWithinTheBounds) {
   EXPECT_GE(std::stod(m["occupied_iou"]), 0.9);
   EXPECT_GE(std::stod(m["coverage"]), 0.95);  // a complete map (exit 0)
   EXPECT_LE(std::stod(m["max_centre_error_m"]), 0.05);
-  EXPECT_LE(std::stod(m["max_size_error_m"]), 0.10);
+  EXPECT_LE(std::stod(m["max_size_error_m"]), 0.10 + kFloatSlack);  // two 5 cm cells
   EXPECT_LT(std::stod(m["map_ate_rmse_m"]), 0.03);
   EXPECT_TRUE(pathExists(dir + "/goals.csv"));
   EXPECT_TRUE(pathExists(dir + "/loops.csv"));

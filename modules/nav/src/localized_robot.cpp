@@ -13,9 +13,25 @@ namespace lightnav::nav {
 struct LocalizedRobot::Job {
   render::RgbdFrame frame;
   CameraPoseEstimate estimate;
+  TrackingProgress progress;
   std::exception_ptr error;
   bool done = false;  // guarded by Worker::mutex when a worker runs
 };
+
+namespace {
+
+// Tracks the job's frame and takes the localizer's counts right after it.
+template <class Job>
+void trackInto(VisualLocalizer& localizer, Job& job) {
+  try {
+    job.estimate = localizer.addFrame(job.frame);
+    job.progress = {localizer.estimates().size(), localizer.lostFrames(), localizer.loopClosures()};
+  } catch (...) {
+    job.error = std::current_exception();
+  }
+}
+
+}  // namespace
 
 // One thread that tracks the pending frames in order. The caller only appends to and pops from the
 // front of `pending_` (a deque: the jobs' addresses stay put), under the mutex; the worker tracks job
@@ -38,17 +54,10 @@ struct LocalizedRobot::Worker {
           job = queue.front();
           queue.pop_front();
         }
-        CameraPoseEstimate e;
-        std::exception_ptr error;
-        try {
-          e = localizer.addFrame(job->frame);
-        } catch (...) {
-          error = std::current_exception();
-        }
+        // The caller reads the job's results only once it is done (under the mutex).
+        trackInto(localizer, *job);
         {
           std::lock_guard<std::mutex> lock(mutex);
-          job->estimate = e;
-          job->error = error;
           job->done = true;
         }
         tracked.notify_all();
@@ -89,12 +98,9 @@ void LocalizedRobot::catchUp(double cutoff) {
     Job& job = pending_.front();
     if (worker_) {
       worker_->waitFor(job);
-    } else {
-      try {
-        job.estimate = localizer_.addFrame(job.frame);
-      } catch (...) {
-        job.error = std::current_exception();
-      }
+    } else if (!job.done) {  // (a job the worker finished before it was stopped is not tracked twice)
+      trackInto(localizer_, job);
+      job.done = true;
     }
     if (job.error) {
       // The worker must not track on past a failure the caller reports: stop it first.
@@ -103,6 +109,7 @@ void LocalizedRobot::catchUp(double cutoff) {
     }
     if (observer_) observer_(job.frame, job.estimate);
     current_ = job.estimate;
+    progress_ = job.progress;
     pending_.pop_front();
   }
 }

@@ -8,11 +8,9 @@
 #include "lightnav/common/error.h"
 #include "lightnav/common/interrupt.h"
 #include "lightnav/common/period_bins.h"
-#include "lightnav/nav/depth_stop_check.h"
 #include "lightnav/nav/local_obstacle_layer.h"
 #include "lightnav/nav/mapped_obstacles.h"
 #include "lightnav/nav/navigator.h"
-#include "lightnav/nav/stop_checked_robot.h"
 #include "lightnav/rig/run_recorder.h"
 #include "lightnav/nav/local_planner.h"
 #include "lightnav/planning/planner_registry.h"
@@ -114,22 +112,14 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
         if (e.ok) layer->addFrame(frame, render::composeOnCar(e.car, frame.sensor_on_car));
       });
   }
-  // The depth stop check sees every raw frame as it is captured (a car with a camera: recording, the
-  // obstacle layer or the tracker), in the car's own frame; it caps the commands the navigator sends.
-  const bool camera = !options.record_dir.empty() || useLayer || vslamLocalization;
-  nav::DepthStopCheck stopCheck(s.car.length, s.car.width, nav::DepthStopOptions::load(s.config));
-  const bool checkStops = camera && stopCheck.enabled();
-  if (recorder || (layer && !vslamLocalization) || checkStops)
+  if (recorder || (layer && !vslamLocalization))
     rig.setStepHook([&](const sim::Simulator& sm, double dt, const render::RgbdFrame* frame) {
       if (recorder) recorder->onPhysicsStep(sm, dt, frame);
       if (frame && recorder) keepThumbnail(*frame, r.thumbnails);
       if (frame && layer && !vslamLocalization) layer->addFrame(*frame, frame->sensor_in_world);
-      if (frame && checkStops) stopCheck.addFrame(*frame, sm.carPose());
     });
-  // The simulator's car pose is the car's wheel odometry here (exact; a real car's drifts slowly, and
-  // the check keeps only points within 1.5 m ahead, each until a frame sees its place again).
-  nav::StopCheckedRobot stopChecked(rig.robot(), stopCheck, [&simulator] { return simulator.carPose(); });
-  nav::RobotInterface& robot = checkStops ? static_cast<nav::RobotInterface&>(stopChecked) : rig.robot();
+  // With a camera (recording, the obstacle layer or the tracker) behind the depth stop check.
+  nav::RobotInterface& robot = rig.robot();
   r.min_h = std::numeric_limits<double>::infinity();
   const auto t0 = std::chrono::steady_clock::now();
 
@@ -192,7 +182,7 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
       break;
     }
   }
-  r.stop_check_cycles = stopChecked.cappedCommands();
+  r.stop_check_cycles = rig.stopCheckCycles();
   if (nav::LocalizedRobot* localized = rig.localized()) localized->finish();
   for (const nav::RunSample& p : r.trajectory) r.min_h = std::min(r.min_h, p.min_h);
   if (recorder) {

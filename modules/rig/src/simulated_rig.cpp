@@ -12,7 +12,10 @@ namespace lightnav::rig {
 SimulatedRig::SimulatedRig(const world::Scenario& s, bool camera, bool localize, const vslam::Atlas* atlas,
                            bool tracker_thread)
     : simulator_(s), physics_dt_(1.0 / s.run.physics_rate_hz), car_(simulator_, physics_dt_),
-      faults_(world::FaultSpec::load(s.config)), min_clearance_(simulator_.clearance()), min_time_to_collision_(simulator_.timeToCollision()) {
+      faults_(world::FaultSpec::load(s.config)),
+      stop_check_(s.car.length, s.car.width, nav::DepthStopOptions::load(s.config)),
+      min_clearance_(simulator_.clearance()),
+      min_time_to_collision_(simulator_.timeToCollision()) {
   if (camera || localize) {
     auto renderer = std::make_unique<render::Renderer>(s, render::RenderOptions::fromConfig(s.config));
     if (localize) {
@@ -30,6 +33,11 @@ SimulatedRig::SimulatedRig(const world::Scenario& s, bool camera, bool localize,
     car_.setQueueFrames(localize);
     if (faults_.dropsFrames() || faults_.changesFrames())
       car_.setFrameFilter([this, seed = s.seed](render::RgbdFrame& f) { return render::applyFrameFaults(faults_, seed, f); });
+    // The simulator's car pose is the car's wheel odometry here (exact; a real car's drifts slowly,
+    // and the check keeps only points within 1.5 m ahead, each until a frame sees its place again).
+    if (stop_check_.enabled())
+      stop_checked_ = std::make_unique<nav::StopCheckedRobot>(
+          localized_ ? static_cast<nav::RobotInterface&>(*localized_) : car_, stop_check_, [this] { return simulator_.carPose(); });
   }
   car_.setStepObserver([this](const sim::Simulator& sm, double dt, const render::RgbdFrame* frame) {
     min_clearance_ = std::min(min_clearance_, sm.clearance());
@@ -37,6 +45,7 @@ SimulatedRig::SimulatedRig(const world::Scenario& s, bool camera, bool localize,
     min_time_to_collision_ = std::min(min_time_to_collision_,
                                       sm.timeToCollision(std::min(min_time_to_collision_, sim::Simulator::kTimeToCollisionHorizon)));
     if (frame && localizer_) camera_truth_.push_back({frame->timestamp, vslam::opticalPoseInWorld(frame->sensor_in_world)});
+    if (frame && stop_checked_) stop_check_.addFrame(*frame, sm.carPose());
     if (hook_) hook_(sm, dt, frame);
     // The tracker is not told: it sees the move only in the next frames.
     if (faults_.kidnap_time && !kidnapped_ && sm.time() + 1e-9 >= *faults_.kidnap_time) {
@@ -44,6 +53,11 @@ SimulatedRig::SimulatedRig(const world::Scenario& s, bool camera, bool localize,
       kidnapped_ = true;
     }
   });
+}
+
+nav::RobotInterface& SimulatedRig::robot() {
+  if (stop_checked_) return *stop_checked_;
+  return localized_ ? static_cast<nav::RobotInterface&>(*localized_) : car_;
 }
 
 double SimulatedRig::trackerAteRmse() const {

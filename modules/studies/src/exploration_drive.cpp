@@ -53,7 +53,8 @@ MappingDriveResult runExplorationDrive(const world::Scenario& scenario, const ma
   MappingDriveResult& r = session.result();
   r.strategy = "explore";
   nav::RobotInterface& robot = session.robot();
-  const nav::VisualLocalizer& localizer = *session.rig().localizer();
+  // The tracker as of the frame in use (it may be ahead on its own thread).
+  const nav::LocalizedRobot& tracking = *session.rig().localized();
   Explorer explorer(exploration, roomExtent(s, 0), s.car.start, s.car.safe_radius);
 
   planning::PlanningProblem base;
@@ -93,13 +94,13 @@ MappingDriveResult runExplorationDrive(const world::Scenario& scenario, const ma
           lastPosition = now.pose.position();
           explorer.markDriven(now.pose.position());
         }
-        if (localizer.loopClosures() > closuresSeen) closuresSeen = localizer.loopClosures(), drivenSinceLoop = 0;
+        if (tracking.progress().loop_closures > closuresSeen) closuresSeen = tracking.progress().loop_closures, drivenSinceLoop = 0;
         const double toGo = (now.pose.position() - goal.pose.position()).norm();
         if (toGo < best - 0.05) best = toGo, bestAt = now.t;
         if (progress && now.t >= reportedAt + 1.0) {
           reportedAt = now.t;
           MappingProgress p;
-          p.sim_time_s = now.t, p.frames = localizer.estimates().size(), p.lost_frames = localizer.lostFrames();
+          p.sim_time_s = now.t, p.frames = tracking.progress().frames, p.lost_frames = tracking.progress().lost_frames;
           p.goals = r.goals_reached + r.goals_given_up, p.frontier_m = explorer.frontierLength(grid);
           progress(p);
         }
@@ -122,7 +123,7 @@ MappingDriveResult runExplorationDrive(const world::Scenario& scenario, const ma
   };
 
   // The first frames: the car stands until its camera has seen where it is.
-  while (localizer.estimates().size() < 3 && robot.state().t < 2.0) {
+  while (tracking.progress().frames < 3 && robot.state().t < 2.0) {
     robot.stop();
     robot.waitForNextCycle(period);
   }

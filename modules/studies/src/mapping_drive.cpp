@@ -33,7 +33,8 @@ MappingDriveResult runMappingDrive(const world::Scenario& scenario, const mappin
         reportedAt = t;
         MappingProgress p;
         p.waypoint = k, p.waypoints = route.size(), p.sim_time_s = t;
-        p.frames = session.rig().localizer()->estimates().size(), p.lost_frames = session.rig().localizer()->lostFrames();
+        const nav::TrackingProgress& tracked = session.rig().localized()->progress();
+        p.frames = tracked.frames, p.lost_frames = tracked.lost_frames;
         progress(p);
       }
     }

@@ -26,22 +26,18 @@ MappingSession::MappingSession(const world::Scenario& scenario, const mapping::M
                                std::function<void(const render::RgbdFrame&, const nav::CameraPoseEstimate&)> onFrame)
     : s_(withMappingDefaults(scenario)),
       options_(options),
-      rig_(s_, true, true),
-      stop_check_(s_.car.length, s_.car.width, nav::DepthStopOptions::load(s_.config)),
-      stop_checked_(rig_.robot(), stop_check_, [this] { return rig_.simulator().carPose(); }),
+      rig_(s_, true, true, nullptr, /*tracker_thread=*/true),
       t0_(std::chrono::steady_clock::now()) {
   r_.reason = "done";
-  // The stop check sees every raw frame as it is captured; the simulator's pose is the wheel odometry.
-  if (stop_check_.enabled())
-    rig_.setStepHook([this](const sim::Simulator& sm, double, const render::RgbdFrame* frame) {
-      if (frame) stop_check_.addFrame(*frame, sm.carPose());
-    });
   // Every tracked frame's depth (the pixels the grid reads) and its estimate's index: the grid is
-  // built after the drive, each frame at where the finished map puts it (finish()).
+  // built after the drive, each frame at where the finished map puts it (finish()). The observer
+  // sees every frame in capture order, so the count of frames it has seen is the index (the tracker
+  // may be ahead on its own thread: it is not asked).
   rig_.localized()->setTrackedFrameObserver(
       [this, onFrame = std::move(onFrame)](const render::RgbdFrame& frame, const nav::CameraPoseEstimate& e) {
+        const std::size_t index = observed_++;
         if (!e.ok) return;
-        kept_.emplace_back(mapping::subsampleDepth(frame, options_.grid.pixel_stride), rig_.localizer()->estimates().size() - 1);
+        kept_.emplace_back(mapping::subsampleDepth(frame, options_.grid.pixel_stride), index);
         if (onFrame) onFrame(kept_.back().first, e);
       });
 }
@@ -75,7 +71,7 @@ MappingDriveResult MappingSession::finish() {
   r_.lost_frames = localizer.lostFrames();
   r_.ate_rmse_m = rig_.trackerAteRmse();
   r_.path_length_m = nav::drivenPathLength(r_.trajectory);
-  r_.stop_check_cycles = stop_checked_.cappedCommands();
+  r_.stop_check_cycles = rig_.stopCheckCycles();
   r_.loops_detected = localizer.loopDetections();
   r_.loop_closures = localizer.loopClosures();
   r_.loops = localizer.loopEvents();

@@ -1,18 +1,16 @@
 #pragma once
 // (internal) What both mapping strategies share (mapping_drive.cpp's fixed route, exploration_drive.cpp's
 // frontiers): the simulated car on the tracker's pose, the tracked frames kept for the final grid, a
-// control cycle that records the run, the depth stop check under the navigator (nav::DepthStopCheck,
-// as in every run with a camera), and the end of the drive (the atlas refined, the grid built at the
-// refined poses).
+// control cycle that records the run (the depth stop check under the navigator, as in every drive
+// with a camera: rig::SimulatedRig), and the end of the drive (the atlas refined, the grid built at
+// the refined poses).
 #include <chrono>
 #include <functional>
 #include <utility>
 #include <vector>
 
 #include "lightnav/mapping/mapping_options.h"
-#include "lightnav/nav/depth_stop_check.h"
 #include "lightnav/nav/navigator.h"
-#include "lightnav/nav/stop_checked_robot.h"
 #include "lightnav/rig/simulated_rig.h"
 #include "lightnav/studies/mapping_drive.h"
 
@@ -23,7 +21,7 @@ class MappingSession {
   MappingSession(const world::Scenario& scenario, const mapping::MappingOptions& options,
                  std::function<void(const render::RgbdFrame& subsampled, const nav::CameraPoseEstimate&)> onFrame = {});
   const world::Scenario& scenario() const { return s_; }
-  nav::RobotInterface& robot() { return stop_checked_; }
+  nav::RobotInterface& robot() { return rig_.robot(); }
   rig::SimulatedRig& rig() { return rig_; }
   // One navigator cycle, recorded; false when the drive must end (a collision with stop_on_collision:
   // result().reason is then "collision").
@@ -37,9 +35,8 @@ class MappingSession {
   mapping::MappingOptions options_;
   MappingDriveResult r_;
   rig::SimulatedRig rig_;
-  nav::DepthStopCheck stop_check_;
-  nav::StopCheckedRobot stop_checked_;
   std::vector<std::pair<render::RgbdFrame, std::size_t>> kept_;  // subsampled depth, estimate index
+  std::size_t observed_ = 0;  // frames whose estimate came into use: the next one's estimate index
   std::chrono::steady_clock::time_point t0_;
 };
 

@@ -29,6 +29,14 @@ struct LocalizedRobotOptions {
   bool worker = false;            // track on a thread of its own (same results)
 };
 
+// The tracker's counts as of the frame whose estimate is in use (a snapshot taken right after that
+// frame was tracked, on whichever thread tracked it).
+struct TrackingProgress {
+  std::size_t frames = 0;         // frames tracked, lost ones included
+  std::size_t lost_frames = 0;
+  std::size_t loop_closures = 0;  // the tracker's map corrections by loop closing
+};
+
 class LocalizedRobot : public RobotInterface {
  public:
   // `start`: the pose reported until the first frame's estimate is used (the tracker starts there
@@ -52,6 +60,7 @@ class LocalizedRobot : public RobotInterface {
   // The estimate state() uses now (none before the first frame's comes into use). While the worker
   // runs, read the localizer through this, not directly: the worker may be ahead of it.
   const std::optional<CameraPoseEstimate>& estimate() const { return current_; }
+  const TrackingProgress& progress() const { return progress_; }
   // Tracks every frame taken so far and stops the worker: the localizer is then complete and idle.
   // Call it before reading the localizer's results at the end of a drive.
   void finish();
@@ -71,6 +80,7 @@ class LocalizedRobot : public RobotInterface {
   std::deque<Job> pending_;  // taken frames not yet in use, in capture order
   std::unique_ptr<Worker> worker_;
   std::optional<CameraPoseEstimate> current_;
+  TrackingProgress progress_;
   TrackedFrameObserver observer_;
 };
 

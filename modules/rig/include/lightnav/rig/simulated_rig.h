@@ -3,12 +3,16 @@
 // wanted, and with `localize` the camera localisation the navigator drives on. It watches every
 // physics step for the ground truth of the metrics (clearance, time to collision, the camera's true
 // poses), and applies the scenario's [faults]: camera faults to every rendered frame, the kidnap to
-// the simulator.
+// the simulator. A car with a camera drives through the depth stop check (nav::DepthStopCheck, fed
+// every raw frame as it is captured, on the simulator's pose as wheel odometry) unless [stop_check]
+// turns it off.
 #include <functional>
 #include <memory>
 #include <vector>
 
+#include "lightnav/nav/depth_stop_check.h"
 #include "lightnav/nav/localized_robot.h"
+#include "lightnav/nav/stop_checked_robot.h"
 #include "lightnav/rig/simulated_car.h"
 #include "lightnav/nav/visual_localizer.h"
 #include "lightnav/sim/simulator.h"
@@ -21,15 +25,16 @@ namespace lightnav::rig {
 
 class SimulatedRig {
  public:
-  // Throws lightnav::Error for a bad [render] or [vslam] section. With `atlas` (and `localize`) the
+  // Throws lightnav::Error for a bad [render], [vslam] or [stop_check] section. With `atlas` (and `localize`) the
   // localisation starts by relocalising in it instead of at the known start pose. `tracker_thread`:
   // the tracker may run on a thread of its own ([run] threads >= 2 or 0); the caller then reads the
-  // localizer only through localized()->estimate() until localized()->finish().
+  // localizer only through localized()->estimate() and progress() until localized()->finish().
   SimulatedRig(const world::Scenario& s, bool camera, bool localize, const vslam::Atlas* atlas = nullptr,
                bool tracker_thread = false);
 
-  // What the navigator drives: the car itself, or the car seen through its camera localisation.
-  nav::RobotInterface& robot() { return localized_ ? static_cast<nav::RobotInterface&>(*localized_) : car_; }
+  // What the navigator drives: the car itself, or the car seen through its camera localisation;
+  // with a camera, behind the depth stop check.
+  nav::RobotInterface& robot();
   sim::Simulator& simulator() { return simulator_; }
   SimulatedCar& car() { return car_; }
   nav::LocalizedRobot* localized() { return localized_.get(); }
@@ -39,6 +44,8 @@ class SimulatedRig {
   double minTimeToCollision() const { return min_time_to_collision_; }
   std::uint64_t droppedFrames() const { return car_.droppedFrames(); }
   bool kidnapped() const { return kidnapped_; }  // the [faults] kidnap has happened
+  // Commands the depth stop check slowed down (0 without a camera or with the check off).
+  int stopCheckCycles() const { return stop_checked_ ? stop_checked_->cappedCommands() : 0; }
 
   // Also called after every physics step (e.g. the recorder).
   void setStepHook(SimulatedCar::StepObserver hook) { hook_ = std::move(hook); }
@@ -60,6 +67,8 @@ class SimulatedRig {
   bool kidnapped_ = false;
   std::unique_ptr<nav::VisualLocalizer> localizer_;
   std::unique_ptr<nav::LocalizedRobot> localized_;
+  nav::DepthStopCheck stop_check_;
+  std::unique_ptr<nav::StopCheckedRobot> stop_checked_;  // with a camera and the check on
   std::vector<vslam::StampedPose> camera_truth_;
   double min_clearance_;
   double min_time_to_collision_;
