@@ -33,9 +33,9 @@ void trackInto(VisualLocalizer& localizer, Job& job) {
 
 }  // namespace
 
-// One thread that tracks the pending frames in order. The caller only appends to and pops from the
-// front of `pending_` (a deque: the jobs' addresses stay put), under the mutex; the worker tracks job
-// `next` of the queue as it was given, never one the caller has not finished appending.
+// One thread that tracks the submitted jobs in order. Only the caller touches `pending_` (a deque:
+// the jobs' addresses stay put while it appends and pops); the worker gets each job's address through
+// its own queue, and the caller pops a job only once the worker has marked it done.
 struct LocalizedRobot::Worker {
   std::mutex mutex;
   std::condition_variable wake, tracked;
