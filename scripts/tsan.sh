@@ -24,7 +24,8 @@ for a in "$@"; do
 done
 dir=build-tsan
 targets=(test_vslam_frame_pipeline test_vslam_tracker test_nav)
-tests='FramePipeline|Tracker|LocalizedRobot'
+# (LocalizedRobot's other tests track on one thread: nothing for TSan to see there.)
+tests='FramePipeline|Tracker|LocalizedRobot.TheWorkerThread'
 if $loop; then
   targets+=(test_vslam_loop_closing)
   tests="$tests|LoopClosing"
@@ -41,4 +42,4 @@ LIGHTNAV_BUILD_TARGETS="${targets[*]}" bash scripts/build.sh "$dir" "${launcher[
 # halt_on_error: the first race fails its test (and a lightnav run under the CLI tests exits 66,
 # which those tests see as a wrong exit code).
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:${TSAN_OPTIONS:-}"
-(cd "$dir" && ctest --output-on-failure -R "$tests")
+(cd "$dir" && ctest --output-on-failure -j2 -R "$tests")
