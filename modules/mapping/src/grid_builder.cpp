@@ -19,15 +19,6 @@ namespace {
 
 constexpr std::uint8_t kUntouched = 0, kFreeMark = 1, kHitMark = 2;
 
-// Rz(yaw) Ry(pitch) Rx(roll): the camera body frame (x forward, y left, z up) to the world.
-std::array<double, 9> rotationOf(const render::Pose3& p) {
-  const double cy = std::cos(p.yaw), sy = std::sin(p.yaw), cp = std::cos(p.pitch), sp = std::sin(p.pitch);
-  const double cr = std::cos(p.roll), sr = std::sin(p.roll);
-  return {cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
-          sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
-          -sp,     cp * sr,                cp * cr};
-}
-
 }  // namespace
 
 struct GridBuilder::Impl {
@@ -90,7 +81,7 @@ void GridBuilder::insert(const render::RgbdFrame& frame, const render::Pose3& po
   Impl& m = *impl_;
   const GridBuilderOptions& o = m.options;
   const render::PinholeIntrinsics& k = frame.intrinsics;
-  const std::array<double, 9> R = rotationOf(pose);
+  const std::array<double, 9> R = render::bodyRotation(pose);
   const int stride = o.pixel_stride;
   if (frame.depth_mm.size() != std::size_t(k.width) * std::size_t(k.height) || !(k.fx > 0) || !(k.fy > 0))
     throw std::invalid_argument("GridBuilder::insert: the frame's depth image does not match its intrinsics");

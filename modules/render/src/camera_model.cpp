@@ -60,14 +60,15 @@ std::array<double, 3> backProject(const PinholeIntrinsics& k, const Pose3& pose,
   return p;
 }
 
-namespace {
-
-// R = Rz(yaw) Ry(pitch) Rx(roll), row-major: its columns are the body's forward, left and up axes.
-std::array<double, 9> rotationOf(const Pose3& p) {
-  const OpticalAxes a = opticalAxes(p);
-  return {a.forward[0], -a.right[0], -a.down[0], a.forward[1], -a.right[1], -a.down[1],
-          a.forward[2], -a.right[2], -a.down[2]};
+std::array<double, 9> bodyRotation(const Pose3& p) {
+  const double cy = std::cos(p.yaw), sy = std::sin(p.yaw), cp = std::cos(p.pitch), sp = std::sin(p.pitch);
+  const double cr = std::cos(p.roll), sr = std::sin(p.roll);
+  return {cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
+          sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
+          -sp,     cp * sr,                cp * cr};
 }
+
+namespace {
 
 // World direction of the ray through pixel (c, r), scaled to unit z-depth.
 std::array<double, 3> rayDirection(const std::array<double, 9>& R, const PinholeIntrinsics& k, double c,
@@ -82,7 +83,7 @@ double elevation(const std::array<double, 3>& d) { return std::atan2(d[2], std::
 }  // namespace
 
 double fullBandDistance(const PinholeIntrinsics& k, const Pose3& sensor, double z_min, double z_max) {
-  const std::array<double, 9> R = rotationOf(sensor);
+  const std::array<double, 9> R = bodyRotation(sensor);
   const double zc = sensor.z;
   const double right = k.width - 1, bottom = k.height - 1;
   const double top = std::min({elevation(rayDirection(R, k, 0, 0)), elevation(rayDirection(R, k, right, 0)),

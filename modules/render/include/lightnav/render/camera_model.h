@@ -25,6 +25,10 @@ struct OpticalAxes {
 };
 OpticalAxes opticalAxes(const Pose3& sensorInWorld);
 
+// R = Rz(yaw) Ry(pitch) Rx(roll), row-major: the body frame (x forward, y left, z up) to the world;
+// its columns are the body's forward, left and up axes.
+std::array<double, 9> bodyRotation(const Pose3& pose);
+
 // The world point seen at pixel (c, r) with z-depth z (m): position + z*(forward + x*right + y*down)
 // with x = (c-cx)/fx, y = (r-cy)/fy.
 std::array<double, 3> backProject(const PinholeIntrinsics& k, const Pose3& sensorInWorld, double c,
