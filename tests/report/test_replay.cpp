@@ -51,7 +51,7 @@ rig::RunResult syntheticRun(double seconds, double rate_hz) {
     const double t = i / rate_hz, x = -3 + 6 * t / seconds, y = -2 + 0.7 * std::sin(t);
     nav::RunSample s{t, {x, y, 0.7 * std::cos(t)}, 0.3, 0.1, 0.2, 0.3, true, {x + 0.0123456, y - 0.0111111, 0.7 * std::cos(t) + 0.001}};
     r.trajectory.push_back(s);
-    if (startsNewPeriod(t, !r.local_paths.empty(), r.local_paths.empty() ? 0.0 : r.local_paths.back().t, rig::kLocalPathPeriod)) {
+    if (startsNewPeriod(t, r.local_paths, rig::kLocalPathPeriod)) {
       rig::LocalPathSample band{t, {}};
       for (int k = 0; k < 40; ++k) band.points.push_back({x + 0.05 * k, y + 0.01 * k});
       r.local_paths.push_back(band);

@@ -34,7 +34,7 @@ CameraThumbnail makeThumbnail(const render::RgbdFrame& frame, int width) {
 }
 
 void keepThumbnail(const render::RgbdFrame& frame, std::vector<CameraThumbnail>& kept) {
-  if (startsNewPeriod(frame.timestamp, !kept.empty(), kept.empty() ? 0.0 : kept.back().t, kThumbnailPeriod))
+  if (startsNewPeriod(frame.timestamp, kept, kThumbnailPeriod))
     if (CameraThumbnail th = makeThumbnail(frame); th.width > 0) kept.push_back(std::move(th));
 }
 

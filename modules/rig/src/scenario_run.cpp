@@ -62,7 +62,7 @@ bool relocalizeAtStart(nav::RobotInterface& robot, sim::Simulator& simulator, co
 // Keeps the cycle's band when it is the first one at or after the next multiple of kLocalPathPeriod.
 void recordLocalPath(const nav::CycleRecord& c, std::vector<LocalPathSample>& kept) {
   if (c.local_path.empty()) return;
-  if (!startsNewPeriod(c.state.t, !kept.empty(), kept.empty() ? 0.0 : kept.back().t, kLocalPathPeriod)) return;
+  if (!startsNewPeriod(c.state.t, kept, kLocalPathPeriod)) return;
   LocalPathSample sample{c.state.t, {}};
   sample.points.reserve(c.local_path.size());
   for (const Pose2& p : c.local_path) sample.points.push_back(p.position());

@@ -9,10 +9,11 @@ namespace lightnav {
 // multiple (0.3 = 3 x 0.1 in binary) falls in its own bin, not the one before.
 inline long long periodBin(double t, double period) { return (long long)std::floor(t / period + 1e-6); }
 
-// Whether a sample at t starts a new bin after the last kept one at `last_kept` (none: `kept_any`
-// false).
-inline bool startsNewPeriod(double t, bool kept_any, double last_kept, double period) {
-  return !kept_any || periodBin(t, period) > periodBin(last_kept, period);
+// Whether a sample at t starts a new bin after the last of `kept` (samples with a time `t`, in
+// order): the first sample always does.
+template <class Samples>
+bool startsNewPeriod(double t, const Samples& kept, double period) {
+  return kept.empty() || periodBin(t, period) > periodBin(kept.back().t, period);
 }
 
 }  // namespace lightnav
