@@ -94,7 +94,7 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
   const bool useLayer = localPlanner->usesObstacleLayer();
   std::optional<vslam::Atlas> atlas;
   if (vslamLocalization && !options.map_dir.empty()) atlas = vslam::Atlas::load(options.map_dir);
-  SimulatedRig rig(s, !options.record_dir.empty() || useLayer, vslamLocalization, atlas ? &*atlas : nullptr, true);
+  SimulatedRig rig(s, !options.record_dir.empty() || useLayer, vslamLocalization, atlas ? &*atlas : nullptr);
   sim::Simulator& simulator = rig.simulator();
   std::unique_ptr<RunRecorder> recorder;
   if (!options.record_dir.empty()) recorder = std::make_unique<RunRecorder>(s, options.record_dir);

@@ -9,8 +9,7 @@
 
 namespace lightnav::rig {
 
-SimulatedRig::SimulatedRig(const world::Scenario& s, bool camera, bool localize, const vslam::Atlas* atlas,
-                           bool tracker_thread)
+SimulatedRig::SimulatedRig(const world::Scenario& s, bool camera, bool localize, const vslam::Atlas* atlas)
     : simulator_(s), physics_dt_(1.0 / s.run.physics_rate_hz), car_(simulator_, physics_dt_),
       faults_(world::FaultSpec::load(s.config)),
       stop_check_(s.car.length, s.car.width, nav::DepthStopOptions::load(s.config)),
@@ -26,7 +25,7 @@ SimulatedRig::SimulatedRig(const world::Scenario& s, bool camera, bool localize,
       nav::LocalizedRobotOptions lo;
       lo.latency = s.run.tracking_latency;
       lo.max_estimate_age = 3.0 / s.camera.rate_hz + lo.latency;
-      lo.worker = tracker_thread && threadsOrCores(s.run.threads) >= 2;
+      lo.worker = threadsOrCores(s.run.threads) >= 2;
       localized_ = std::make_unique<nav::LocalizedRobot>(car_, *localizer_, s.car.start, lo);
     }
     car_.attachCamera(std::move(renderer), s.camera.rate_hz);

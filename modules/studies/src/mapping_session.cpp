@@ -26,7 +26,7 @@ MappingSession::MappingSession(const world::Scenario& scenario, const mapping::M
                                std::function<void(const render::RgbdFrame&, const nav::CameraPoseEstimate&)> onFrame)
     : s_(withMappingDefaults(scenario)),
       options_(options),
-      rig_(s_, true, true, nullptr, /*tracker_thread=*/true),
+      rig_(s_, true, true),
       t0_(std::chrono::steady_clock::now()) {
   r_.reason = "done";
   // Every tracked frame's depth (the pixels the grid reads) and its estimate's index: the grid is

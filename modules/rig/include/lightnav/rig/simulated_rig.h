@@ -26,11 +26,11 @@ namespace lightnav::rig {
 class SimulatedRig {
  public:
   // Throws lightnav::Error for a bad [render], [vslam] or [stop_check] section. With `atlas` (and `localize`) the
-  // localisation starts by relocalising in it instead of at the known start pose. `tracker_thread`:
-  // the tracker may run on a thread of its own ([run] threads >= 2 or 0); the caller then reads the
-  // localizer only through localized()->estimate() and progress() until localized()->finish().
-  SimulatedRig(const world::Scenario& s, bool camera, bool localize, const vslam::Atlas* atlas = nullptr,
-               bool tracker_thread = false);
+  // localisation starts by relocalising in it instead of at the known start pose. With [run] threads
+  // >= 2 (or 0 on a machine of two or more cores) the tracker runs on a thread of its own: the caller
+  // then reads the localizer only through localized()->estimate() and progress() until
+  // localized()->finish().
+  SimulatedRig(const world::Scenario& s, bool camera, bool localize, const vslam::Atlas* atlas = nullptr);
 
   // What the navigator drives: the car itself, or the car seen through its camera localisation;
   // with a camera, behind the depth stop check.
