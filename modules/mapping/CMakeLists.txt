@@ -11,7 +11,7 @@ find_package(ZLIB REQUIRED)
 
 lightnav_add_module(mapping
   SOURCES
-    src/occupancy_grid.cpp src/mapping_options.cpp src/grid_builder.cpp src/mrpt_grid.cpp
+    src/occupancy_grid.cpp src/mapping_options.cpp src/grid_builder.cpp src/band_scan.cpp src/mrpt_grid.cpp
     src/enclosed_holes.cpp src/map_server_files.cpp src/gridmap_file.cpp
     src/costmap.cpp src/costmap_image.cpp src/obstacle_extraction.cpp src/circle_cover.cpp
     src/map_evaluation.cpp src/frontiers.cpp src/costmap_paths.cpp

@@ -7,3 +7,4 @@ lightnav_add_test(test_mapping_grid_files SOURCES test_grid_files.cpp DEPS light
 lightnav_add_test(test_mapping_costmap_obstacles SOURCES test_costmap_obstacles.cpp DEPS lightnav::mapping)
 lightnav_add_test(test_mapping_coverage SOURCES test_map_coverage.cpp DEPS lightnav::mapping)
 lightnav_add_test(test_mapping_frontiers SOURCES test_frontiers.cpp DEPS lightnav::mapping)
+lightnav_add_test(test_mapping_band_scan SOURCES test_band_scan.cpp DEPS lightnav::mapping)

@@ -29,7 +29,7 @@ struct PaperRoomMap {
   MappingOptions options;
   MapExtent room;
   OccupancyGrid grid, shiftedGrid;
-  OccupancyGrid subsampledGrid;  // the same frames through subsampleDepth, inserted with pixel_stride 1
+  OccupancyGrid scanGrid;  // the same frames as band scans on the car, fused at the car's pose
   std::size_t frames = 0;
   double insertMs = 0, renderMs = 0;
 };
@@ -50,9 +50,7 @@ const PaperRoomMap& paperRoomMap() {
   m->room = {r.minX(), r.maxX(), r.minY(), r.maxY()};
   const MapExtent extent{r.minX() - 0.25, r.maxX() + 0.25, r.minY() - 0.25, r.maxY() + 0.25};
   GridBuilder builder(extent, m->options.grid), shifted(extent, m->options.grid);
-  GridBuilderOptions everyPixel = m->options.grid;
-  everyPixel.pixel_stride = 1;
-  GridBuilder subsampled(extent, everyPixel);
+  GridBuilder scans(extent, m->options.grid);
   render::Renderer renderer(m->scenario, render::RenderOptions::fromConfig(m->scenario.config));
   render::RgbdFrame frame;
   const std::vector<Pose2> poses = test::routePoses(test::paperRoomRoute(), 0.1, deg2rad(10));
@@ -67,14 +65,14 @@ const PaperRoomMap& paperRoomMap() {
     moved.x += kPoseOffset.x;
     moved.y += kPoseOffset.y;
     shifted.insert(frame, moved);
-    subsampled.insert(subsampleDepth(frame, m->options.grid.pixel_stride), frame.sensor_in_world);
+    scans.insert(makeBandScan(frame, frame.sensor_on_car, m->options.grid), poses[i]);
     m->renderMs += std::chrono::duration<double, std::milli>(t1 - t0).count();
     m->insertMs += std::chrono::duration<double, std::milli>(t2 - t1).count();
   }
   m->frames = poses.size();
   m->grid = builder.grid();
   m->shiftedGrid = shifted.grid();
-  m->subsampledGrid = subsampled.grid();
+  m->scanGrid = scans.grid();
   // LIGHTNAV_MAPPING_OUT=DIR keeps the grid files and costmap.png of the drive (docs/mapping.md).
   if (const char* out = std::getenv("LIGHTNAV_MAPPING_OUT")) {
     saveGrid(out, m->grid);
@@ -159,41 +157,20 @@ TEST(PaperRoomGrid, TheGridFollowsTheGivenPosesNotTheFramesOwn) {
   EXPECT_LE(e.maxCentre, 0.05);
 }
 
-// What the mapping drive keeps of each frame (subsampleDepth: the pixels insert() reads) gives the
-// grid of the full frames: the same cells but for a few at the bearing bins' edges.
-TEST(PaperRoomGrid, SubsampledFramesGiveTheSameGrid) {
+// What the mapping drive keeps of each frame (a band scan with the car as its base), fused at the
+// car's pose, gives the grid of the frames at their camera poses: the same cells but for a few where
+// the hits' 5 mm grid moves a hit across a cell's edge.
+TEST(PaperRoomGrid, BandScansOnTheCarGiveTheSameGrid) {
   const PaperRoomMap& m = paperRoomMap();
-  ASSERT_EQ(m.subsampledGrid.cellCount(), m.grid.cellCount());
+  ASSERT_EQ(m.scanGrid.cellCount(), m.grid.cellCount());
   std::size_t differ = 0, occupied = 0;
   for (int cy = 0; cy < m.grid.height; ++cy)
     for (int cx = 0; cx < m.grid.width; ++cx) {
-      differ += m.grid.state(cx, cy) != m.subsampledGrid.state(cx, cy);
+      differ += m.grid.state(cx, cy) != m.scanGrid.state(cx, cy);
       occupied += m.grid.state(cx, cy) == CellState::Occupied;
     }
-  std::printf("[mapping] subsampled frames: %zu of %zu cells differ (%zu occupied)\n", differ, m.grid.cellCount(), occupied);
+  std::printf("[mapping] band scans on the car: %zu of %zu cells differ (%zu occupied)\n", differ, m.grid.cellCount(), occupied);
   EXPECT_LT(double(differ), 0.01 * double(occupied));
-}
-
-TEST(SubsampleDepth, KeepsEveryNthPixelAndScalesTheIntrinsics) {
-  render::RgbdFrame f;
-  f.intrinsics = {5, 3, 100, 90, 2, 1};
-  for (int i = 0; i < 15; ++i) f.depth_mm.push_back(std::uint16_t(1000 + i));
-  f.rgb.assign(45, 7);
-  f.timestamp = 1.5;
-  const render::RgbdFrame s = subsampleDepth(f, 2);
-  EXPECT_EQ(s.intrinsics.width, 3);
-  EXPECT_EQ(s.intrinsics.height, 2);
-  EXPECT_DOUBLE_EQ(s.intrinsics.fx, 50);
-  EXPECT_DOUBLE_EQ(s.intrinsics.fy, 45);
-  EXPECT_DOUBLE_EQ(s.intrinsics.cx, 1);
-  EXPECT_DOUBLE_EQ(s.intrinsics.cy, 0.5);
-  EXPECT_EQ(s.depth_mm, (std::vector<std::uint16_t>{1000, 1002, 1004, 1010, 1012, 1014}));  // rows 0 and 2
-  EXPECT_TRUE(s.rgb.empty());
-  EXPECT_DOUBLE_EQ(s.timestamp, 1.5);
-  EXPECT_EQ(subsampleDepth(f, 1).depth_mm, f.depth_mm);
-  EXPECT_THROW(subsampleDepth(f, 0), std::invalid_argument);
-  f.depth_mm.pop_back();
-  EXPECT_THROW(subsampleDepth(f, 2), std::invalid_argument);
 }
 
 TEST(PaperRoomGrid, SavedFilesReadBackAsTheSameCells) {

@@ -56,6 +56,7 @@ std::string mapMetricsJson(const world::Scenario& s, const studies::MappingDrive
       .add("frames", (long long)r.frames)
       .add("lost_frames", (long long)r.lost_frames)
       .add("frames_mapped", (long long)r.frames_mapped)
+      .add("kept_scan_mb", double(r.kept_scan_bytes) / 1e6)
       .add("ate_rmse_m", r.ate_rmse_m)
       .add("map_ate_rmse_m", r.map_ate_rmse_m)
       .add("max_pose_error_m", r.max_pose_error_m)

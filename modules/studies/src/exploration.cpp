@@ -51,7 +51,6 @@ ExplorationOptions ExplorationOptions::readFrom(ConfigSection& sec) {
 mapping::GridBuilderOptions ExplorationOptions::onlineGrid(const mapping::GridBuilderOptions& mapGrid) const {
   mapping::GridBuilderOptions g = mapGrid;
   g.resolution = grid_resolution;
-  g.pixel_stride = 1;  // the drive inserts frames already subsampled
   g.free_needs_full_band = false;
   return g;
 }

@@ -4,7 +4,6 @@
 
 #include "lightnav/mapping/grid_builder.h"
 #include "lightnav/planning/voronoi/path_follower.h"
-#include "lightnav/render/camera_model.h"
 #include "lightnav/studies/exploration.h"
 #include "lightnav/studies/mapping_drive.h"
 #include "mapping_session.h"
@@ -46,8 +45,8 @@ MappingDriveResult runExplorationDrive(const world::Scenario& scenario, const ma
   // The grid the explorer plans on grows with every tracked frame at the pose the tracker estimated
   // then (the map's own grid is built at the end, at the refined poses).
   mapping::GridBuilder online(roomExtent(scenario, 0.2), exploration.onlineGrid(options.grid));
-  MappingSession session(scenario, options, [&](const render::RgbdFrame& frame, const nav::CameraPoseEstimate& e) {
-    online.insert(frame, render::composeOnCar(e.car, frame.sensor_on_car));
+  MappingSession session(scenario, options, [&](const mapping::BandScan& scan, const nav::CameraPoseEstimate& e) {
+    online.insert(scan, e.car);
   });
   const world::Scenario& s = session.scenario();
   MappingDriveResult& r = session.result();

@@ -2,7 +2,6 @@
 
 #include "lightnav/common/interrupt.h"
 #include "lightnav/mapping/grid_builder.h"
-#include "lightnav/render/camera_model.h"
 #include "lightnav/vslam/atlas.h"
 #include "lightnav/vslam/tracker_options.h"
 
@@ -23,21 +22,22 @@ world::Scenario withMappingDefaults(world::Scenario s) {
 }  // namespace
 
 MappingSession::MappingSession(const world::Scenario& scenario, const mapping::MappingOptions& options,
-                               std::function<void(const render::RgbdFrame&, const nav::CameraPoseEstimate&)> onFrame)
+                               std::function<void(const mapping::BandScan&, const nav::CameraPoseEstimate&)> onFrame)
     : s_(withMappingDefaults(scenario)),
       options_(options),
       rig_(s_, true, true),
       t0_(std::chrono::steady_clock::now()) {
   r_.reason = "done";
-  // Every tracked frame's depth (the pixels the grid reads) and its estimate's index: the grid is
-  // built after the drive, each frame at where the finished map puts it (finish()). The observer
+  // Every tracked frame's band scan (what the grid reads of it, on the car) and its estimate's index:
+  // the grid is built after the drive, each frame at where the finished map puts it (finish()). The observer
   // sees every frame in capture order, so the count of frames it has seen is the index (the tracker
   // may be ahead on its own thread: it is not asked).
   rig_.localized()->setTrackedFrameObserver(
       [this, onFrame = std::move(onFrame)](const render::RgbdFrame& frame, const nav::CameraPoseEstimate& e) {
         const std::size_t index = observed_++;
         if (!e.ok) return;
-        kept_.emplace_back(mapping::subsampleDepth(frame, options_.grid.pixel_stride), index);
+        kept_.emplace_back(mapping::makeBandScan(frame, frame.sensor_on_car, options_.grid), index);
+        keptBytes_ += kept_.back().first.bytes();
         if (onFrame) onFrame(kept_.back().first, e);
       });
 }
@@ -90,13 +90,12 @@ MappingDriveResult MappingSession::finish() {
   // 4-5 cm), a grid occupied wall to wall (as the local obstacle layer, scenario_run.cpp).
   const std::vector<nav::CameraPoseEstimate> anchored = localizer.reanchored(*atlas);
   r_.map_ate_rmse_m = rig_.ateRmseOf(anchored);
-  mapping::GridBuilderOptions gridOptions = options_.grid;
-  gridOptions.pixel_stride = 1;  // the kept frames hold every pixel_stride-th pixel only
-  mapping::GridBuilder grid(roomExtent(s_, 0.2), gridOptions);
-  for (const auto& [frame, estimate] : kept_) {
-    grid.insert(frame, render::composeOnCar(anchored[estimate].car, frame.sensor_on_car));
+  mapping::GridBuilder grid(roomExtent(s_, 0.2), options_.grid);
+  for (const auto& [scan, estimate] : kept_) {
+    grid.insert(scan, anchored[estimate].car);
     ++r_.frames_mapped;
   }
+  r_.kept_scan_bytes = keptBytes_;
   r_.grid = grid.grid();
   r_.atlas_keyframes = atlas->keyframeCount();
   r_.atlas_points = atlas->pointCount();

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "lightnav/mapping/band_scan.h"
 #include "lightnav/mapping/mapping_options.h"
 #include "lightnav/nav/navigator.h"
 #include "lightnav/rig/simulated_rig.h"
@@ -19,7 +20,7 @@ namespace lightnav::studies {
 class MappingSession {
  public:
   MappingSession(const world::Scenario& scenario, const mapping::MappingOptions& options,
-                 std::function<void(const render::RgbdFrame& subsampled, const nav::CameraPoseEstimate&)> onFrame = {});
+                 std::function<void(const mapping::BandScan& onCar, const nav::CameraPoseEstimate&)> onFrame = {});
   const world::Scenario& scenario() const { return s_; }
   nav::RobotInterface& robot() { return rig_.robot(); }
   rig::SimulatedRig& rig() { return rig_; }
@@ -35,7 +36,8 @@ class MappingSession {
   mapping::MappingOptions options_;
   MappingDriveResult r_;
   rig::SimulatedRig rig_;
-  std::vector<std::pair<render::RgbdFrame, std::size_t>> kept_;  // subsampled depth, estimate index
+  std::vector<std::pair<mapping::BandScan, std::size_t>> kept_;  // band scan on the car, estimate index
+  std::size_t keptBytes_ = 0;
   std::size_t observed_ = 0;  // frames whose estimate came into use: the next one's estimate index
   std::chrono::steady_clock::time_point t0_;
 };

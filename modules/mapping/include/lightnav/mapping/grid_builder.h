@@ -19,6 +19,7 @@
 #include <memory>
 
 #include "lightnav/common/config.h"
+#include "lightnav/mapping/band_scan.h"
 #include "lightnav/mapping/occupancy_grid.h"
 #include "lightnav/render/rgbd_frame.h"
 
@@ -54,6 +55,10 @@ class GridBuilder {
   // frame's own pose fields are not read. Points outside the grid are dropped. Throws
   // std::invalid_argument if the depth image does not match the frame's intrinsics.
   void insert(const render::RgbdFrame& frame, const render::Pose3& cameraInWorld);
+  // Fuses a frame's band scan (band_scan.h) with its base at `base` in the world: the same cells as
+  // inserting the frame at the camera pose the base gives, up to the hits' 5 mm grid. Throws
+  // std::invalid_argument if the scan was made with other z_min, z_max or range_max.
+  void insert(const BandScan& scan, const Pose2& base);
 
   std::uint64_t framesInserted() const;
   const GridBuilderOptions& options() const;
@@ -65,12 +70,5 @@ class GridBuilder {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
-
-// What insert() reads of a frame with pixel_stride s, as a small frame of its own: every s-th depth
-// pixel in both directions (rows and columns 0, s, 2s, ...), the intrinsics scaled by 1/s, no colour.
-// Inserting it with pixel_stride 1 hits the same cells; the bearing bins may end up to one bin
-// narrower at the image's edge. For keeping many frames to insert again later (16x less memory at
-// s = 4). Throws std::invalid_argument if s < 1 or the depth image does not match the intrinsics.
-render::RgbdFrame subsampleDepth(const render::RgbdFrame& frame, int s);
 
 }  // namespace lightnav::mapping

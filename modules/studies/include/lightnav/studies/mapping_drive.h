@@ -53,6 +53,7 @@ struct MappingDriveResult {
   int collisions = 0;
   double min_clearance_m = 0;
   std::size_t frames = 0, lost_frames = 0, frames_mapped = 0;
+  std::size_t kept_scan_bytes = 0;  // what the drive kept of the frames for the grid (band scans)
   double ate_rmse_m = 0;        // the tracker over the drive (TUM ATE of the camera positions)
   double map_ate_rmse_m = 0;    // the same at the frames' keyframe anchors in the final atlas (the grid's poses)
   double max_pose_error_m = 0;  // largest planar error of the pose the car drove on

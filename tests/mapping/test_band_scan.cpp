@@ -1,0 +1,97 @@
+// A frame's band scan (mapping/band_scan.h): what it keeps of a depth image, and that the grid
+// fuses it at its base's pose.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include "lightnav/mapping/band_scan.h"
+#include "lightnav/mapping/grid_builder.h"
+
+namespace lightnav::mapping {
+namespace {
+
+// A level camera 0.5 m above the floor looking along +x at a wall whose face is 2 m away (z-depth
+// 2 m at every pixel), 64 x 48 px.
+render::RgbdFrame wallFrame() {
+  render::RgbdFrame f;
+  f.intrinsics = {64, 48, 50, 50, 31.5, 23.5};
+  f.depth_mm.assign(64 * 48, 2000);
+  f.sensor_on_car = {0.1, 0.0, 0.5, 0, 0, 0};
+  return f;
+}
+
+TEST(BandScan, AWallKeepsOnePointPerColumnAndItsDistancePerBin) {
+  GridBuilderOptions o;
+  o.pixel_stride = 1;
+  const BandScan s = makeBandScan(wallFrame(), {0.1, 0.0, 0.5, 0, 0, 0}, o);
+  // Every pixel of a column sees the wall at the same floor point: one hit a column (the 5 mm grid
+  // may split a column's point in two where the point lies on a grid line).
+  ASSERT_GT(s.hitCount(), 0u);
+  EXPECT_LE(s.hitCount(), 2u * 64u);
+  std::set<std::pair<int, int>> unique;
+  for (std::size_t i = 0; i < s.hitCount(); ++i) {
+    EXPECT_NEAR(s.hits[2 * i] * BandScan::kHitQuantum, 2.0, BandScan::kHitQuantum);  // relative to the camera
+    unique.insert({s.hits[2 * i], s.hits[2 * i + 1]});
+  }
+  EXPECT_EQ(unique.size(), s.hitCount());
+  ASSERT_FALSE(s.nearest_hit.empty());
+  for (std::size_t b = 0; b < s.nearest_hit.size(); ++b) {
+    const double bearing = -s.half_span + (double(b) + 0.5) * s.bin_width;
+    // The nearest hit of a bin lies within the bin: at least 2 m, at most 2 m over the bin's far edge's cosine.
+    EXPECT_GE(s.nearest_hit[b], 2.0 - 1e-6) << b;
+    EXPECT_LE(s.nearest_hit[b], 2.0 / std::cos(std::abs(bearing) + s.bin_width) + 1e-6) << b;
+  }
+  EXPECT_DOUBLE_EQ(s.camera_x, 0.1);
+  EXPECT_GT(s.bytes(), s.hits.size() * sizeof(std::int16_t));
+}
+
+TEST(BandScan, FusedAtTheCarsPoseMarksTheWallWhereTheFrameDoes) {
+  GridBuilderOptions o;
+  const MapExtent extent{-4, 4, -4, 4};
+  const render::RgbdFrame f = wallFrame();
+  const Pose2 car{0.5, -1.0, 0.7};
+  GridBuilder fromFrame(extent, o), fromScan(extent, o);
+  render::Pose3 camera = f.sensor_on_car;
+  camera.x = car.x + std::cos(car.theta) * 0.1, camera.y = car.y + std::sin(car.theta) * 0.1, camera.yaw = car.theta;
+  fromFrame.insert(f, camera);
+  fromScan.insert(makeBandScan(f, f.sensor_on_car, o), car);
+  const OccupancyGrid a = fromFrame.grid(), b = fromScan.grid();
+  // The hits' 5 mm grid moves a hit by at most 3.6 mm: across a cell's edge at most, never farther.
+  const auto occupiedNear = [](const OccupancyGrid& g, int cx, int cy) {
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if (g.inside(cx + dx, cy + dy) && g.state(cx + dx, cy + dy) == CellState::Occupied) return true;
+    return false;
+  };
+  std::size_t occupied = 0;
+  for (int cy = 0; cy < a.height; ++cy)
+    for (int cx = 0; cx < a.width; ++cx) {
+      if (a.state(cx, cy) == CellState::Occupied) {
+        ++occupied;
+        EXPECT_TRUE(occupiedNear(b, cx, cy)) << cx << " " << cy;
+      }
+      if (b.state(cx, cy) == CellState::Occupied) {
+        EXPECT_TRUE(occupiedNear(a, cx, cy)) << cx << " " << cy;
+      }
+      // Free space is the same rays from the same camera pose.
+      EXPECT_EQ(a.state(cx, cy) == CellState::Free, b.state(cx, cy) == CellState::Free) << cx << " " << cy;
+    }
+  EXPECT_GT(occupied, 10u);
+}
+
+TEST(BandScan, BadInputIsRefused) {
+  GridBuilderOptions o;
+  render::RgbdFrame f = wallFrame();
+  const BandScan s = makeBandScan(f, f.sensor_on_car, o);
+  GridBuilderOptions other = o;
+  other.z_max = 0.8;
+  GridBuilder grid({-4, 4, -4, 4}, other);
+  EXPECT_THROW(grid.insert(s, Pose2{}), std::invalid_argument);
+  f.depth_mm.pop_back();
+  EXPECT_THROW(makeBandScan(f, f.sensor_on_car, o), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace lightnav::mapping
