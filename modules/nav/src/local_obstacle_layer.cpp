@@ -152,8 +152,10 @@ void LocalObstacleLayer::addFrame(const render::RgbdFrame& frame, const render::
     im.younger = mapping::GridBuilder(im.room, gridOptions(im.options));
     im.younger_start = t;
   }
-  im.older.insert(frame, cameraInWorld);
-  if (t >= im.younger_start) im.younger.insert(frame, cameraInWorld);
+  // One scan of the frame for both grids (the world as its base).
+  const mapping::BandScan scan = mapping::makeBandScan(frame, cameraInWorld, im.older.options());
+  im.older.insert(scan, Pose2{});
+  if (t >= im.younger_start) im.younger.insert(scan, Pose2{});
   impl_->latest_t = frame.timestamp;
   ++impl_->frames;
 }
