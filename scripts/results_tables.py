@@ -410,15 +410,17 @@ def make_reloc_study(*runs):
         label, f = r.split("=", 1)
         text = open(f).read()
         one = re.search(r"^relocalised (\d+)/(\d+), within 5 cm and 2 deg (\d+); track\(\) median ([\d.]+) ms", text, re.M)
-        turn = re.search(r"^with the turn search \(([\d.]+) deg steps\): relocalised (\d+)/(\d+), within 5 cm and 2 deg (\d+); median turn ([\d.]+) deg", text, re.M)
+        turn = re.search(r"^with the turn search \(([\d.]+) deg steps\): relocalised (\d+)/(\d+), within 5 cm and 2 deg (\d+); median turn ([\d.]+) deg"
+                         r"(?:; on the floor plane within 5 cm and 2 deg (\d+))?", text, re.M)
         if not one:
             sys.exit(f"results_tables: {f}: no reloc_study summary")
         row = [label, f"{one.group(1)} of {one.group(2)}", one.group(3)]
-        row += [f"{turn.group(2)} of {turn.group(3)}", turn.group(4), f"{turn.group(5)} deg"] if turn else ["n/a", "n/a", "n/a"]
+        row += [f"{turn.group(2)} of {turn.group(3)}", turn.group(4), turn.group(6) or "n/a", f"{turn.group(5)} deg"] if turn else ["n/a"] * 4
         row.append(f"{one.group(4)} ms")
         rows.append(row)
     return table(["queries", "relocalised (one frame)", "within 5 cm and 2 deg (one frame)", "relocalised (turn search)",
-                  "within 5 cm and 2 deg (turn search)", "median turn", "track() median"], rows)
+                  "within 5 cm and 2 deg (turn search)", "on the floor plane within 5 cm and 2 deg (turn search)", "median turn",
+                  "track() median"], rows)
 
 
 MAKERS = {

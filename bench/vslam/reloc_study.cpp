@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
   for (int l = 0; l < d.levels; ++l) invSigma2.push_back(extractor.levelInvSigma2(l));
   const vslam::detail::Relocalizer oracle(d.camera, opt, invSigma2);
   render::RgbdFrame f;
-  int ok = 0, good = 0, turnOk = 0, turnGood = 0;
+  int ok = 0, good = 0, turnOk = 0, turnGood = 0, turnPlanarGood = 0;
   std::vector<double> ms, turns;
   for (std::size_t q = 0; q < poses.size(); ++q) {
     renderer.renderFromPose(poses[q], 0, 100000 + q, f);
@@ -92,9 +92,12 @@ int main(int argc, char** argv) {
       const vslam::FrameResult rt = paper_room::relocalizeTurning(tt, renderer, poses[q], turnStep, 200000 + q * 1000, at, turned);
       if (rt.relocalized) {
         const paper_room::PoseError err = paper_room::poseError(rt.T_wc, vslam::opticalPoseInWorld(at));
-        ++turnOk, turnGood += err.within(0.05, 2.0), turns.push_back(turned);
-        std::printf("query %zu: with the turn search relocalised after %.0f deg: error %.3f m %.2f deg, %d inliers, keyframe %d, %d candidates\n",
-                    q, turned, err.m, err.deg, rt.inliers, rt.reference_keyframe, rt.reloc_candidates);
+        const paper_room::PlanarPoseError planar = paper_room::planarPoseError(rt.T_wc, vslam::opticalPoseInWorld(at));
+        ++turnOk, turnGood += err.within(0.05, 2.0), turnPlanarGood += planar.within(0.05, 2.0), turns.push_back(turned);
+        std::printf("query %zu: with the turn search relocalised after %.0f deg: error %.3f m %.2f deg, %d inliers, keyframe %d, %d candidates;"
+                    " on the floor %.3f m %.2f deg, height %.3f m\n",
+                    q, turned, err.m, err.deg, rt.inliers, rt.reference_keyframe, rt.reloc_candidates, planar.floor_m,
+                    planar.heading_deg, planar.height_m);
       } else {
         std::printf("query %zu: with the turn search not relocalised in a full turn\n", q);
       }
@@ -134,8 +137,9 @@ int main(int argc, char** argv) {
   std::sort(ms.begin(), ms.end());
   std::sort(turns.begin(), turns.end());
   if (turnStep > 0)
-    std::printf("with the turn search (%.0f deg steps): relocalised %d/%zu, within 5 cm and 2 deg %d; median turn %.0f deg\n", turnStep,
-                turnOk, poses.size(), turnGood, turns.empty() ? 0.0 : turns[turns.size() / 2]);
+    std::printf("with the turn search (%.0f deg steps): relocalised %d/%zu, within 5 cm and 2 deg %d; median turn %.0f deg;"
+                " on the floor plane within 5 cm and 2 deg %d\n", turnStep,
+                turnOk, poses.size(), turnGood, turns.empty() ? 0.0 : turns[turns.size() / 2], turnPlanarGood);
   std::printf("relocalised %d/%zu, within 5 cm and 2 deg %d; track() median %.1f ms\n", ok, poses.size(), good,
               ms.empty() ? 0.0 : ms[ms.size() / 2]);
 }

@@ -140,6 +140,20 @@ inline PoseError poseError(const Eigen::Isometry3d& estimate, const Eigen::Isome
           Eigen::AngleAxisd(estimate.linear().transpose() * truth.linear()).angle() * 180 / kPi};
 }
 
+// The same on the floor plane, what the car drives on: the horizontal position error (m), the error
+// of the optical axis's heading (deg), and apart from them the height error (m).
+struct PlanarPoseError {
+  double floor_m = 0, heading_deg = 0, height_m = 0;
+  bool within(double maxM, double maxDeg) const { return floor_m <= maxM && heading_deg <= maxDeg; }
+};
+inline PlanarPoseError planarPoseError(const Eigen::Isometry3d& estimate, const Eigen::Isometry3d& truth) {
+  const Eigen::Vector3d d = estimate.translation() - truth.translation();
+  const Eigen::Vector3d a = estimate.linear().col(2), b = truth.linear().col(2);
+  double h = std::atan2(a.y(), a.x()) - std::atan2(b.y(), b.x());
+  h = std::atan2(std::sin(h), std::cos(h));
+  return {std::hypot(d.x(), d.y()), std::abs(h) * 180 / kPi, std::abs(d.z())};
+}
+
 // The bounded search of `run --atlas` (nav::Navigator): from `start`, the view turned counter-
 // clockwise by `stepDeg` at a time, at most a full turn, each view given to the same relocalising
 // tracker until one relocalises. `at`: the pose of the last view; `turnedDeg`: how far it turned.
