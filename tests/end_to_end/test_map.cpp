@@ -54,7 +54,7 @@ void expectTableMapped(const std::vector<Rect>& found, double tx, double ty, dou
 }
 
 // Runs `lightnav map` on the paper room with `args` into `dir`: the metrics of a drive that drove
-// its route (no collision, no frame lost) and ended with `reason` (done: exit 0; incomplete, the map
+// its route (no collision, at most `maxLostFrames` frames lost) and ended with `reason` (done: exit 0; incomplete, the map
 // below [mapping] min_coverage: exit 3), empty (and a failure recorded) otherwise.
 std::map<std::string, std::string> completedMapDrive(const std::string& args, const std::string& dir,
                                                      const std::string& reason = "done", int maxLostFrames = 0) {

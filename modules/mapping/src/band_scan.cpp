@@ -20,7 +20,7 @@ std::size_t BandScan::bytes() const {
 BandScan makeBandScan(const render::RgbdFrame& frame, const render::Pose3& pose, const GridBuilderOptions& o) {
   const render::PinholeIntrinsics& k = frame.intrinsics;
   if (frame.depth_mm.size() != std::size_t(k.width) * std::size_t(k.height) || !(k.fx > 0) || !(k.fy > 0))
-    throw std::invalid_argument("GridBuilder: the frame's depth image does not match its intrinsics");
+    throw std::invalid_argument("makeBandScan: the frame's depth image does not match its intrinsics");
   const std::array<double, 9> R = render::bodyRotation(pose);
   const int stride = o.pixel_stride;
   BandScan s;

@@ -37,7 +37,6 @@ MappingSession::MappingSession(const world::Scenario& scenario, const mapping::M
         const std::size_t index = observed_++;
         if (!e.ok) return;
         kept_.emplace_back(mapping::makeBandScan(frame, frame.sensor_on_car, options_.grid), index);
-        keptBytes_ += kept_.back().first.bytes();
         if (onFrame) onFrame(kept_.back().first, e);
       });
 }
@@ -94,8 +93,8 @@ MappingDriveResult MappingSession::finish() {
   for (const auto& [scan, estimate] : kept_) {
     grid.insert(scan, anchored[estimate].car);
     ++r_.frames_mapped;
+    r_.kept_scan_bytes += scan.bytes();
   }
-  r_.kept_scan_bytes = keptBytes_;
   r_.grid = grid.grid();
   r_.atlas_keyframes = atlas->keyframeCount();
   r_.atlas_points = atlas->pointCount();

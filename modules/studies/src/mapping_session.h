@@ -37,7 +37,6 @@ class MappingSession {
   MappingDriveResult r_;
   rig::SimulatedRig rig_;
   std::vector<std::pair<mapping::BandScan, std::size_t>> kept_;  // band scan on the car, estimate index
-  std::size_t keptBytes_ = 0;
   std::size_t observed_ = 0;  // frames whose estimate came into use: the next one's estimate index
   std::chrono::steady_clock::time_point t0_;
 };
