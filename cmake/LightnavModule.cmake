@@ -140,18 +140,25 @@ function(lightnav_write_module_graph)
 endfunction()
 cmake_language(DEFER CALL lightnav_write_module_graph)
 
-# lightnav_add_test(NAME SOURCES src... DEPS targets...): a gtest executable registered with CTest.
-# Tests may use the modules' public headers only.
+# lightnav_add_test(NAME [ONE_PROCESS] SOURCES src... DEPS targets...): a gtest executable registered
+# with CTest, one CTest test per gtest test. ONE_PROCESS registers the executable as one CTest test
+# instead: for suites whose tests share one expensive fixture (a mapping drive), which would otherwise
+# be rebuilt in every test's process. Tests may use the modules' public headers only.
 function(lightnav_add_test NAME)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "ONE_PROCESS" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${NAME} ${ARG_SOURCES})
   target_link_libraries(${NAME} PRIVATE ${ARG_DEPS} GTest::gtest_main)
   target_include_directories(${NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # shared test helpers
   target_compile_definitions(${NAME} PRIVATE
     LIGHTNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LIGHTNAV_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
-  include(GoogleTest)
-  gtest_discover_tests(${NAME} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  if(ARG_ONE_PROCESS)
+    add_test(NAME ${NAME} COMMAND ${NAME})
+    set_tests_properties(${NAME} PROPERTIES TIMEOUT 1800)
+  else()
+    include(GoogleTest)
+    gtest_discover_tests(${NAME} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  endif()
 endfunction()
 
 # lightnav_add_bench(NAME SOURCES src... DEPS targets...): a Google Benchmark program.

@@ -28,7 +28,7 @@ targets=(test_vslam_frame_pipeline test_vslam_tracker test_nav)
 tests='FramePipeline|Tracker|LocalizedRobot.TheWorkerThread'
 if $loop; then
   targets+=(test_vslam_loop_closing)
-  tests="$tests|LoopClosing"
+  tests="$tests|test_vslam_loop_closing"
 fi
 if $cli; then
   targets+=(lightnav test_vslam_track_cli)
