@@ -102,7 +102,7 @@ int benchCommand(const std::vector<std::string>& argv) {
       const auto& j = mine[k];
       bar.update(k, scenarios[j.scenario].name + " " + j.target + " " + j.planner);
       rig::RunResult r = studies::runBenchJob(scenarios[j.scenario], j);
-      rows.push_back(studies::benchRow(j, r));
+      rows.push_back(studies::benchRow(j, scenarios[j.scenario], r));
       if (j.scenario == 0 && j.repeat == 0) panels.push_back({j.planner, j.target, std::move(r)});
     }
     bar.update(mine.size(), "done");

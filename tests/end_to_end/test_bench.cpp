@@ -35,7 +35,19 @@ TEST(Bench, PaperRoomStudyWritesItsFiles) {
   const auto csv = lines(readFile(dir + "/bench.csv"));
   ASSERT_EQ(csv.size(), 1u + 4 * 2);
   EXPECT_EQ(csv[0].rfind("job,scenario,target,planner,repeat,goal_reached,reason,collisions,collisions_while_moving,", 0), 0u);
-  for (std::size_t i = 1; i < csv.size(); ++i) EXPECT_NE(csv[i].find(",cbf,"), std::string::npos);
+  EXPECT_NE(csv[0].find(",shortest_path_m,plan_time_ms"), std::string::npos) << csv[0];
+  for (std::size_t i = 1; i < csv.size(); ++i) {
+    EXPECT_NE(csv[i].find(",cbf,"), std::string::npos);
+    // The exact shortest path (column 17) is a lower bound of the path driven (column 11, up to the
+    // goal tolerance), and the planner's path is near it.
+    std::vector<std::string> f;
+    std::istringstream in(csv[i]);
+    for (std::string c; std::getline(in, c, ',');) f.push_back(c);
+    ASSERT_EQ(f.size(), 18u);
+    const double path = std::stod(f[10]), shortest = std::stod(f[16]);
+    EXPECT_GE(path, shortest - 0.1) << csv[i];
+    EXPECT_LE(path, 1.1 * shortest) << csv[i];
+  }
   const std::string md = readFile(dir + "/bench.md");
   for (const char* t : {"| paper_room | t0 | cbf | 2/2 | 0 | 0 |", "| paper_room | t3 | cbf | 2/2 | 0 | 0 |", "| cbf | 8/8 | 0 | 0 |"})
     EXPECT_NE(md.find(t), std::string::npos) << t << "\n" << md;

@@ -8,9 +8,8 @@
 
 #include "cli_runner.h"
 #include "lightnav/planning/scenario_problem.h"
-#include "lightnav/planning/srp.h"
+#include "lightnav/planning/shortest_path.h"
 #include "lightnav/world/scenario_loader.h"
-#include "tangent_graph.h"
 
 using namespace lightnav;
 using namespace lightnav::testutil;
@@ -65,8 +64,7 @@ TEST(PaperRoom, AllFourTargetsWithTrueLocalisation) {
     EXPECT_GT(std::stod(m["min_h"]), 0.0) << t;
     EXPECT_GT(std::stod(m["min_clearance_m"]), 0.0) << t;
     const auto problem = planning::problemFromScenario(s, *s.findTarget(t));
-    const double shortest = shortestPathAroundCircles(problem.start.position(), problem.goal,
-                                                      planning::srpCircles(problem.obstacles, problem.vehicle.safe_radius));
+    const double shortest = planning::shortestSrpPath(problem).length;
     EXPECT_LE(std::stod(m["path_length_m"]), 1.10 * shortest) << t << ": shortest " << shortest;
     for (const char* f : {"trajectory.csv", "plan.csv", "trajectory.png"}) EXPECT_TRUE(pathExists(out + "/" + f)) << f;
     EXPECT_EQ(readFile(out + "/trajectory.csv").rfind("t,x,y,theta,v,omega,min_h,clearance\n", 0), 0u);

@@ -8,9 +8,9 @@
 #include "lightnav/planning/planner_registry.h"
 #include "lightnav/planning/rollout.h"
 #include "lightnav/planning/scenario_problem.h"
+#include "lightnav/planning/shortest_path.h"
 #include "lightnav/planning/srp.h"
 #include "lightnav/world/scenario_loader.h"
-#include "tangent_graph.h"
 
 using namespace lightnav;
 using namespace lightnav::planning;
@@ -54,7 +54,9 @@ TEST(CbfPlanner, PaperRoomAllTargetsReachedSafelyAndNearShortest) {
     EXPECT_EQ(r.infeasible_steps, 0) << t.name;
     EXPECT_GT(minBarrierAlong(r, circles), 0.0) << t.name;
     EXPECT_TRUE(insideRoomMargin(r, problem.room, problem.vehicle.safe_radius)) << t.name;
-    const double shortest = testutil::shortestPathAroundCircles(problem.start.position(), problem.goal, circles);
+    const ShortestPath exact = shortestSrpPath(problem);
+    ASSERT_TRUE(exact.found()) << t.name << ": " << toString(exact.status);
+    const double shortest = exact.length;
     EXPECT_LE(r.pathLength(), 1.10 * shortest) << t.name << " shortest " << shortest;
     EXPECT_GE(r.pathLength(), shortest - problem.goal_tolerance) << t.name;
     for (const auto& smp : r.trajectory) {

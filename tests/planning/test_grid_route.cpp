@@ -4,7 +4,7 @@
 
 #include "lightnav/common/random.h"
 #include "lightnav/planning/grid_route.h"
-#include "tangent_graph.h"
+#include "lightnav/planning/shortest_path.h"
 
 using namespace lightnav;
 using namespace lightnav::planning;
@@ -32,9 +32,9 @@ TEST(GridRoute, ClearOfCirclesAndNearTheShortestPath) {
       for (const auto& c : r.circles)
         EXPECT_GE(pointSegmentDistance(c.center, (*route)[i - 1], (*route)[i]), c.radius - r.resolution) << "room " << k;
     for (const auto& p : *route) EXPECT_LE(std::max(std::abs(p.x), std::abs(p.y)), 5 - r.wall_margin + 1e-9);
-    const double shortest = testutil::shortestPathAroundCircles(r.start, r.goal, r.circles);
-    if (std::isfinite(shortest)) {
-      EXPECT_LE(polylineLength(*route), 1.08 * shortest + 2 * r.resolution) << "room " << k;
+    const ShortestPath exact = shortestPathAmongCircles({r.start, r.goal, r.circles, r.room, r.wall_margin});
+    if (exact.found()) {
+      EXPECT_LE(polylineLength(*route), 1.08 * exact.length + 2 * r.resolution) << "room " << k;
       ++checked;
     }
   }

@@ -3,6 +3,8 @@
 // lightnav::Error naming the file and the line.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <string>
 #include <vector>
 
@@ -33,6 +35,7 @@ studies::BenchRow row(std::size_t job, const std::string& scenario, const std::s
   r.min_clearance_m = 0.0625;
   r.min_h = -0.5;
   r.plan_time_ms = 1.5;
+  r.shortest_path_m = job % 3 == 0 ? std::nan("") : 3.125;  // NaN: no exact path
   return r;
 }
 
@@ -56,6 +59,7 @@ void expectSameRows(const std::vector<studies::BenchRow>& a, const std::vector<s
     EXPECT_EQ(a[i].min_clearance_m, b[i].min_clearance_m);
     EXPECT_EQ(a[i].min_h, b[i].min_h);
     EXPECT_EQ(a[i].plan_time_ms, b[i].plan_time_ms);
+    EXPECT_TRUE(a[i].shortest_path_m == b[i].shortest_path_m || (std::isnan(a[i].shortest_path_m) && std::isnan(b[i].shortest_path_m)));
   }
 }
 
@@ -89,8 +93,8 @@ TEST(BenchCsv, MalformedShardsNameTheFileAndLine) {
   // One field too many on line 3 (an unquoted comma, as a hand edit would leave).
   std::string extra = csv;
   extra.insert(extra.rfind(",cbf,"), ",x");
-  EXPECT_EQ(errorOf(extra), "shard/bench.csv:3: expected 17 fields, got 18");
-  EXPECT_EQ(errorOf(header + "0,a,t1\n"), "shard/bench.csv:2: expected 17 fields, got 3");
+  EXPECT_EQ(errorOf(extra), "shard/bench.csv:3: expected 18 fields, got 19");
+  EXPECT_EQ(errorOf(header + "0,a,t1\n"), "shard/bench.csv:2: expected 18 fields, got 3");
   EXPECT_EQ(errorOf(header + second + "2,\"open,t1,cbf\n"),
             "shard/bench.csv:4: field 2: the quote opened here is never closed");
   EXPECT_EQ(errorOf(""), "shard/bench.csv: empty file (expected a bench.csv header)");

@@ -20,7 +20,8 @@ namespace {
 
 const std::vector<std::string> kColumns = {"job", "scenario", "target", "planner", "repeat", "goal_reached", "reason",
                                            "collisions", "collisions_while_moving", "time_to_goal_s", "path_length_m", "omega_sign_changes",
-                                           "max_abs_omega", "rms_omega_rate", "min_clearance_m", "min_h", "plan_time_ms"};
+                                           "max_abs_omega", "rms_omega_rate", "min_clearance_m", "min_h", "shortest_path_m",
+                                           "plan_time_ms"};
 
 std::string fmt(double v, int decimals) {
   if (!std::isfinite(v)) return "-";
@@ -33,26 +34,31 @@ double median(std::vector<double> v) { return percentile(std::move(v), 0.5); }
 
 // The summary of a group of rows (one table line).
 std::string summaryLine(const std::string& label, const std::vector<const studies::BenchRow*>& rows) {
-  int ok = 0, collisions = 0, whileMoving = 0;
-  std::vector<double> len, osc, rms, plan;
+  int ok = 0, collisions = 0, whileMoving = 0, exactNone = 0, reportedNone = 0;
+  std::vector<double> len, ratio, osc, rms, plan;
   double minClear = INFINITY;
   for (const auto* r : rows) {
     ok += r->goal_reached ? 1 : 0;
     collisions += r->collisions;
     whileMoving += r->collisions_while_moving;
     if (r->goal_reached) len.push_back(r->path_length_m);
+    if (r->goal_reached && r->shortest_path_m > 0) ratio.push_back(r->path_length_m / r->shortest_path_m);
+    exactNone += std::isnan(r->shortest_path_m) ? 1 : 0;
+    reportedNone += r->reason == "no_path" ? 1 : 0;
     osc.push_back(r->omega_sign_changes);
     rms.push_back(r->rms_omega_rate);
     plan.push_back(r->plan_time_ms);
     minClear = std::min(minClear, r->min_clearance_m);
   }
   return "| " + label + " | " + std::to_string(ok) + "/" + std::to_string(rows.size()) + " | " + std::to_string(collisions) +
-         " | " + std::to_string(whileMoving) + " | " + fmt(median(len), 2) + " | " + fmt(median(osc), 0) + " | " + fmt(median(rms), 2) + " | " + fmt(minClear, 3) +
+         " | " + std::to_string(whileMoving) + " | " + fmt(median(len), 2) + " | " + fmt(median(ratio), 3) + " | " +
+         fmt(percentile(ratio, 0.9), 3) + " | " + std::to_string(exactNone) + " / " + std::to_string(reportedNone) + " | " + fmt(median(osc), 0) + " | " + fmt(median(rms), 2) + " | " + fmt(minClear, 3) +
          " | " + fmt(median(plan), 2) + " | " + fmt(percentile(plan, 0.9), 2) + " |\n";
 }
 
 const char* kHeader =
-    " | success | collisions | collisions while moving | path length (m, median of successes) | omega sign changes (median) | "
+    " | success | collisions | collisions while moving | path length (m, median of successes) | "
+    "path / exact shortest (median of successes) | path / exact shortest (p90) | no path (exact / reported) | omega sign changes (median) | "
     "rms d omega/dt (rad/s^2, median) | min clearance (m) | plan time median (ms) | plan time p90 (ms) |\n";
 
 }  // namespace
@@ -69,7 +75,7 @@ std::string benchCsv(const std::vector<studies::BenchRow>& rows) {
   for (const auto& r : rows) {
     t.row().cell(double(r.job)).cell(r.scenario).cell(r.target).cell(r.planner).cell(double(r.repeat)).cell(r.goal_reached)
         .cell(r.reason).cell(double(r.collisions)).cell(double(r.collisions_while_moving)).cell(r.time_to_goal_s).cell(r.path_length_m).cell(double(r.omega_sign_changes))
-        .cell(r.max_abs_omega).cell(r.rms_omega_rate).cell(r.min_clearance_m).cell(r.min_h).cell(r.plan_time_ms);
+        .cell(r.max_abs_omega).cell(r.rms_omega_rate).cell(r.min_clearance_m).cell(r.min_h).cell(r.shortest_path_m).cell(r.plan_time_ms);
   }
   return t.str();
 }
@@ -90,7 +96,7 @@ std::vector<studies::BenchRow> parseBenchCsv(const std::string& text, const std:
     if (f.size() != kColumns.size())
       throw Error(where + "expected " + std::to_string(kColumns.size()) + " fields, got " + std::to_string(f.size()));
     auto number = [&](std::size_t i) {
-      if (f[i] == "nan") return std::nan("");
+      if (trim(f[i]) == "nan") return std::nan("");
       const auto v = parseDouble(f[i]);
       if (!v) throw Error(where + kColumns[i] + ": '" + f[i] + "' is not a number");
       return *v;
@@ -116,7 +122,8 @@ std::vector<studies::BenchRow> parseBenchCsv(const std::string& text, const std:
     r.rms_omega_rate = number(13);
     r.min_clearance_m = number(14);
     r.min_h = number(15);
-    r.plan_time_ms = number(16);
+    r.shortest_path_m = number(16);
+    r.plan_time_ms = number(17);
     rows.push_back(r);
   }
   return rows;
@@ -130,7 +137,7 @@ std::string benchMarkdown(const std::vector<studies::BenchRow>& rows) {
   }
   std::string md = "# lightnav bench\n\n" + std::to_string(rows.size()) + " runs over " + std::to_string(scenarios.size()) +
                    " scenario(s). Success: goal reached without collision. Plan time: wall clock of the global plan.\n\n";
-  md += "## Per planner\n\n| planner" + std::string(kHeader) + "|---|---|---|---|---|---|---|---|---|---|\n";
+  md += "## Per planner\n\n| planner" + std::string(kHeader) + "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& p : planners) {
     std::vector<const studies::BenchRow*> g;
     for (const auto& r : rows)
@@ -147,7 +154,7 @@ std::string benchMarkdown(const std::vector<studies::BenchRow>& rows) {
   }
   if (order.size() <= 60) {
     md += "\n## Per scenario, target and planner\n\n| scenario | target | planner" + std::string(kHeader) +
-          "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& k : order) md += summaryLine(k, groups[k]);
   }
   return md;

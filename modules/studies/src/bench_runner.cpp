@@ -1,6 +1,10 @@
 #include "lightnav/studies/bench_runner.h"
 
+#include <cmath>
+
 #include "lightnav/common/error.h"
+#include "lightnav/planning/scenario_problem.h"
+#include "lightnav/planning/shortest_path.h"
 
 namespace lightnav::studies {
 
@@ -25,7 +29,7 @@ std::vector<BenchJob> benchJobs(const std::vector<world::Scenario>& scenarios, c
   return jobs;
 }
 
-BenchRow benchRow(const BenchJob& job, const rig::RunResult& r) {
+BenchRow benchRow(const BenchJob& job, const world::Scenario& scenario, const rig::RunResult& r) {
   BenchRow b;
   b.job = job.index;
   b.scenario = r.scenario;
@@ -44,6 +48,10 @@ BenchRow benchRow(const BenchJob& job, const rig::RunResult& r) {
   b.min_clearance_m = r.min_clearance_m;
   b.min_h = r.min_h;
   b.plan_time_ms = r.plan_time_ms;
+  const world::Target* target = scenario.findTarget(job.target);
+  if (!target) throw Error(scenario.source + ": no target " + job.target);
+  const planning::ShortestPath exact = planning::shortestSrpPath(planning::problemFromScenario(scenario, *target));
+  b.shortest_path_m = exact.found() ? exact.length : std::nan("");
   return b;
 }
 

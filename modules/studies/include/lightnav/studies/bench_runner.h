@@ -29,6 +29,10 @@ struct BenchRow {
   double time_to_goal_s = 0, path_length_m = 0;
   int omega_sign_changes = 0;
   double max_abs_omega = 0, rms_omega_rate = 0, min_clearance_m = 0, min_h = 0;
+  // The exact shortest path from the start to the target around the SRP circles of the scenario's
+  // mapped static obstacles (planning/shortest_path.h), computed apart from every planner; NaN when
+  // there is none (m).
+  double shortest_path_m = 0;
   double plan_time_ms = 0;   // wall clock: the only field that differs between identical runs
 };
 
@@ -41,7 +45,7 @@ struct Shard {
   bool owns(const BenchJob& job) const { return int(job.index % std::size_t(count)) == index; }
 };
 
-BenchRow benchRow(const BenchJob& job, const rig::RunResult& r);
+BenchRow benchRow(const BenchJob& job, const world::Scenario& scenario, const rig::RunResult& r);
 
 // Runs one job (the scenario with [run] planner replaced by the job's planner).
 rig::RunResult runBenchJob(const world::Scenario& scenario, const BenchJob& job);
