@@ -97,3 +97,24 @@ TEST(RoomGenerator, ConstantDensityAndTooDenseIsAnError) {
   o.density = 0.5;
   EXPECT_THROW(generateRandomRoom(o, 1, 0), Error);
 }
+
+TEST(RoomGenerator, AJammedPlacementStartsOverAndRoomsPlacedAtOnceAreUnchanged) {
+  RoomGeneratorOptions o;
+  o.tables = 16;
+  o.density = 0.13;
+  RoomGeneratorOptions once = o;
+  once.placements = 1;
+  // Room 72 of seed 32000 jams at its first placement (its last tables find no place).
+  EXPECT_THROW(generateRandomRoom(once, 32000, 72), Error);
+  const Scenario s = generateRandomRoom(o, 32000, 72);
+  ASSERT_EQ(s.obstacles.size(), 16u);
+  EXPECT_TRUE(pathExists(s, 0.05));
+  for (std::size_t a = 0; a < s.obstacles.size(); ++a)
+    for (std::size_t b = a + 1; b < s.obstacles.size(); ++b) {
+      const auto& A = s.obstacles[a];
+      const auto& B = s.obstacles[b];
+      EXPECT_GE((A.center - B.center).norm(),
+                std::hypot(A.length / 2, A.width / 2) + std::hypot(B.length / 2, B.width / 2) + 2 * s.car.safe_radius + o.min_gap - 1e-9);
+    }
+  for (int i = 0; i < 72; ++i) EXPECT_EQ(scenarioToIni(generateRandomRoom(once, 32000, i)), scenarioToIni(generateRandomRoom(o, 32000, i))) << i;
+}

@@ -18,7 +18,8 @@ struct RoomGeneratorOptions {
   double min_gap = 0.4;           // free gap between safety circles, and to the walls' margin (m)
   double endpoint_margin = 0.3;   // start and goal keep this much beyond every safety circle (m)
   double min_start_goal = 0.5;    // start-goal distance at least this fraction of the room side
-  int max_attempts = 20000;       // placement attempts before giving up (a dense K cannot fit)
+  int max_attempts = 20000;       // attempts to place the tables, per placement
+  int placements = 20;            // placements from scratch before giving up (a dense K cannot fit)
 };
 
 // Room `index` of the sequence for `seed` (each room depends only on seed and index, so shards and
