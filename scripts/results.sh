@@ -78,6 +78,15 @@ if ((full)); then
   $L bench --random 100 --seed 202 --tables 16 --density 0.13 --planners cbf --out "$out/study_random_dense" 2>"$out/study_random_dense.log"
   py table "$tables/random-rooms-dense.md" bench-planners "$out/study_random_dense/bench.md"
 
+  step "1,000 random rooms held out from tuning (500 sparse, 500 dense) and tight rooms without a path"
+  $L bench --random 500 --seed 31000 --tables 9 --planners cbf --out "$out/study_heldout_sparse" 2>"$out/study_heldout_sparse.log"
+  py table "$tables/heldout-sparse.md" bench-planners "$out/study_heldout_sparse/bench.md"
+  $L bench --random 500 --seed 32000 --tables 16 --density 0.13 --planners cbf --out "$out/study_heldout_dense" 2>"$out/study_heldout_dense.log"
+  py table "$tables/heldout-dense.md" bench-planners "$out/study_heldout_dense/bench.md"
+  $L bench --random 200 --seed 33000 --tables 16 --density 0.13 --planners cbf --set car.safe_radius=0.5 \
+    --out "$out/study_tight" 2>"$out/study_tight.log"
+  py table "$tables/tight-rooms.md" no-path "$out/study_tight/bench.csv"
+
   step "scaling study"
   $B/scaling/scaling_study --rooms 5 --png "$out/scaling.png" >"$out/scaling.txt"
   py table "$tables/scaling.md" scaling "$out/scaling.txt"

@@ -212,7 +212,7 @@ def make_gbench_rows(spec, *files):
 
 
 PLANNING = [
-    ["cbf plan t0, active-set QP (default)", "BM_CbfPlan/active_set_t0", "ms", "includes the A* guide route"],
+    ["cbf plan t0, active-set QP (default)", "BM_CbfPlan/active_set_t0", "ms", "includes the guide route searches"],
     ["cbf plan t1, active-set QP", "BM_CbfPlan/active_set_t1", "ms", ""],
     ["cbf plan t2, active-set QP", "BM_CbfPlan/active_set_t2", "ms", ""],
     ["cbf plan t3, active-set QP", "BM_CbfPlan/active_set_t3", "ms", ""],
@@ -403,6 +403,25 @@ def make_movers(bench_csv):
                   "speeds (m/s) of the other runs"], rows)
 
 
+def make_no_path(bench_csv):
+    """bench_csv: a lightnav bench.csv: the runs by whether the exact shortest path around the SRP
+    circles exists (its shortest_path_m column) and by how the run ended."""
+    import csv
+    counts, reasons = {}, []
+    for r in csv.DictReader(open(bench_csv)):
+        exact = "none" if r["shortest_path_m"] == "nan" else "exists"
+        reason = r["reason"]
+        if reason not in reasons:
+            reasons.append(reason)
+        counts[(exact, reason)] = counts.get((exact, reason), 0) + 1
+    reasons.sort()
+    rows = []
+    for exact in ("exists", "none"):
+        row = [counts.get((exact, why), 0) for why in reasons]
+        rows.append([f"exact shortest path {exact}", sum(row)] + row)
+    return table(["rooms", "runs"] + [f"reason `{why}`" for why in reasons], rows)
+
+
 def make_reloc_study(*runs):
     """runs: LABEL=FILE of reloc_study's standard output."""
     rows = []
@@ -426,6 +445,7 @@ def make_reloc_study(*runs):
 MAKERS = {
     "bench-planners": make_bench_planners,
     "bench-targets": make_bench_targets,
+    "no-path": make_no_path,
     "scaling": make_scaling,
     "track": make_track,
     "vslam-loop": make_vslam_loop,

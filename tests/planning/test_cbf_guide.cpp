@@ -7,7 +7,10 @@
 #include "lightnav/planning/cbf/clf_cbf_qp.h"
 #include "lightnav/planning/grid_route.h"
 #include "lightnav/planning/planner_registry.h"
+#include "lightnav/planning/scenario_problem.h"
+#include "lightnav/planning/shortest_path.h"
 #include "lightnav/planning/srp.h"
+#include "lightnav/world/room_generator.h"
 
 using namespace lightnav;
 using namespace lightnav::planning;
@@ -98,4 +101,50 @@ TEST(CbfGuide, AGapTheBarrierRefusesIsBlockedAndAnEnclosedGoalIsNoPathAtOnce) {
   const PlanResult local = makePlanner("cbf", withGuide("none"))->plan(ring);
   EXPECT_NE(local.status, PlanStatus::NoPath);
   EXPECT_FALSE(local.reached());
+}
+
+TEST(CbfGuide, NoPathAgreesWithTheExactSearchOnTheEnforcedGeometryInTightRooms) {
+  // Dense random rooms for a car wider than the generator's (its 0.4 m gaps between SRP circles close
+  // or narrow below what the look-ahead barrier passes). On the enforced geometry (SRP circles and
+  // the walls' margin grown by the look-ahead inflation l) the exact search decides whether a way
+  // exists; the guide, searching a grid, may only miss gaps narrower than two of its cells.
+  world::RoomGeneratorOptions g;
+  g.tables = 16;
+  g.density = 0.13;
+  const CbfOptions o;
+  int agreeNone = 0, agreePath = 0, missedNarrow = 0;
+  for (int i = 0; i < 150; ++i) {
+    world::Scenario s = world::generateRandomRoom(g, 77, i);
+    s.car.safe_radius = 0.45;
+    PlanningProblem p = problemFromScenario(s, s.targets[0]);
+    const auto exactOn = [&](double grow) {
+      ShortestPathRequest r;
+      r.start = p.start.position();
+      r.goal = p.goal;
+      for (Circle c : srpCircles(p.obstacles, p.vehicle.safe_radius)) {
+        c.radius += grow;
+        r.circles.push_back(c);
+      }
+      r.room = p.room;
+      r.wall_margin = p.vehicle.safe_radius + grow;
+      return shortestPathAmongCircles(r);
+    };
+    const ShortestPath enforced = exactOn(o.lookahead);
+    if (enforced.status == ShortestPathStatus::StartBlocked || enforced.status == ShortestPathStatus::GoalBlocked) continue;
+    const bool noPath = ClfCbfController(o, p).noPath();
+    if (!enforced.found()) {
+      EXPECT_TRUE(noPath) << s.name << ": the guide found a way the exact search says does not exist";
+      ++agreeNone;
+    } else if (!noPath) {
+      ++agreePath;
+    } else {
+      // Refused although a way exists: only through a gap narrower than 0.1 m (two cells of the grid
+      // searched on this geometry) between the enforced circles.
+      EXPECT_FALSE(exactOn(o.lookahead + 0.5 * o.guide_resolution).found()) << s.name;
+      ++missedNarrow;
+    }
+  }
+  std::printf("no path on both: %d, a path on both: %d, refused through a gap under one cell: %d\n", agreeNone, agreePath, missedNarrow);
+  EXPECT_GT(agreeNone, 10);
+  EXPECT_GT(agreePath, 10);
 }

@@ -42,6 +42,7 @@ CbfOptions CbfOptions::load(const Config& config) {
   o.guide = s.choice("guide", o.guide, {"grid", "none"});
   o.guide_resolution = s.number("guide_resolution", o.guide_resolution, NumberRule::between(0.01, 1.0));
   o.guide_margin = s.number("guide_margin", o.guide_margin, NumberRule::between(0, 2));
+  o.guide_max_detour = s.number("guide_max_detour", o.guide_max_detour, NumberRule::between(1, 100));
   o.guide_lookahead = s.number("guide_lookahead", o.guide_lookahead, NumberRule::between(0.1, 10));
   o.guide_stall_time = s.number("guide_stall_time", o.guide_stall_time, NumberRule::between(0, 60));
   o.final_turn_gain = s.number("final_turn_gain", o.final_turn_gain, pos);

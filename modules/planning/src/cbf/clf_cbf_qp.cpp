@@ -70,9 +70,8 @@ std::optional<std::vector<Vec2>> ClfCbfController::searchRoute(const Vec2& from,
   req.room = problem_.room;
   req.free_radius = inflate;
   const double margins[3] = {o_.guide_margin, 0.5 * o_.guide_margin, 0.0};
-  for (int k = 0; k < 3; ++k) {
-    if (k > 0 && !(margins[k] < margins[k - 1])) continue;  // guide_margin = 0: one search
-    const double grow = inflate + margins[k];
+  const auto search = [&](double margin, double resolution) {
+    const double grow = inflate + margin;
     req.circles.clear();
     for (Circle c : index_.circles()) {
       c.radius += grow;
@@ -80,11 +79,29 @@ std::optional<std::vector<Vec2>> ClfCbfController::searchRoute(const Vec2& from,
     }
     req.circles.insert(req.circles.end(), blocked.begin(), blocked.end());
     req.wall_margin = problem_.vehicle.safe_radius + grow;
-    // On the enforced geometry itself a gap the barrier passes may be narrower than a cell.
-    req.resolution = margins[k] > 0 ? o_.guide_resolution : 0.5 * o_.guide_resolution;
-    if (auto route = gridRoute(req)) return route;
+    req.resolution = resolution;
+    return gridRoute(req);
+  };
+  // Every margin's route on guide_resolution cells: the widest is taken unless it detours by more
+  // than guide_max_detour times the shortest of them (then the next narrower one, and so on). No
+  // route is shorter than the straight line: a route within the detour of that needs no narrower
+  // search.
+  const double straight = (problem_.goal - from).norm();
+  std::optional<std::vector<Vec2>> routes[3];
+  double lengths[3] = {INFINITY, INFINITY, INFINITY}, shortest = INFINITY;
+  for (int k = 0; k < 3; ++k) {
+    if (k > 0 && !(margins[k] < margins[k - 1])) continue;  // guide_margin = 0: one search
+    routes[k] = search(margins[k], o_.guide_resolution);
+    if (!routes[k]) continue;
+    lengths[k] = polylineLength(*routes[k]);
+    shortest = std::min(shortest, lengths[k]);
+    if (lengths[k] <= o_.guide_max_detour * straight) break;
   }
-  return std::nullopt;
+  for (int k = 0; k < 3; ++k)
+    if (routes[k] && lengths[k] <= o_.guide_max_detour * shortest) return routes[k];
+  // None: on the enforced geometry itself a gap the barrier passes may be narrower than a cell, so
+  // the last search is on cells half as large.
+  return search(0.0, 0.5 * o_.guide_resolution);
 }
 
 bool ClfCbfController::rerouteAround(const Pose2& pose) {

@@ -54,6 +54,10 @@ struct CbfOptions {
   // itself (searched on cells half as large, so a gap the barrier passes is not lost between cell
   // centres) the goal has no path: the plan's status is no_path.
   double guide_margin = 0.1;      // preferred clearance of the route beyond the enforced circles (m)
+  // ...but not at any price: the route with more clearance is taken only when it is at most this
+  // many times as long as the shortest route of the three (in dense rooms the margin closes the
+  // gaps the barrier passes, and the margin route goes round the whole cluster).
+  double guide_max_detour = 1.05;
   double guide_lookahead = 1.0;   // distance of the sub-goal ahead along the route (m)
   // A stall: the route length left plus the turn still to make toward the sub-goal (at v_max /
   // omega_max metres per radian) has not shrunk by 2 cm for `guide_stall_time`. The controller then
