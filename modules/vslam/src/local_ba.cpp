@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>
+#include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
 
 #include <algorithm>
@@ -56,6 +57,63 @@ bool residual(const RgbdCamera& cam, const Eigen::Isometry3d& T, const Eigen::Ve
     if (Jx) *Jx = -Jproj * T.linear();
   }
   return true;
+}
+
+// Solves S x = rhs for the symmetric reduced camera system given by its lower 6x6 blocks (a >= b),
+// NaN where the factorisation fails. The fill-reducing order is found on the keyframes' block graph
+// (one node per keyframe, not six) and S is assembled in that order, upper triangle, straight into
+// compressed columns: the scalar ordering's copies of S (the larger part of a full BA's memory
+// over a long drive's map) are never made.
+Eigen::VectorXd solveBlockSparse(const std::map<std::pair<int, int>, Matrix6d>& blocks, const Eigen::VectorXd& rhs, int nP) {
+  using Permutation = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
+  Eigen::SparseMatrix<double> pattern(nP, nP);
+  {
+    std::vector<Eigen::Triplet<double>> t;
+    t.reserve(blocks.size());
+    for (const auto& entry : blocks) t.emplace_back(entry.first.first, entry.first.second, 1.0);
+    pattern.setFromTriplets(t.begin(), t.end());
+  }
+  Permutation inverse;
+  Eigen::AMDOrdering<int>()(pattern.selfadjointView<Eigen::Lower>(), inverse);
+  const Permutation order = inverse.inverse();  // block b goes to order.indices()[b]
+  const auto& to = order.indices();
+  // Per new block column: its blocks (new block row, the stored block, whether it is transposed).
+  struct Entry {
+    int row;
+    const Matrix6d* block;
+    bool transposed;
+  };
+  std::vector<std::vector<Entry>> columns(static_cast<std::size_t>(nP));
+  for (const auto& [rc, M] : blocks) {
+    const int a = to[rc.first], b = to[rc.second];
+    if (a <= b) columns[std::size_t(b)].push_back({a, &M, false});  // S'(a, b) = M
+    else columns[std::size_t(a)].push_back({b, &M, true});          // S'(b, a) = M'
+  }
+  const int n = 6 * nP;
+  Eigen::SparseMatrix<double> S(n, n);  // upper triangle
+  std::vector<int> counts(std::size_t(n), 0);
+  for (int bc = 0; bc < nP; ++bc) {
+    auto& col = columns[std::size_t(bc)];
+    std::sort(col.begin(), col.end(), [](const Entry& x, const Entry& y) { return x.row < y.row; });
+    for (int c = 0; c < 6; ++c)
+      for (const Entry& e : col) counts[std::size_t(6 * bc + c)] += e.row == bc ? c + 1 : 6;
+  }
+  S.reserve(counts);
+  for (int bc = 0; bc < nP; ++bc)
+    for (int c = 0; c < 6; ++c)
+      for (const Entry& e : columns[std::size_t(bc)])
+        for (int r = 0; r < (e.row == bc ? c + 1 : 6); ++r)
+          S.insert(6 * e.row + r, 6 * bc + c) = e.transposed ? (*e.block)(c, r) : (*e.block)(r, c);
+  S.makeCompressed();
+  columns.clear();
+  Eigen::VectorXd permuted(n);
+  for (int b = 0; b < nP; ++b) permuted.segment<6>(6 * to[b]) = rhs.segment<6>(6 * b);
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int>> ldlt(S);
+  if (ldlt.info() != Eigen::Success) return Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
+  const Eigen::VectorXd x = ldlt.solve(permuted);
+  Eigen::VectorXd out(n);
+  for (int b = 0; b < nP; ++b) out.segment<6>(6 * b) = x.segment<6>(6 * to[b]);
+  return out;
 }
 
 }  // namespace
@@ -190,17 +248,7 @@ void bundleAdjust(Map& map, const std::vector<int>& variable, const std::set<int
           if (dense) {
             dp = S.ldlt().solve(rhs);
           } else {
-            std::vector<Eigen::Triplet<double>> trip;
-            trip.reserve(blocks.size() * 36);
-            for (const auto& [rc, M] : blocks)
-              for (int r = 0; r < 6; ++r)
-                for (int c = 0; c < 6; ++c)
-                  if (rc.first != rc.second || r >= c) trip.emplace_back(6 * rc.first + r, 6 * rc.second + c, M(r, c));
-            Eigen::SparseMatrix<double> Ssp(6 * nP, 6 * nP);
-            Ssp.setFromTriplets(trip.begin(), trip.end());
-            const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt(Ssp);
-            if (ldlt.info() == Eigen::Success) dp = ldlt.solve(rhs);
-            else dp = Eigen::VectorXd::Constant(6 * nP, std::numeric_limits<double>::quiet_NaN());
+            dp = solveBlockSparse(blocks, rhs, nP);
           }
           if (!dp.allFinite()) {
             lambda *= 10;
