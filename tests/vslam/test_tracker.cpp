@@ -17,6 +17,7 @@
 #include "tum_data.h"
 #include "lightnav/common/error.h"
 #include "lightnav/common/random.h"
+#include "lightnav/vslam/atlas.h"
 #include "lightnav/vslam/frame_pipeline.h"
 #include "lightnav/vslam/mrpt_pose.h"
 #include "lightnav/vslam/tracker.h"
@@ -342,4 +343,20 @@ TEST(TrackerTum, Fr1RpyOnTheFramePipelineAsOnOneThread) {
   }
   expectSameTracking(a, b);
   EXPECT_EQ(b.size(), n);
+}
+
+TEST(Tracker, AReleasedAtlasIsTheMapAndTheTrackerTracksNoMore) {
+  Tracker t(camera(), TrackerOptions{}, 1);
+  const cv::Mat img = texture(4);
+  double time = 0;
+  for (int i = 0; i < 4; ++i) ASSERT_EQ(t.track(frameOf(img, time += 0.033)).state, TrackingState::Ok);
+  const Atlas copied = t.atlas();
+  const Atlas moved = t.releaseAtlas();
+  EXPECT_EQ(moved.keyframeCount(), copied.keyframeCount());
+  EXPECT_EQ(moved.pointCount(), copied.pointCount());
+  EXPECT_GT(moved.pointCount(), 500u);
+  EXPECT_EQ(moved.reprojectionCost(), copied.reprojectionCost());
+  EXPECT_EQ(t.stats().map_points, 0u);
+  EXPECT_THROW(t.track(frameOf(img, time += 0.033)), Error);
+  EXPECT_THROW(t.keyframePose(0), Error);
 }

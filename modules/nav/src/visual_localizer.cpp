@@ -52,6 +52,7 @@ VisualLocalizer::VisualLocalizer(const world::Scenario& scenario, const render::
 VisualLocalizer::~VisualLocalizer() = default;
 
 vslam::Atlas VisualLocalizer::atlas() const { return impl_->tracker.atlas(); }
+vslam::Atlas VisualLocalizer::releaseAtlas() { return impl_->tracker.releaseAtlas(); }
 std::size_t VisualLocalizer::loopDetections() const { return impl_->tracker.stats().loops_detected; }
 std::size_t VisualLocalizer::loopClosures() const { return impl_->tracker.stats().loop_closures; }
 

@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "lightnav/common/error.h"
 #include "lightnav/common/thread_count.h"
 #include "lightnav/render/frame_faults.h"
 #include "lightnav/render/renderer.h"
@@ -57,6 +58,11 @@ SimulatedRig::SimulatedRig(const world::Scenario& s, bool camera, bool localize,
 nav::RobotInterface& SimulatedRig::robot() {
   if (stop_checked_) return *stop_checked_;
   return localized_ ? static_cast<nav::RobotInterface&>(*localized_) : car_;
+}
+
+vslam::Atlas SimulatedRig::releaseAtlas() {
+  if (!localizer_) throw Error("rig: a drive without camera localisation has no atlas");
+  return localizer_->releaseAtlas();
 }
 
 double SimulatedRig::trackerAteRmse() const {

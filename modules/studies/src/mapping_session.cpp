@@ -74,7 +74,8 @@ MappingDriveResult MappingSession::finish() {
   r_.loops_detected = localizer.loopDetections();
   r_.loop_closures = localizer.loopClosures();
   r_.loops = localizer.loopEvents();
-  auto atlas = std::make_shared<vslam::Atlas>(localizer.atlas());
+  // The tracker is done: its map is moved into the atlas, not copied (half the drive's memory).
+  auto atlas = std::make_shared<vslam::Atlas>(rig_.releaseAtlas());
   const vslam::TrackerOptions trackerOptions = vslam::TrackerOptions::load(s_.config);
   if (trackerOptions.loop.revisit_pass) {
     const vslam::RevisitReport rv = atlas->closeRevisits(trackerOptions, s_.seed);

@@ -22,20 +22,49 @@ struct Atlas::Impl {
 
 namespace detail {
 
+namespace {
+
+// Keeps the good points of `m` (its keyframes and points already copied or moved in), renumbered.
+void dropBadPoints(Map& m) {
+  std::vector<int> newId(m.points.size(), -1);
+  std::size_t kept = 0;
+  for (std::size_t p = 0; p < m.points.size(); ++p) {
+    if (m.points[p].bad) continue;
+    newId[p] = int(kept);
+    MapPoint& mp = m.points[p];
+    mp.matched_in_frame = -1;
+    mp.local_map_frame = -1;
+    if (kept != p) m.points[kept] = std::move(mp);
+    ++kept;
+  }
+  m.points.resize(kept);
+  m.points.shrink_to_fit();
+  for (KeyFrame& k : m.keyframes)
+    for (int& p : k.points) p = p >= 0 ? newId[std::size_t(p)] : -1;
+}
+
+}  // namespace
+
 Map compactMap(const Map& in) {
   Map m;
   m.keyframes = in.keyframes;
-  std::vector<int> newId(in.points.size(), -1);
-  for (std::size_t p = 0; p < in.points.size(); ++p) {
-    if (in.points[p].bad) continue;
-    newId[p] = int(m.points.size());
-    MapPoint mp = in.points[p];
-    mp.matched_in_frame = -1;
-    mp.local_map_frame = -1;
-    m.points.push_back(std::move(mp));
+  m.points.reserve(in.points.size());
+  for (const MapPoint& p : in.points) {
+    if (p.bad) {
+      m.points.emplace_back().bad = true;  // an empty placeholder, dropped below: bad points are not copied
+      continue;
+    }
+    m.points.push_back(p);
   }
-  for (KeyFrame& k : m.keyframes)
-    for (int& p : k.points) p = p >= 0 ? newId[std::size_t(p)] : -1;
+  dropBadPoints(m);
+  return m;
+}
+
+Map compactMap(Map&& in) {
+  Map m;
+  m.keyframes = std::move(in.keyframes);
+  m.points = std::move(in.points);
+  dropBadPoints(m);
   return m;
 }
 

@@ -23,6 +23,7 @@ struct AtlasData {
 // A copy of `map` without its bad points (ids renumbered in keyframes and observations) and with
 // the tracker's per-frame scratch reset.
 Map compactMap(const Map& map);
+Map compactMap(Map&& map);  // the same, moving keyframes and points out of `map`
 
 // Access to an Atlas's data for the tracker and the file format.
 struct AtlasAccess {

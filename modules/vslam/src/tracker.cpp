@@ -218,15 +218,21 @@ Tracker::Tracker(Tracker&&) noexcept = default;
 Tracker& Tracker::operator=(Tracker&&) noexcept = default;
 
 FrameResult Tracker::track(const RgbdInput& frame) {
+  impl_->checkNotReleased();
   const auto t0 = Impl::Clock::now();
   return impl_->track(frame, impl_->extractor.extract(frame), t0);  // extract throws only for a size mismatch
 }
 
 FrameResult Tracker::track(const PreparedFrame& frame) {
+  impl_->checkNotReleased();
   impl_->checkPrepared(frame);
   // The extraction ran elsewhere; its time counts as if it had run here, as in track(RgbdInput).
   const auto extraction = std::chrono::duration_cast<Impl::Clock::duration>(std::chrono::duration<double, std::milli>(frame.extract_ms));
   return impl_->track(frame.input, frame.features, Impl::Clock::now() - extraction);
+}
+
+void Tracker::Impl::checkNotReleased() const {
+  if (released) throw Error("tracker: its map was handed over as an atlas (releaseAtlas); it tracks no more frames");
 }
 
 void Tracker::Impl::checkPrepared(const PreparedFrame& frame) const {
@@ -262,6 +268,18 @@ Atlas Tracker::atlas() const {
   d.levels = impl_->opt.extractor.levels;
   d.scale = impl_->opt.extractor.scale;
   d.map = detail::compactMap(impl_->map);
+  return detail::AtlasAccess::make(std::move(d));
+}
+Atlas Tracker::releaseAtlas() {
+  detail::AtlasData d;
+  d.camera = impl_->cam;
+  d.levels = impl_->opt.extractor.levels;
+  d.scale = impl_->opt.extractor.scale;
+  d.map = detail::compactMap(std::move(impl_->map));
+  impl_->map = detail::Map();
+  impl_->last = detail::Frame();
+  impl_->reloc.reset();  // its keyframe database describes the map that is gone
+  impl_->released = true;
   return detail::AtlasAccess::make(std::move(d));
 }
 const TrackerOptions& Tracker::options() const { return impl_->opt; }

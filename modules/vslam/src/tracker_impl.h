@@ -107,6 +107,7 @@ struct Tracker::Impl {
   // idf then describe the whole map, not only its first keyframes).
   detail::LoopCloser loopCloser;
   std::size_t indexBuildAt = 0;
+  bool released = false;  // the map was moved out (Tracker::releaseAtlas)
 
   Impl(const RgbdCamera& c, const TrackerOptions& o);
   static std::vector<double> levelInvSigma2(const FeatureExtractor& e, const TrackerOptions& o);
@@ -117,6 +118,7 @@ struct Tracker::Impl {
   detail::Frame frameOf(const RgbdInput& in, FeatureSet features, long fid, FrameResult& res) const;
   // Throws if a prepared frame's features were not extracted on this tracker's camera and grid.
   void checkPrepared(const PreparedFrame& frame) const;
+  void checkNotReleased() const;
   FrameResult trackedFrame(detail::Frame& cur, FrameResult& res, Clock::time_point t0);
   // T_cw is farther from `reference` than motion over dt seconds explains (max_jump_rate*).
   bool fartherThanMotion(const Eigen::Isometry3d& T_cw, const Eigen::Isometry3d& reference, double dt) const;

@@ -68,6 +68,8 @@ class VisualLocalizer {
   const std::vector<LoopEvent>& loopEvents() const { return loop_events_; }
   // The tracker's map so far as an atlas.
   vslam::Atlas atlas() const;
+  // The same, moved out of the tracker (vslam::Tracker::releaseAtlas): no frame is tracked after it.
+  vslam::Atlas releaseAtlas();
   // estimates() with each tracked frame's poses re-derived from its keyframe anchor in `atlas` (this
   // tracker's map, e.g. after loop corrections and a full BA): T_wc = the keyframe's pose there times
   // the frame's pose relative to it when it was tracked. Lost frames stay as they were.

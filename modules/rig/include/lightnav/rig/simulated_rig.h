@@ -39,6 +39,9 @@ class SimulatedRig {
   SimulatedCar& car() { return car_; }
   nav::LocalizedRobot* localized() { return localized_.get(); }
   const nav::VisualLocalizer* localizer() const { return localizer_.get(); }
+  // The tracker's map, moved out of it (nav::VisualLocalizer::releaseAtlas), after
+  // localized()->finish(): the drive tracks no more frames. Throws lightnav::Error without a localizer.
+  vslam::Atlas releaseAtlas();
   double minClearance() const { return min_clearance_; }
   // The smallest sim::Simulator::timeToCollision() over the start and every physics step (s).
   double minTimeToCollision() const { return min_time_to_collision_; }

@@ -122,6 +122,10 @@ class Tracker {
   TrackerStats stats() const;
   // The current map as an atlas (keyframes, good points, covisibility; camera and pyramid).
   Atlas atlas() const;
+  // The same, with the map moved out instead of copied (a long drive's map is hundreds of MB): the
+  // tracker is done after it. track() then throws lightnav::Error, keyframePose() knows no keyframe,
+  // and stats() counts no map points.
+  Atlas releaseAtlas();
   bool relocalizing() const;              // the next frame will be relocalised in the atlas
   // The current T_wc of keyframe `id` (FrameResult::reference_keyframe); throws lightnav::Error for
   // an id the map does not have.
