@@ -93,6 +93,34 @@ TEST(DepthStopCheck, WhatComesTooCloseToSeeIsStillThereButWhatTheViewShowsGoneIs
   EXPECT_EQ(second.freeDistance({0, 0, 0}, 0.5, 0.0), kInf);
 }
 
+TEST(DepthStopCheck, ATurnInPlaceKeepsOnePointPerCellAndTheSameFreeDistances) {
+  // A full turn in place, a frame per degree, inside a rough round wall about 1.12 m from the car's
+  // centre (each pixel's depth a few millimetres off, as a real surface's): every frame sees a part
+  // of it, and what the turn left behind stays (30 s memory).
+  DepthStopOptions fine;
+  fine.point_cell = 0.0001;
+  DepthStopCheck cells(kLength, kWidth, DepthStopOptions{}), dense(kLength, kWidth, fine);
+  for (int k = 0; k < 360; ++k) {
+    render::RgbdFrame f = frameWithWall(1.0, 10.0, k / 15.0);
+    for (std::size_t i = 0; i < f.depth_mm.size(); ++i) f.depth_mm[i] = std::uint16_t(f.depth_mm[i] + (i * 7 + std::size_t(k) * 3) % 9 - 4);
+    const Pose2 odometry{0, 0, k * kPi / 180};
+    cells.addFrame(f, odometry);
+    dense.addFrame(f, odometry);
+  }
+  // The wall's band of about 7 m x 1 cm is some 400 cells of 2 cm; every pixel's own point is many
+  // times that.
+  std::printf("kept points: %zu in 2 cm cells, %zu in 0.1 mm cells\n", cells.keptPoints(), dense.keptPoints());
+  EXPECT_LT(cells.keptPoints(), 1000u);
+  EXPECT_GT(dense.keptPoints(), 10 * cells.keptPoints());
+  // Whichever way the car drives off, the wall is met as far away as with every point kept, to
+  // within a cell's diagonal.
+  for (int k = 0; k < 12; ++k)
+    for (const double omega : {0.0, 0.2, -0.3}) {
+      const Pose2 at{0, 0, k * kPi / 6};
+      EXPECT_NEAR(cells.freeDistance(at, 0.5, omega), dense.freeDistance(at, 0.5, omega), 0.02 * std::sqrt(2.0)) << k << " " << omega;
+    }
+}
+
 // A car that records what it was sent.
 struct RecordingCar : RobotInterface {
   double v = -1, omega = -1;
@@ -122,6 +150,8 @@ TEST(DepthStopOptions, AreReadAndValidated) {
   EXPECT_FALSE(o.enabled);
   EXPECT_DOUBLE_EQ(o.margin, 0.1);
   EXPECT_DOUBLE_EQ(o.memory, 5.0);
+  EXPECT_DOUBLE_EQ(o.point_cell, 0.02);
+  EXPECT_THROW(DepthStopOptions::load(Config::fromText("[stop_check]\npoint_cell = 0\n", "test.ini")), Error);
   EXPECT_THROW(DepthStopOptions::load(Config::fromText("[stop_check]\nz_min = 0.6\n", "test.ini")), Error);
   EXPECT_THROW(DepthStopOptions::load(Config::fromText("[stop_check]\nbrake = 2\n", "test.ini")), Error);
 }

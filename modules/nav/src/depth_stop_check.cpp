@@ -82,6 +82,22 @@ void DepthStopCheck::addFrame(const render::RgbdFrame& frame, const Pose2& odome
       seen_.push_back({{odometry.x + cs * px - sn * py, odometry.y + sn * px + cs * py}, frame.timestamp});
     }
   }
+  keepOnePerCell();
+}
+
+void DepthStopCheck::keepOnePerCell() {
+  // In the order kept (older first, this frame's last), a point whose cell holds one already
+  // replaces it: the newest point per cell stays, and the order does not depend on the hash.
+  cell_slot_.clear();
+  std::size_t kept = 0;
+  const double inv = 1.0 / options_.point_cell;
+  for (std::size_t i = 0; i < seen_.size(); ++i) {
+    const auto cx = std::int64_t(std::floor(seen_[i].p.x * inv)), cy = std::int64_t(std::floor(seen_[i].p.y * inv));
+    const std::uint64_t key = (std::uint64_t(cx) << 32) ^ (std::uint64_t(cy) & 0xffffffffu);
+    const auto [slot, added] = cell_slot_.try_emplace(key, kept);
+    seen_[added ? kept++ : slot->second] = seen_[i];
+  }
+  seen_.resize(kept);
 }
 
 double DepthStopCheck::freeDistance(const Pose2& odometry, double v, double omega) const {

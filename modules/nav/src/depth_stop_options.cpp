@@ -19,6 +19,7 @@ DepthStopOptions DepthStopOptions::load(const Config& config) {
   o.memory = s.number("memory", o.memory, NumberRule::between(0.0, 60.0));
   o.min_depth = s.number("min_depth", o.min_depth, NumberRule::between(0.0, 5.0));
   o.pixel_stride = int(s.integer("pixel_stride", o.pixel_stride, 1, 64));
+  o.point_cell = s.number("point_cell", o.point_cell, NumberRule::between(0.001, 0.2));
   s.rejectUnreadKeys();
   return o;
 }

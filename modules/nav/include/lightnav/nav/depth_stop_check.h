@@ -8,6 +8,8 @@
 // A forward speed command is capped to what stops the car short of the nearest such point on the arc
 // it is driving (braking at `deceleration` after `latency`), so the car halts before contact whatever
 // the band planned. Turning in place and standing are never capped.
+#include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "lightnav/common/config.h"
@@ -30,6 +32,10 @@ struct DepthStopOptions {
   double memory = 30.0;
   double min_depth = 0.2;       // the depth camera's minimum range (m): nearer, a frame sees nothing
   int pixel_stride = 4;         // every n-th depth pixel in both image directions
+  // One point is kept per square cell of this side (the newest seen there, at its own position), so
+  // what the camera sees again and again (a wall beside the car while it turns) is kept once:
+  // without it a turn in place kept over a million points, each checked every cycle (m).
+  double point_cell = 0.02;
 
   // Reads and validates [stop_check] (docs/scenario-format.md); unknown keys and out-of-range values
   // are Errors naming [stop_check] KEY.
@@ -51,6 +57,7 @@ class DepthStopCheck {
   // in the way, when v <= 0 or when disabled.
   double cappedSpeed(const Pose2& odometry, double v, double omega) const;
   bool enabled() const { return options_.enabled; }
+  std::size_t keptPoints() const { return seen_.size(); }
 
  private:
   double half_length_, half_width_;
@@ -59,7 +66,9 @@ class DepthStopCheck {
     Vec2 p;    // at an obstacle height, in the odometry frame
     double t;  // the time of the frame that saw it (s)
   };
-  std::vector<Seen> seen_;
+  std::vector<Seen> seen_;                              // at most one per point_cell square
+  std::unordered_map<std::uint64_t, std::size_t> cell_slot_;  // keepOnePerCell's scratch: cell -> index in seen_
+  void keepOnePerCell();
 };
 
 }  // namespace lightnav::nav
