@@ -57,6 +57,23 @@ TEST(TebRun, TheDepthStopCheckHaltsTheCarBeforeABoxTheBandDoesNotSee) {
   EXPECT_GT(std::stoi(on["stop_check_cycles"]), 0);
 }
 
+// Two generated rooms whose cars start facing a wall with their goals behind them. Room 3 (0.95 m
+// from the wall): before the band kept clear of the walls, it ran into the corner, where the depth
+// stop check held the car until the run ended in a deadlock. Room 81 (1.16 m): the first band must
+// turn the car round and Ipopt did not finish it in its 100 iterations; every cycle began again
+// from the same pose and failed the same way. Without a band the car now turns in place toward the
+// reference.
+TEST(TebRun, ACarStartedFacingAWallTurnsOutOfTheCorner) {
+  const std::string dir = scratchDir("teb_corner");
+  ASSERT_EQ(runLightnav("generate --random 82 --seed 31000 --out " + dir + "/rooms").exit_code, 0);
+  for (const char* room : {"random_31000_3", "random_31000_81"}) {
+    auto m = run(dir + "/rooms/" + room + ".ini --local-planner teb", dir + "/" + room, 0);
+    EXPECT_EQ(m["reason"], "goal") << room;
+    EXPECT_EQ(m["collisions"], "0") << room;
+    EXPECT_GT(std::stod(m["min_clearance_m"]), 0.05) << room;
+  }
+}
+
 TEST(TebRun, PassesAShuttlingBox) {
   const std::string dir = scratchDir("teb_moving");
   // The box crosses the reference as the car comes: without a local planner they collide.

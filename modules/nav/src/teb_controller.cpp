@@ -19,6 +19,10 @@ constexpr double kMaxWindow = 6.0;
 constexpr double kStartMargin = 0.02;
 // A plan ending closer than this to the goal (m) ends at the goal; farther, the goal is appended.
 constexpr double kGoalJoin = 0.01;
+// Without a band the car turns in place toward the reference when its first point this far ahead
+// (m) lies more than kTurnToReference (rad) off the car's heading; otherwise it stops.
+constexpr double kReferenceAhead = 0.3;
+constexpr double kTurnToReference = 0.8;
 
 // A mapped obstacle as discs of radius spacing/2 centred along its outline at most `spacing` apart:
 // every point of the outline is inside a disc, so keeping a clearance c from the discs keeps c from
@@ -38,6 +42,23 @@ void appendOutlineDiscs(const planning::MapObstacle& o, double spacing, std::vec
   }
 }
 
+// The room's walls for the band: discs of radius kWallDisc just behind each wall's face, `spacing`
+// apart along it. Between two discs their boundary lies behind the face by at most
+// kWallDisc - sqrt(kWallDisc^2 - spacing^2 / 4) (1 cm at the default 0.2 m spacing): the band keeps
+// its clearance from the walls as from a mapped outline. Without them a band could end in a wall (a
+// car started facing a corner drove into it and waited there on the depth stop check).
+constexpr double kWallDisc = 0.5;  // (m)
+void appendWallDiscs(const planning::RoomBounds& room, double spacing, std::vector<Circle>& out) {
+  const auto along = [&](const Vec2& a, const Vec2& b, const Vec2& outward) {
+    const int pieces = std::max(1, int(std::ceil((b - a).norm() / spacing)));
+    for (int k = 0; k <= pieces; ++k) out.push_back({a + (b - a) * (double(k) / pieces) + outward * kWallDisc, kWallDisc});
+  };
+  along({room.min_x, room.min_y}, {room.max_x, room.min_y}, {0, -1});
+  along({room.max_x, room.min_y}, {room.max_x, room.max_y}, {1, 0});
+  along({room.max_x, room.max_y}, {room.min_x, room.max_y}, {0, 1});
+  along({room.min_x, room.max_y}, {room.min_x, room.min_y}, {-1, 0});
+}
+
 // True when `p` is within `clearance` of some obstacle's boundary.
 bool withinClearance(const Vec2& p, const std::vector<local::LocalObstacle>& obstacles, double clearance) {
   for (const local::LocalObstacle& o : obstacles)
@@ -54,6 +75,7 @@ TebController::TebController(const planning::PlanningProblem& problem, const pla
       teb_(std::make_unique<local::TebPlanner>(options.teb)) {
   setReference(plan, problem.start);
   for (const planning::MapObstacle& o : problem.obstacles) appendOutlineDiscs(o, options.mapped_outline_spacing, mapped_);
+  appendWallDiscs(problem.room, options.mapped_outline_spacing, mapped_);
 }
 
 void TebController::setReference(const planning::PlanResult& plan, const Pose2& from) {
@@ -169,12 +191,24 @@ planning::ControlOutput TebController::compute(const planning::ControlInput& in)
     return *atGoal;
   }
   replanIfBlocked(in);
-  last_ = teb_->plan(localProblem(in));
+  const local::LocalProblem lp = localProblem(in);
+  last_ = teb_->plan(lp);
   if (!last_.ok()) {
-    // Stop, and start the next cycle from a fresh band: a warm start from a band that could not be
-    // made feasible tends to fail the same way again.
+    // Start the next cycle from a fresh band: a warm start from a band that could not be made
+    // feasible tends to fail the same way again. Meanwhile stop, or turn in place toward the
+    // reference where it lies well to one side: a band that must begin by turning round (a car
+    // started facing a wall, its way behind it) can be one Ipopt does not finish, and from the same
+    // pose the next cycle would fail the same way. A turn in place sweeps only the car's own safe
+    // disc, which nothing enters while the car is clear.
     ++infeasible_;
     teb_->reset();
+    for (const Pose2& r : lp.reference) {
+      const Vec2 d = r.position() - in.pose.position();
+      if (d.norm() < kReferenceAhead) continue;
+      const double off = wrapToPi(std::atan2(d.y, d.x) - in.pose.theta);
+      if (std::abs(off) > kTurnToReference) return {0.0, std::copysign(0.5 * problem_.vehicle.omega_max, off), true};
+      break;
+    }
     return {0.0, 0.0, true};
   }
   return {last_.v, last_.omega, false};
