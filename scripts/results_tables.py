@@ -120,7 +120,7 @@ def make_mapping(*runs):
     """runs: LABEL=DIR of lightnav map outputs."""
     rows = []
     for r in runs:
-        label, d = r.split("=", 1)
+        label, d = r.rsplit("=", 1)  # a label may hold "=", a path does not
         m = load(os.path.join(d, "metrics.json"))
         g = lambda k, f="{:.3f}": "n/a" if m.get(k) is None else f.format(m[k])
         how = (f"explored, {m['goals_reached'] + m['goals_given_up']} goals ({m['exploration_end']})"
