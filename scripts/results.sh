@@ -198,6 +198,16 @@ if ((full)); then
   py table "$tables/reloc-study.md" reloc-study "100 random free poses, seed 7 (default)=$out/reloc_study-7.txt" \
     "another 100, seed 11=$out/reloc_study-11.txt"
 
+  step "TEB on 200 of the held-out sparse rooms, truth and vslam (the scenario's map)"
+  for loc in truth vslam; do
+    $L bench --random 200 --seed 31000 --tables 9 --planners cbf --set run.local_planner=teb --set run.localization=$loc \
+      --out "$out/teb-rooms-$loc" 2>"$out/teb-rooms-$loc.log"
+    py table "$tables/teb-rooms-$loc.md" bench-planners "$out/teb-rooms-$loc/bench.md"
+  done
+  $L bench --random 200 --seed 34000 --tables 9 --planners cbf --set run.local_planner=teb --set run.localization=truth \
+    --out "$out/teb-rooms-truth-34000" 2>"$out/teb-rooms-truth-34000.log"
+  py table "$tables/teb-rooms-truth-34000.md" bench-planners "$out/teb-rooms-truth-34000/bench.md"
+
   step "moving obstacles: three scenarios x seven mover speeds x three seeds, TEB, truth and vslam"
   for loc in truth vslam; do
     $L bench scenarios/paper_room_{side,crossing,walkers}.ini --planners cbf --targets t2 \
