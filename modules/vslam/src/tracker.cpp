@@ -262,25 +262,22 @@ Eigen::Isometry3d Tracker::keyframePose(int id) const {
     throw Error("tracker: no keyframe " + std::to_string(id) + " (the map has " + std::to_string(kfs.size()) + ")");
   return kfs[std::size_t(id)].T_cw.inverse();
 }
-Atlas Tracker::atlas() const {
+Atlas Tracker::Impl::atlasOf(detail::Map compacted) const {
   detail::AtlasData d;
-  d.camera = impl_->cam;
-  d.levels = impl_->opt.extractor.levels;
-  d.scale = impl_->opt.extractor.scale;
-  d.map = detail::compactMap(impl_->map);
+  d.camera = cam;
+  d.levels = opt.extractor.levels;
+  d.scale = opt.extractor.scale;
+  d.map = std::move(compacted);
   return detail::AtlasAccess::make(std::move(d));
 }
+Atlas Tracker::atlas() const { return impl_->atlasOf(detail::compactMap(impl_->map)); }
 Atlas Tracker::releaseAtlas() {
-  detail::AtlasData d;
-  d.camera = impl_->cam;
-  d.levels = impl_->opt.extractor.levels;
-  d.scale = impl_->opt.extractor.scale;
-  d.map = detail::compactMap(std::move(impl_->map));
+  Atlas a = impl_->atlasOf(detail::compactMap(std::move(impl_->map)));
   impl_->map = detail::Map();
   impl_->last = detail::Frame();
   impl_->reloc.reset();  // its keyframe database describes the map that is gone
   impl_->released = true;
-  return detail::AtlasAccess::make(std::move(d));
+  return a;
 }
 const TrackerOptions& Tracker::options() const { return impl_->opt; }
 

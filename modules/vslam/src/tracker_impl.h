@@ -119,6 +119,8 @@ struct Tracker::Impl {
   // Throws if a prepared frame's features were not extracted on this tracker's camera and grid.
   void checkPrepared(const PreparedFrame& frame) const;
   void checkNotReleased() const;
+  // An atlas of this tracker's camera and pyramid holding `compacted` (detail::compactMap's).
+  Atlas atlasOf(detail::Map compacted) const;
   FrameResult trackedFrame(detail::Frame& cur, FrameResult& res, Clock::time_point t0);
   // T_cw is farther from `reference` than motion over dt seconds explains (max_jump_rate*).
   bool fartherThanMotion(const Eigen::Isometry3d& T_cw, const Eigen::Isometry3d& reference, double dt) const;
