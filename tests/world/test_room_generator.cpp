@@ -49,6 +49,18 @@ bool pathExists(const Scenario& s, double res) {
   return false;
 }
 
+// Every two tables' SRP safety circles (half-diagonal + r_s) are at least `gap` apart.
+void expectCirclesKeepTheirGap(const Scenario& s, double gap) {
+  for (std::size_t a = 0; a < s.obstacles.size(); ++a)
+    for (std::size_t b = a + 1; b < s.obstacles.size(); ++b) {
+      const auto& A = s.obstacles[a];
+      const auto& B = s.obstacles[b];
+      const double ra = std::hypot(A.length / 2, A.width / 2) + s.car.safe_radius;
+      const double rb = std::hypot(B.length / 2, B.width / 2) + s.car.safe_radius;
+      EXPECT_GE((A.center - B.center).norm(), ra + rb + gap - 1e-9) << s.name;
+    }
+}
+
 }  // namespace
 
 TEST(RoomGenerator, ThousandRoomsAreValidAndRoundTrip) {
@@ -70,14 +82,7 @@ TEST(RoomGenerator, APathAlwaysExistsAndCirclesKeepTheirGap) {
   for (int i = 0; i < 200; ++i) {
     const Scenario s = generateRandomRoom(o, 7, i);
     EXPECT_TRUE(pathExists(s, 0.05)) << s.name;
-    for (std::size_t a = 0; a < s.obstacles.size(); ++a)
-      for (std::size_t b = a + 1; b < s.obstacles.size(); ++b) {
-        const auto& A = s.obstacles[a];
-        const auto& B = s.obstacles[b];
-        const double ra = std::hypot(A.length / 2, A.width / 2) + s.car.safe_radius;
-        const double rb = std::hypot(B.length / 2, B.width / 2) + s.car.safe_radius;
-        EXPECT_GE((A.center - B.center).norm(), ra + rb + o.min_gap - 1e-9) << s.name;
-      }
+    expectCirclesKeepTheirGap(s, o.min_gap);
   }
 }
 
@@ -109,12 +114,6 @@ TEST(RoomGenerator, AJammedPlacementStartsOverAndRoomsPlacedAtOnceAreUnchanged) 
   const Scenario s = generateRandomRoom(o, 32000, 72);
   ASSERT_EQ(s.obstacles.size(), 16u);
   EXPECT_TRUE(pathExists(s, 0.05));
-  for (std::size_t a = 0; a < s.obstacles.size(); ++a)
-    for (std::size_t b = a + 1; b < s.obstacles.size(); ++b) {
-      const auto& A = s.obstacles[a];
-      const auto& B = s.obstacles[b];
-      EXPECT_GE((A.center - B.center).norm(),
-                std::hypot(A.length / 2, A.width / 2) + std::hypot(B.length / 2, B.width / 2) + 2 * s.car.safe_radius + o.min_gap - 1e-9);
-    }
+  expectCirclesKeepTheirGap(s, o.min_gap);
   for (int i = 0; i < 72; ++i) EXPECT_EQ(scenarioToIni(generateRandomRoom(once, 32000, i)), scenarioToIni(generateRandomRoom(o, 32000, i))) << i;
 }
