@@ -19,6 +19,33 @@ struct SafetyDisc {
   double r;
 };
 
+// One placement: tables drawn one after another from `rng`, each kept where its SRP safety circle
+// keeps min_gap from the walls' r_s margin and from every circle kept before, until the room holds
+// o.tables or max_attempts draws are used up. Appends to `tables` and `discs`; true if the room is full.
+bool placeTables(const RoomGeneratorOptions& o, double half, double rs, Random& rng, std::vector<Obstacle>& tables,
+                 std::vector<SafetyDisc>& discs) {
+  for (int attempts = 0; int(tables.size()) < o.tables && ++attempts <= o.max_attempts;) {
+    Obstacle t;
+    t.shape = ObstacleShape::Table;
+    t.length = mm(rng.uniform(o.min_table_size, o.max_table_size));
+    t.width = mm(rng.uniform(o.min_table_size, o.max_table_size));
+    t.height = 0.75;
+    t.yaw = deg2rad(centiDeg(rng.uniform(0, 180)));
+    const double r = halfDiagonal(t.length, t.width) + rs;  // the SRP safety circle
+    // Circle edge at least r_s + min_gap from each wall: clear of the centre's wall margin by min_gap.
+    const double lim = half - r - rs - o.min_gap;
+    if (lim <= 0) continue;
+    t.center = {mm(rng.uniform(-lim, lim)), mm(rng.uniform(-lim, lim))};
+    bool clear = true;
+    for (const auto& d : discs) clear &= (d.c - t.center).norm() >= d.r + r + o.min_gap;
+    if (!clear) continue;
+    discs.push_back({t.center, r});
+    t.name = "t" + std::to_string(tables.size());
+    tables.push_back(t);
+  }
+  return int(tables.size()) == o.tables;
+}
+
 }  // namespace
 
 Scenario generateRandomRoom(const RoomGeneratorOptions& o, std::uint64_t seed, int index) {
@@ -36,37 +63,14 @@ Scenario generateRandomRoom(const RoomGeneratorOptions& o, std::uint64_t seed, i
   // full: the placement then starts over on a stream of its own, up to `placements` times. A room
   // placed at the first go is the same as without restarts.
   std::vector<SafetyDisc> discs;
-  for (int placement = 0;; ++placement) {
-    if (placement > 0) {
-      if (placement >= o.placements)
-        throw Error("random room " + s.name + ": cannot fit " + std::to_string(o.tables) + " tables at density " +
-                    std::to_string(o.density) + " in " + std::to_string(o.placements) +
-                    " placements (expected a lower density or fewer tables)");
-      rng = Random(seed).split(std::uint64_t(index)).split(std::uint64_t(placement));
-      discs.clear();
-      s.obstacles.clear();
-    }
-    int attempts = 0;
-    while (int(s.obstacles.size()) < o.tables && ++attempts <= o.max_attempts) {
-      Obstacle t;
-      t.shape = ObstacleShape::Table;
-      t.length = mm(rng.uniform(o.min_table_size, o.max_table_size));
-      t.width = mm(rng.uniform(o.min_table_size, o.max_table_size));
-      t.height = 0.75;
-      t.yaw = deg2rad(centiDeg(rng.uniform(0, 180)));
-      const double r = halfDiagonal(t.length, t.width) + rs;  // the SRP safety circle
-      // Circle edge at least r_s + min_gap from each wall: clear of the centre's wall margin by min_gap.
-      const double lim = half - r - rs - o.min_gap;
-      if (lim <= 0) continue;
-      t.center = {mm(rng.uniform(-lim, lim)), mm(rng.uniform(-lim, lim))};
-      bool clear = true;
-      for (const auto& d : discs) clear &= (d.c - t.center).norm() >= d.r + r + o.min_gap;
-      if (!clear) continue;
-      discs.push_back({t.center, r});
-      t.name = "t" + std::to_string(s.obstacles.size());
-      s.obstacles.push_back(t);
-    }
-    if (int(s.obstacles.size()) == o.tables) break;
+  for (int placement = 0; !placeTables(o, half, rs, rng, s.obstacles, discs);) {
+    if (++placement >= o.placements)
+      throw Error("random room " + s.name + ": cannot fit " + std::to_string(o.tables) + " tables at density " +
+                  std::to_string(o.density) + " in " + std::to_string(o.placements) +
+                  " placements (expected a lower density or fewer tables)");
+    rng = Random(seed).split(std::uint64_t(index)).split(std::uint64_t(placement));
+    discs.clear();
+    s.obstacles.clear();
   }
 
   auto freePoint = [&](const char* what) {
