@@ -77,6 +77,11 @@ std::vector<std::string> checkPlan(const LocalProblem& pr, const LocalPlan& plan
       const double gap = (P[i].position() - ob.centerAt(t[i])).norm() - ob.radiusAt(t[i]) - pr.clearance;
       if (gap < -tol.distance) bad.push_back(at("obstacle clearance (pose)", i, gap, 0));
     }
+  for (std::size_t i = 1; i < P.size(); ++i)
+    for (const LocalWall& wall : pr.walls) {
+      const double gap = wall.normal.dot(P[i].position()) - wall.offset - pr.clearance;
+      if (gap < -tol.distance) bad.push_back(at("wall clearance (pose)", i, gap, 0));
+    }
   if (plan.v < 0 || plan.v > vmax || std::abs(plan.omega) > wmax) bad.push_back("command outside the limits");
   return bad;
 }

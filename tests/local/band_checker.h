@@ -3,7 +3,7 @@
 // problem statement (not from the planner's NLP code): the band starts at the car, ends on the
 // reference, moves along its mean heading, forward, within the speed and acceleration limits (from
 // the car's speeds, and to rest at a goal), and keeps the clearance from every obstacle at the times
-// the band predicts.
+// the band predicts and from every wall's face.
 #include <string>
 #include <vector>
 

@@ -1,6 +1,6 @@
 // The TEB program's derivatives against central finite differences: objective gradient, constraint
 // Jacobian (hand-derived) and Hessian of the Lagrangian, on random bands with static and moving
-// obstacles; and the band helpers' resizing rules.
+// obstacles and walls; and the band helpers' resizing rules.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -40,6 +40,11 @@ RandomNlp randomNlp(Random& rng, int n, bool endAtRest) {
   }
   for (int i = 1; i < n; ++i)
     for (int j = 0; j < 4; ++j) r.setup.pairs.push_back({i, j});
+  for (int j = 0; j < 2; ++j) {  // two walls, each normal at a random angle
+    const double a = rng.uniform(-kPi, kPi);
+    r.setup.walls.push_back({{std::cos(a), std::sin(a)}, rng.uniform(-1, 1)});
+    for (int i = 1; i < n; ++i) r.setup.wall_pairs.push_back({i, j});
+  }
   r.setup.v_start = rng.uniform(0, 0.5);
   r.setup.omega_start = rng.uniform(-0.5, 0.5);
   r.setup.end_at_rest = endAtRest;

@@ -87,6 +87,28 @@ TEST(TebPlanner, GoesAroundANewObstacleOnTheReference) {
   EXPECT_GT(plan.poses.back().x, 1.0 + R);    // beyond the obstacle
 }
 
+TEST(TebPlanner, KeepsClearOfAWallTheCarIsHeadingFor) {
+  // The car drives at speed toward a wall whose face is y = 0.6, its reference along +x: turning
+  // onto the reference it would come closer than the clearance without the wall's constraint.
+  TebOptions o;
+  LocalProblem p = straightProblem();
+  p.start = {0, 0, 1.3};
+  p.v = 0.5;
+  auto highest = [](const LocalPlan& plan) {
+    double y = -1;
+    for (const auto& q : plan.poses) y = std::max(y, q.y);
+    return y;
+  };
+  const double limit = 0.6 - p.clearance;
+  const LocalPlan free = TebPlanner(o).plan(p);
+  ASSERT_TRUE(free.ok()) << free.message;
+  ASSERT_GT(highest(free), limit + 0.02);  // without the wall the band crosses the clearance
+  p.walls.push_back({{0, -1}, -0.6});
+  const LocalPlan plan = TebPlanner(o).plan(p);
+  expectSound(p, plan, o);  // includes every pose's clearance from the face
+  EXPECT_LE(highest(plan), limit + 1e-6);
+}
+
 TEST(TebPlanner, KeepsClearOfAMovingObstacleAtThePredictedTimes) {
   TebOptions o;
   TebPlanner planner(o);
@@ -258,6 +280,9 @@ TEST(TebPlanner, InvalidInputThrows) {
   EXPECT_THROW(planner.plan(p), Error);
   p = straightProblem();
   p.reference[3].y = INFINITY;
+  EXPECT_THROW(planner.plan(p), Error);
+  p = straightProblem();
+  p.walls.push_back({{0, 2}, 1.0});  // not a unit normal
   EXPECT_THROW(planner.plan(p), Error);
 }
 

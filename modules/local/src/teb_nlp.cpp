@@ -180,6 +180,7 @@ TebNlp::TebNlp(TebNlpSetup setup, const TebBand& initial) : s_(std::move(setup))
     rows_.push_back({Kind::AngularAccelerationEnd, poses_ - 2, -1, 0, 0, 0});
   }
   for (const auto& [pose, obstacle] : s_.pairs) rows_.push_back({Kind::Obstacle, pose, obstacle, 0, 0, 0});
+  for (const auto& [pose, wall] : s_.wall_pairs) rows_.push_back({Kind::Wall, pose, wall, 0, 0, 0});
 
   // The sparsity pattern depends on indices only: one evaluation at x0 sizes every row.
   Term t;
@@ -307,6 +308,13 @@ void TebNlp::evalRow(const Row& r, const double* x, Term& t) const {
       if (o.changesWithTime()) t.push(timeIndex(k), -(ex * o.velocity.x + ey * o.velocity.y) / dist - o.growth);
       return;
     }
+    case Kind::Wall: {
+      const LocalWall& w = s_.walls[std::size_t(r.obstacle)];
+      t.value = w.distance({x[e.px(k)], x[e.py(k)]});
+      t.push(e.px(k), w.normal.x);
+      t.push(e.py(k), w.normal.y);
+      return;
+    }
   }
 }
 
@@ -335,7 +343,8 @@ int TebNlp::localVariables(const Row& r, int* v) const {
     case Kind::AngularAcceleration:
       v[0] = 3 * k + 2; v[1] = 3 * k + 5; v[2] = 3 * k + 8; v[3] = dtIndex(k); v[4] = dtIndex(k + 1);
       return 5;
-    case Kind::Time: return 0;  // linear
+    case Kind::Time:
+    case Kind::Wall: return 0;  // linear
     case Kind::Obstacle: {
       const LocalObstacle& o = s_.obstacles[std::size_t(r.obstacle)];
       pose(0, k, false);
@@ -390,7 +399,8 @@ SecondOrder rowFunction(TebNlp::Kind kind, int n, const SecondOrder* a, double v
       if (n == 3) dist = dist - o.growth * a[2];
       return dist;
     }
-    case K::Time: break;
+    case K::Time:
+    case K::Wall: break;
   }
   return SecondOrder::constant(n, 0);
 }
@@ -527,6 +537,7 @@ void TebNlp::bounds(double* xl, double* xu, double* gl, double* gu) const {
       case Kind::AngularAcceleration:
       case Kind::AngularAccelerationEnd: lo = -o.acc_lim_theta; hi = o.acc_lim_theta; break;
       case Kind::Obstacle: lo = s_.obstacles[std::size_t(rows_[r].obstacle)].radius + s_.clearance; break;
+      case Kind::Wall: lo = s_.clearance; break;
     }
     gl[r] = lo;
     gu[r] = hi;

@@ -36,6 +36,11 @@ void requireFinite(double v, const std::string& what) {
   if (!std::isfinite(v)) throw Error("local problem: " + what + " is not finite");
 }
 
+void requireFinite(const Vec2& v, const std::string& what) {
+  requireFinite(v.x, what + " x");
+  requireFinite(v.y, what + " y");
+}
+
 void validate(const LocalProblem& p) {
   requireFinite(p.start.x, "start x");
   requireFinite(p.start.y, "start y");
@@ -53,14 +58,19 @@ void validate(const LocalProblem& p) {
   for (std::size_t j = 0; j < p.obstacles.size(); ++j) {
     const auto& o = p.obstacles[j];
     const std::string name = "obstacle " + std::to_string(j);
-    requireFinite(o.center.x, name + " center x");
-    requireFinite(o.center.y, name + " center y");
+    requireFinite(o.center, name + " center");
     requireFinite(o.radius, name + " radius");
-    requireFinite(o.velocity.x, name + " velocity x");
-    requireFinite(o.velocity.y, name + " velocity y");
+    requireFinite(o.velocity, name + " velocity");
     requireFinite(o.growth, name + " growth");
     if (o.growth < 0) throw Error("local problem: " + name + " growth " + formatNumber(o.growth) + " is negative");
     if (o.radius < 0) throw Error("local problem: " + name + " radius " + formatNumber(o.radius) + " is negative");
+  }
+  for (std::size_t j = 0; j < p.walls.size(); ++j) {
+    const LocalWall& w = p.walls[j];
+    const std::string name = "wall " + std::to_string(j);
+    requireFinite(w.normal, name + " normal");
+    requireFinite(w.offset, name + " offset");
+    if (std::abs(w.normal.norm() - 1) > 1e-6) throw Error("local problem: " + name + " normal is not a unit vector");
   }
   requireFinite(p.vehicle.v_max, "vehicle v_max");
   requireFinite(p.vehicle.omega_max, "vehicle omega_max");
@@ -81,6 +91,8 @@ bool clearOfStatic(const Vec2& p, const LocalProblem& problem, double margin) {
   for (const auto& o : problem.obstacles)
     if (!o.changesWithTime() && (p - o.center).norm() < o.radius + problem.clearance + margin)
       return false;
+  for (const LocalWall& w : problem.walls)
+    if (w.distance(p) < problem.clearance + margin) return false;
   return true;
 }
 
@@ -174,11 +186,20 @@ std::vector<std::pair<int, int>> pairsCloserThan(const TebBand& band, const Loca
   return pairs;
 }
 
-// Pairs not in `have` that the band violates (by more than tol).
-std::vector<std::pair<int, int>> violatedPairs(const TebBand& band, const LocalProblem& problem,
-                                               const std::vector<std::pair<int, int>>& have, double tol) {
+// (pose, wall) pairs whose distance from the face is below `gap`.
+std::vector<std::pair<int, int>> wallPairsCloserThan(const TebBand& band, const LocalProblem& problem, double gap) {
+  std::vector<std::pair<int, int>> pairs;
+  for (std::size_t i = 1; i < band.poses.size(); ++i)
+    for (std::size_t j = 0; j < problem.walls.size(); ++j)
+      if (problem.walls[j].distance(band.poses[i].position()) < gap) pairs.push_back({int(i), int(j)});
+  return pairs;
+}
+
+// Of `closer` (pairs the band comes too close to), those not in `have`.
+std::vector<std::pair<int, int>> missingPairs(const std::vector<std::pair<int, int>>& closer,
+                                              const std::vector<std::pair<int, int>>& have) {
   std::vector<std::pair<int, int>> out;
-  for (const auto& pr : pairsCloserThan(band, problem, problem.clearance - tol))
+  for (const auto& pr : closer)
     if (std::find(have.begin(), have.end(), pr) == have.end()) out.push_back(pr);
   return out;
 }
@@ -198,6 +219,7 @@ const char* kindName(TebNlp::Kind k) {
     case TebNlp::Kind::AngularAcceleration: return "angular acceleration limit";
     case TebNlp::Kind::AngularAccelerationEnd: return "angular deceleration to rest";
     case TebNlp::Kind::Obstacle: return "obstacle distance";
+    case TebNlp::Kind::Wall: return "wall distance";
   }
   return "constraint";
 }
@@ -252,7 +274,7 @@ struct TebPlanner::Impl {
   IpoptBandSolver solver;
   WarmStart warm;  // band empty when there is none
 
-  // Optimises `band` under the constraints of `setup` plus the (pose, obstacle) pairs within
+  // Optimises `band` under the constraints of `setup` plus the (pose, obstacle or wall) pairs within
   // obstacle_range, adding pairs it comes too close to and solving again (kPairRounds at most). On
   // success the band becomes the next cycle's warm start. `origin` (optional): carry the previous
   // multipliers, pose i having been pose origin[i] of the warm band. `warm`: a near-optimal start.
@@ -260,6 +282,7 @@ struct TebPlanner::Impl {
                    bool isWarm) {
     Attempt a;
     setup.pairs = pairsCloserThan(band, problem, options.obstacle_range);
+    setup.wall_pairs = wallPairsCloserThan(band, problem, options.obstacle_range);
     for (int round = 0; round < kPairRounds; ++round) {
       const TebNlp nlp(setup, band);
       const bool carry = origin && round == 0;
@@ -281,8 +304,10 @@ struct TebPlanner::Impl {
                     formatNumber(violation) + " (Ipopt: " + solve.status + ")";
         return a;
       }
-      const auto missed = violatedPairs(a.band, problem, setup.pairs, options.solver_tolerance);
-      if (missed.empty()) {
+      const double tooClose = problem.clearance - options.solver_tolerance;
+      const auto missed = missingPairs(pairsCloserThan(a.band, problem, tooClose), setup.pairs);
+      const auto missedWalls = missingPairs(wallPairsCloserThan(a.band, problem, tooClose), setup.wall_pairs);
+      if (missed.empty() && missedWalls.empty()) {
         a.status = LocalStatus::Ok;
         a.message = "band of " + std::to_string(a.band.poses.size()) + " poses, " + formatNumber(a.band.duration()) +
                     " s (Ipopt: " + solve.status + ")";
@@ -294,9 +319,10 @@ struct TebPlanner::Impl {
         return a;
       }
       setup.pairs.insert(setup.pairs.end(), missed.begin(), missed.end());
+      setup.wall_pairs.insert(setup.wall_pairs.end(), missedWalls.begin(), missedWalls.end());
     }
     a.status = LocalStatus::Infeasible;
-    a.message = "the band kept meeting obstacles outside obstacle_range";
+    a.message = "the band kept meeting obstacles or walls outside obstacle_range";
     return a;
   }
 
@@ -374,6 +400,7 @@ LocalPlan TebPlanner::plan(const LocalProblem& problem) {
   setup.end_at_rest = endAtRest;
   setup.clearance = problem.clearance;
   setup.obstacles = problem.obstacles;
+  setup.walls = problem.walls;
   setup.reference = window;
 
   // First attempt: the warm band (or a fresh one). Should it fail, fresh bands that pass the obstacles

@@ -42,21 +42,10 @@ void appendOutlineDiscs(const planning::MapObstacle& o, double spacing, std::vec
   }
 }
 
-// The room's walls for the band: discs of radius kWallDisc just behind each wall's face, `spacing`
-// apart along it. Between two discs their boundary lies behind the face by at most
-// kWallDisc - sqrt(kWallDisc^2 - spacing^2 / 4) (1 cm at the default 0.2 m spacing): the band keeps
-// its clearance from the walls as from a mapped outline. Without them a band could end in a wall (a
-// car started facing a corner drove into it and waited there on the depth stop check).
-constexpr double kWallDisc = 0.5;  // (m)
-void appendWallDiscs(const planning::RoomBounds& room, double spacing, std::vector<Circle>& out) {
-  const auto along = [&](const Vec2& a, const Vec2& b, const Vec2& outward) {
-    const int pieces = std::max(1, int(std::ceil((b - a).norm() / spacing)));
-    for (int k = 0; k <= pieces; ++k) out.push_back({a + (b - a) * (double(k) / pieces) + outward * kWallDisc, kWallDisc});
-  };
-  along({room.min_x, room.min_y}, {room.max_x, room.min_y}, {0, -1});
-  along({room.max_x, room.min_y}, {room.max_x, room.max_y}, {1, 0});
-  along({room.max_x, room.max_y}, {room.min_x, room.max_y}, {0, 1});
-  along({room.min_x, room.max_y}, {room.min_x, room.min_y}, {-1, 0});
+// The room's four walls for the band, faces inward. Without them a band could end in a wall (a car
+// started facing a corner drove into it and waited there on the depth stop check).
+std::vector<local::LocalWall> roomWalls(const planning::RoomBounds& room) {
+  return {{{0, 1}, room.min_y}, {{-1, 0}, -room.max_x}, {{0, -1}, -room.max_y}, {{1, 0}, room.min_x}};
 }
 
 // True when `p` is within `clearance` of some obstacle's boundary.
@@ -75,7 +64,6 @@ TebController::TebController(const planning::PlanningProblem& problem, const pla
       teb_(std::make_unique<local::TebPlanner>(options.teb)) {
   setReference(plan, problem.start);
   for (const planning::MapObstacle& o : problem.obstacles) appendOutlineDiscs(o, options.mapped_outline_spacing, mapped_);
-  appendWallDiscs(problem.room, options.mapped_outline_spacing, mapped_);
 }
 
 void TebController::setReference(const planning::PlanResult& plan, const Pose2& from) {
@@ -157,10 +145,17 @@ local::LocalProblem TebController::localProblem(const planning::ControlInput& in
   const double sigma = pose_sigma_ ? std::max(0.0, pose_sigma_()) : 0.0;
   lp.clearance = options_.teb.min_obstacle_dist + options_.uncertainty_factor * sigma;
   // An obstacle the car is already closer to than the clearance (a box seen late, a grown
-  // uncertainty) shrinks to where the car is: the band may not come closer, but it can start.
+  // uncertainty) shrinks to where the car is: the band may not come closer, but it can start. A wall
+  // likewise moves back.
   for (local::LocalObstacle& o : lp.obstacles) {
     const double d = (in.pose.position() - o.center).norm() - lp.clearance - kStartMargin;
     if (d < o.radius) o.radius = std::max(0.0, d);
+  }
+  for (local::LocalWall w : roomWalls(problem_.room)) {
+    const double d = w.distance(in.pose.position());
+    if (d > options_.mapped_obstacle_range) continue;
+    w.offset = std::min(w.offset, w.offset + d - lp.clearance - kStartMargin);
+    lp.walls.push_back(w);
   }
 
   // The reference window: the global plan from the progress point on, up to the look-ahead distance.

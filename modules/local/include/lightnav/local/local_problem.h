@@ -24,6 +24,14 @@ struct LocalObstacle {
   bool changesWithTime() const { return velocity.x != 0 || velocity.y != 0 || growth != 0; }
 };
 
+// A straight wall as the local planner sees it: a half-plane, free where normal . p >= offset. One
+// linear constraint per band pose near it, where a row of discs along the face would need a dozen.
+struct LocalWall {
+  Vec2 normal;        // unit normal, pointing into the free side
+  double offset = 0;  // normal . p on the wall's face (m)
+  double distance(const Vec2& p) const { return normal.dot(p) - offset; }  // signed, > 0 on the free side (m)
+};
+
 struct LocalProblem {
   Pose2 start;                      // the car's pose now (map frame)
   double v = 0, omega = 0;          // its speeds now (m/s, rad/s), the band's initial velocity
@@ -33,8 +41,9 @@ struct LocalProblem {
   // The reference's last pose is the goal: the band may end there and come to rest.
   bool reference_ends_at_goal = false;
   std::vector<LocalObstacle> obstacles;
+  std::vector<LocalWall> walls;     // the band keeps `clearance` from each wall's face too
   planning::VehicleLimits vehicle;  // v_max, omega_max (the band's velocity bounds)
-  // Required distance from the car's centre to every obstacle's boundary (m): the car's radius plus
+  // Required distance from the car's centre to every obstacle's boundary and wall face (m): the car's radius plus
   // a margin, grown by the caller with the pose uncertainty.
   double clearance = 0.25;
 };

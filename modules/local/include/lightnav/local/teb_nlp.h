@@ -20,7 +20,7 @@
 // |dth/dt_k| <= omega_max, T_k+1 - T_k - dt_k = 0; per pair of segments |a_k| <= acc_lim_x,
 // |alpha_k| <= acc_lim_theta with a_k = 2 (v_k+1 - v_k) / (dt_k + dt_k+1), the first against the start
 // speeds, the last against rest when the band ends at the goal; per (pose, obstacle) pair
-// |p_i - c_j - u_j T_i| >= r_j + clearance.
+// |p_i - c_j - u_j T_i| >= r_j + clearance; per (pose, wall) pair n_w . p_i - offset_w >= clearance.
 #include <array>
 #include <utility>
 #include <vector>
@@ -42,6 +42,8 @@ struct TebNlpSetup {
   double clearance = 0.25;                   // (m) beyond each obstacle's radius
   std::vector<LocalObstacle> obstacles;
   std::vector<std::pair<int, int>> pairs;    // (pose index >= 1, obstacle index) kept apart
+  std::vector<LocalWall> walls;
+  std::vector<std::pair<int, int>> wall_pairs;  // (pose index >= 1, wall index) kept apart
   std::vector<Vec2> reference;               // the polyline the poses follow (at least one point)
 };
 
@@ -74,10 +76,10 @@ class TebNlp {
   // A constraint's kind, for reports of which one a band violates.
   enum class Kind { Kinematics, Forward, Separation, Velocity, AngularVelocity, Time, AccelerationStart, Acceleration,
                     AccelerationEnd, AngularAccelerationStart, AngularAcceleration,
-                    AngularAccelerationEnd, Obstacle };
+                    AngularAccelerationEnd, Obstacle, Wall };
   Kind kind(int row) const { return rows_[std::size_t(row)].kind; }
   // A row's identity, to carry its multiplier into the next cycle's program: kind, segment (pose for
-  // obstacle rows), obstacle index (-1 otherwise).
+  // obstacle and wall rows), obstacle or wall index (-1 otherwise).
   struct RowKey {
     Kind kind;
     int k;
@@ -100,8 +102,8 @@ class TebNlp {
  private:
   struct Row {
     Kind kind;
-    int k;         // segment (or pose, for obstacles)
-    int obstacle;  // obstacle index, -1 otherwise
+    int k;         // segment (or pose, for obstacles and walls)
+    int obstacle;  // obstacle (or wall) index, -1 otherwise
     int offset;    // first Jacobian slot
     int count;     // Jacobian slots
     int hessian;   // first of its entries in rowHessianSlots_

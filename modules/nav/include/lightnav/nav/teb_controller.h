@@ -72,7 +72,7 @@ class TebController : public planning::Controller {
   planning::PlanningProblem problem_;
   std::vector<Pose2> reference_;   // the global plan's poses, goal appended when the plan ends short
   std::vector<double> arc_;        // arc length of reference_ up to each pose (m)
-  std::vector<Circle> mapped_;     // discs along the mapped obstacles' outlines and behind the walls
+  std::vector<Circle> mapped_;     // discs along the mapped obstacles' outlines
   TebControllerOptions options_;
   LocalObstacleLayer* layer_;
   planning::GlobalPlanner* replanner_;
