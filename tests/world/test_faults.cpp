@@ -35,7 +35,7 @@ TEST(FaultSpec, ReadsEveryKeyInItsUnit) {
   const world::FaultSpec f = faultsOf(
       "drop_probability = 0.2\ndrop_window = 1 2.5\ndepth_hole_fraction = 0.3\ndepth_hole_radius_px = 8\n"
       "depth_holes_from = 4\nblur_length_px = 9\nblur_window = 2 3\nlight_gain = 0.5\nlight_offset = -20\n"
-      "light_from = 6\nkidnap_time = 3\nkidnap_pose = 1 -1 90\n");
+      "light_from = 6\nkidnap_time = 3\nkidnap_pose = 1 -1 90\nmap_shift = 0.5\nmap_drop = 2\n");
   EXPECT_DOUBLE_EQ(f.drop_probability, 0.2);
   ASSERT_TRUE(f.drop_window.has_value());
   EXPECT_TRUE(f.drop_window->contains(1.0));
@@ -54,8 +54,21 @@ TEST(FaultSpec, ReadsEveryKeyInItsUnit) {
   EXPECT_DOUBLE_EQ(f.kidnap_pose.x, 1);
   EXPECT_DOUBLE_EQ(f.kidnap_pose.y, -1);
   EXPECT_NEAR(f.kidnap_pose.theta, kPi / 2, 1e-12);  // degrees in the file
+  EXPECT_DOUBLE_EQ(f.map_shift, 0.5);
+  EXPECT_EQ(f.map_drop, 2);
+  EXPECT_TRUE(f.wrongBelief());
   EXPECT_TRUE(f.dropsFrames());
   EXPECT_TRUE(f.changesFrames());
+}
+
+TEST(FaultSpec, APoseOffsetNeedsTheTrackerToStartThere) {
+  const std::string vslam = "[run]\nlocalization = vslam\n";
+  const world::FaultSpec f = world::FaultSpec::load(
+      world::scenarioFromConfig(Config::fromText(kRoom + vslam + "[faults]\npose_offset = 0.5\n", "t.ini")).config);
+  EXPECT_DOUBLE_EQ(f.pose_offset, 0.5);
+  const std::string err = loadError("pose_offset = 0.5\n");  // with the true pose (the default)
+  EXPECT_NE(err.find("[faults] pose_offset"), std::string::npos) << err;
+  EXPECT_NE(err.find("vslam"), std::string::npos) << err;
 }
 
 TEST(FaultSpec, BadValuesNameTheKey) {
@@ -74,6 +87,9 @@ TEST(FaultSpec, BadValuesNameTheKey) {
       {"kidnap_time = 2\nkidnap_pose = 1 1\n", "[faults] kidnap_pose"},
       {"kidnap_time = 2\nkidnap_pose = -2 0 0\n", "[faults] kidnap_pose"},   // inside the box
       {"kidnap_time = 2\nkidnap_pose = 2.9 0 0\n", "[faults] kidnap_pose"},  // at the wall
+      {"map_shift = -0.1\n", "[faults] map_shift"},
+      {"map_drop = 1.5\n", "[faults] map_drop"},
+      {"pose_offset = 9\n", "[faults] pose_offset"},
       {"drop_probabilty = 0.1\n", "[faults] drop_probabilty"},  // a typo is an unknown key
   };
   for (const auto& [text, expected] : cases) {

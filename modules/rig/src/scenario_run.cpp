@@ -11,6 +11,7 @@
 #include "lightnav/nav/local_obstacle_layer.h"
 #include "lightnav/nav/mapped_obstacles.h"
 #include "lightnav/nav/navigator.h"
+#include "lightnav/rig/map_faults.h"
 #include "lightnav/rig/run_recorder.h"
 #include "lightnav/nav/local_planner.h"
 #include "lightnav/planning/planner_registry.h"
@@ -86,6 +87,13 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
   r.local_planner = s.run.local_planner;
   r.problem = planning::problemFromScenario(s, *target);
   if (!options.map_dir.empty()) r.problem.obstacles = nav::mappedObstacles(options.map_dir, s);
+  // What the car believes: its map and, without an atlas, its start ([faults] map_shift, map_drop,
+  // pose_offset; none by default).
+  const world::FaultSpec faults = world::FaultSpec::load(s.config);
+  if (faults.pose_offset > 0 && !options.map_dir.empty())
+    s.config.fail("faults", "pose_offset", "applies to a run without --atlas (with one the car finds its pose in the atlas)");
+  applyMapFaults(faults, s.seed, r.problem.obstacles);
+  r.problem.start = believedStart(faults, s.seed, r.problem);
   r.srp_circles = planning::srpCircles(r.problem.obstacles, r.problem.vehicle.safe_radius);
   auto planner = planning::makePlanner(s.run.planner, s.config);
 
@@ -94,7 +102,8 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
   const bool useLayer = localPlanner->usesObstacleLayer();
   std::optional<vslam::Atlas> atlas;
   if (vslamLocalization && !options.map_dir.empty()) atlas = vslam::Atlas::load(options.map_dir);
-  SimulatedRig rig(s, !options.record_dir.empty() || useLayer, vslamLocalization, atlas ? &*atlas : nullptr);
+  SimulatedRig rig(s, !options.record_dir.empty() || useLayer, vslamLocalization, atlas ? &*atlas : nullptr,
+                   r.problem.start);
   sim::Simulator& simulator = rig.simulator();
   std::unique_ptr<RunRecorder> recorder;
   if (!options.record_dir.empty()) recorder = std::make_unique<RunRecorder>(s, options.record_dir);

@@ -10,7 +10,8 @@
 
 namespace lightnav::rig {
 
-SimulatedRig::SimulatedRig(const world::Scenario& s, bool camera, bool localize, const vslam::Atlas* atlas)
+SimulatedRig::SimulatedRig(const world::Scenario& s, bool camera, bool localize, const vslam::Atlas* atlas,
+                           const std::optional<Pose2>& believed_start)
     : simulator_(s), physics_dt_(1.0 / s.run.physics_rate_hz), car_(simulator_, physics_dt_),
       faults_(world::FaultSpec::load(s.config)),
       stop_check_(s.car.length, s.car.width, nav::DepthStopOptions::load(s.config)),
@@ -19,15 +20,16 @@ SimulatedRig::SimulatedRig(const world::Scenario& s, bool camera, bool localize,
   if (camera || localize) {
     auto renderer = std::make_unique<render::Renderer>(s, render::RenderOptions::fromConfig(s.config));
     if (localize) {
+      const Pose2 start = believed_start.value_or(s.car.start);
       localizer_ = atlas ? std::make_unique<nav::VisualLocalizer>(s, renderer->intrinsics(), renderer->sensorOnCar(), *atlas)
-                         : std::make_unique<nav::VisualLocalizer>(s, renderer->intrinsics(), renderer->sensorOnCar(), s.car.start);
+                         : std::make_unique<nav::VisualLocalizer>(s, renderer->intrinsics(), renderer->sensorOnCar(), start);
       // Three camera periods without a frame (frames lost), beyond the tracking latency: the car
       // stops, so that it has barely moved from the view the tracker saw last when frames come back.
       nav::LocalizedRobotOptions lo;
       lo.latency = s.run.tracking_latency;
       lo.max_estimate_age = 3.0 / s.camera.rate_hz + lo.latency;
       lo.worker = threadsOrCores(s.run.threads) >= 2;
-      localized_ = std::make_unique<nav::LocalizedRobot>(car_, *localizer_, s.car.start, lo);
+      localized_ = std::make_unique<nav::LocalizedRobot>(car_, *localizer_, start, lo);
     }
     car_.attachCamera(std::move(renderer), s.camera.rate_hz);
     car_.setQueueFrames(localize);

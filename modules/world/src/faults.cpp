@@ -40,6 +40,9 @@ FaultSpec FaultSpec::load(const Config& config) {
   } else if (sec.has("kidnap_pose")) {
     sec.fail("kidnap_pose", "set without kidnap_time (expected kidnap_time = T seconds as well)");
   }
+  f.map_shift = sec.number("map_shift", f.map_shift, NumberRule::between(0, 5));
+  f.map_drop = int(sec.integer("map_drop", f.map_drop, 0, 1000));
+  f.pose_offset = sec.number("pose_offset", f.pose_offset, NumberRule::between(0, 5));
   sec.rejectUnreadKeys();
   return f;
 }

@@ -244,6 +244,9 @@ Scenario scenarioFromConfig(const Config& cfg, const ScenarioSchema& schema) {
   // The faults are the simulated rig's to apply; read here too so that a bad [faults] is bad input.
   const FaultSpec faults = FaultSpec::load(cfg);
   if (faults.kidnap_time) checkPoseIsFree(s, "faults", "kidnap_pose", faults.kidnap_pose.position());
+  // With the true pose (truth) there is no belief to be wrong: the offset is the tracker's start.
+  if (faults.pose_offset > 0 && s.run.localization != "vslam")
+    cfg.fail("faults", "pose_offset", "needs [run] localization = vslam (the offset is where the tracker believes it starts)");
   for (const SectionOwner& o : schema.sections) o.validate(s);
   return s;
 }

@@ -8,6 +8,7 @@
 // turns it off.
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "lightnav/nav/depth_stop_check.h"
@@ -29,8 +30,10 @@ class SimulatedRig {
   // localisation starts by relocalising in it instead of at the known start pose. With [run] threads
   // >= 2 (or 0 on a machine of two or more cores) the tracker runs on a thread of its own: the caller
   // then reads the localizer only through localized()->estimate() and progress() until
-  // localized()->finish().
-  SimulatedRig(const world::Scenario& s, bool camera, bool localize, const vslam::Atlas* atlas = nullptr);
+  // localized()->finish(). `believed_start`: where the localisation starts without an atlas (the
+  // scenario's start unless a [faults] pose_offset makes the car believe otherwise, believedStart()).
+  SimulatedRig(const world::Scenario& s, bool camera, bool localize, const vslam::Atlas* atlas = nullptr,
+               const std::optional<Pose2>& believed_start = std::nullopt);
 
   // What the navigator drives: the car itself, or the car seen through its camera localisation;
   // with a camera, behind the depth stop check.

@@ -1,7 +1,9 @@
 #pragma once
 // Faults injected into a simulated run ([faults] section, docs/scenario-format.md): camera frames
-// lost, depth holes, motion blur, a lighting change, and a kidnap (the car moved without the tracker
-// knowing). Pure data: render::applyFrameFaults applies the frame faults, the simulated rig the kidnap.
+// lost, depth holes, motion blur, a lighting change, a kidnap (the car moved without the tracker
+// knowing), and a car that believes a wrong map or a wrong start pose. Pure data:
+// render::applyFrameFaults applies the frame faults, the simulated rig the kidnap, rig::applyMapFaults
+// and rig::believedStart the wrong map and start.
 // Every key is optional; with none set there is no fault.
 #include <limits>
 #include <optional>
@@ -31,10 +33,14 @@ struct FaultSpec {
   double light_from = 0;                   // ... in frames captured from this time on (s)
   std::optional<double> kidnap_time;       // (s) the car is moved at the first physics step at or after it ...
   Pose2 kidnap_pose;                       // ... to this pose (m, m, rad)
+  double map_shift = 0;                    // (m) one obstacle of the car's map, drawn, moved this far (drawn direction)
+  int map_drop = 0;                        // this many other obstacles, drawn, left out of the car's map
+  double pose_offset = 0;                  // (m) the car believes it starts this far off (drawn direction; vslam)
 
   bool dropsFrames() const { return drop_probability > 0 || drop_window.has_value(); }
   bool changesFrames() const;  // any fault that alters a delivered frame's pixels
-  bool any() const { return dropsFrames() || changesFrames() || kidnap_time.has_value(); }
+  bool wrongBelief() const { return map_shift > 0 || map_drop > 0 || pose_offset > 0; }
+  bool any() const { return dropsFrames() || changesFrames() || kidnap_time.has_value() || wrongBelief(); }
 
   // Reads [faults] (absent: no fault). Throws lightnav::Error naming [faults] KEY for a bad value.
   // Whether kidnap_pose is free in the room is checked with the scenario (scenarioFromConfig).

@@ -1,0 +1,24 @@
+#pragma once
+// The [faults] that make what the car believes differ from the world it drives in: a wrong map
+// (map_shift, map_drop) and a wrong start pose (pose_offset). Every draw comes from the scenario
+// seed, each fault from a stream of its own, so the same seed gives the same wrong map and start.
+#include <cstdint>
+#include <vector>
+
+#include "lightnav/common/geometry.h"
+#include "lightnav/planning/problem.h"
+#include "lightnav/world/faults.h"
+
+namespace lightnav::rig {
+
+// The map the car plans on, made wrong: one obstacle, drawn, moved by map_shift in a drawn
+// direction; then map_drop others, drawn, left out (all others when the map holds fewer).
+void applyMapFaults(const world::FaultSpec& faults, std::uint64_t seed, std::vector<planning::MapObstacle>& map);
+
+// Where the car believes it starts: `problem.start`, or with pose_offset a point that far from it in
+// a drawn direction, same heading, free in the car's map (inside the walls and outside every SRP
+// circle by the safe radius, so the planners can start there). Throws lightnav::Error naming
+// [faults] pose_offset when 64 drawn directions give no free point.
+Pose2 believedStart(const world::FaultSpec& faults, std::uint64_t seed, const planning::PlanningProblem& problem);
+
+}  // namespace lightnav::rig
