@@ -208,6 +208,14 @@ if ((full)); then
     --out "$out/teb-rooms-truth-34000" 2>"$out/teb-rooms-truth-34000.log"
   py table "$tables/teb-rooms-truth-34000.md" bench-planners "$out/teb-rooms-truth-34000/bench.md"
 
+  step "a wrong belief: 50 held-out rooms with a wrong map, 50 with a wrong start pose (vslam + TEB)"
+  $L bench --random 50 --seed 36000 --tables 9 --planners cbf --set run.local_planner=teb --set run.localization=vslam \
+    --set faults.map_shift=0.5 --set faults.map_drop=1 --out "$out/wrong-map" 2>"$out/wrong-map.log"
+  $L bench --random 50 --seed 36000 --tables 9 --planners cbf --set run.local_planner=teb --set run.localization=vslam \
+    --set faults.pose_offset=0.5 --out "$out/pose-offset" 2>"$out/pose-offset.log"
+  py table "$tables/wrong-belief.md" wrong-belief "one obstacle 0.5 m off, one left out (map_shift = 0.5, map_drop = 1)=$out/wrong-map/bench.csv" \
+    "the start 0.5 m off (pose_offset = 0.5)=$out/pose-offset/bench.csv"
+
   step "moving obstacles: three scenarios x seven mover speeds x three seeds, TEB, truth and vslam"
   for loc in truth vslam; do
     $L bench scenarios/paper_room_{side,crossing,walkers}.ini --planners cbf --targets t2 \

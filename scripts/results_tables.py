@@ -422,6 +422,30 @@ def make_no_path(bench_csv):
     return table(["rooms", "runs"] + [f"reason `{why}`" for why in reasons], rows)
 
 
+def make_wrong_belief(*groups):
+    """groups: LABEL=BENCH_CSV, one row each: the runs, how they ended, the contacts and the
+    smallest clearance of the car's body over all runs."""
+    import csv
+    rows = []
+    for g in groups:
+        label, path = g.rsplit("=", 1)
+        runs = list(csv.DictReader(open(path)))
+        if not runs:
+            sys.exit(f"results_tables: {path}: no runs")
+        goal = sum(r["reason"] == "goal" for r in runs)
+        others = {}
+        for r in runs:
+            if r["reason"] != "goal":
+                others[r["reason"]] = others.get(r["reason"], 0) + 1
+        other = ", ".join(f"{why} x{n}" if n > 1 else why for why, n in sorted(others.items())) or "-"
+        contacts = sum(int(r["collisions"]) > 0 for r in runs)
+        moving = sum(int(r["collisions_while_moving"]) > 0 for r in runs)
+        clearance = min(float(r["min_clearance_m"]) for r in runs)
+        rows.append([label, len(runs), goal, contacts, moving, f"{clearance:.3f}", other])
+    return table(["belief", "runs", "at the goal", "runs with a contact", "contact while moving",
+                  "min clearance (m, all runs)", "other endings"], rows)
+
+
 def make_reloc_study(*runs):
     """runs: LABEL=FILE of reloc_study's standard output."""
     rows = []
@@ -446,6 +470,7 @@ MAKERS = {
     "bench-planners": make_bench_planners,
     "bench-targets": make_bench_targets,
     "no-path": make_no_path,
+    "wrong-belief": make_wrong_belief,
     "scaling": make_scaling,
     "track": make_track,
     "vslam-loop": make_vslam_loop,

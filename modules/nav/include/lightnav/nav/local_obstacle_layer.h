@@ -22,10 +22,13 @@ struct LocalObstacleLayerOptions {
   double resolution = 0.05;    // cell side of the layer's grid (m)
   double range = 3.0;          // depth points farther than this (horizontal) are not used (m)
   double z_min = 0.05;         // lowest obstacle point (m): above the floor's noise
-  // Highest obstacle point (m): what a car this low can hit. Free space is proven only where the
-  // view spans the whole band, which with a low camera starts nearer for a lower band (0.5 m: about
-  // 0.5 m ahead of the D435i mount), so a box that moved on is cleared up close too.
-  double z_max = 0.5;
+  // Highest obstacle point (m): above a table's apron and top (0.64 to 0.75 m in the generated and
+  // paper rooms). A table blocks the car over its whole footprint, and between two legs the apron is
+  // all a depth camera sees of it: with 0.5 m, a table the map lacked (or held 0.5 m off) was seen
+  // as four legs and the car drove in between (2 of 20 wrong-map rooms, seed 35000; 0.8: none).
+  // Free space is proven only where the view spans the whole band: with a low camera from about 1 m
+  // ahead for 0.8 m (0.5 m for 0.5 m), so a box that moved on is cleared from farther away.
+  double z_max = 0.8;
   int pixel_stride = 8;        // every n-th depth pixel in both image directions
   // Occupied cells within this of a mapped obstacle's rectangle belong to it (m): mapping and
   // localisation errors, the sensor's noise.
