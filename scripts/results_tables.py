@@ -371,6 +371,14 @@ def make_loop_threads(root):
                   "same trajectory.csv (4 runs)"], rows)
 
 
+def counted(labels):
+    """'a x2, b': each label once, in the order first met, with its count when above one."""
+    counts = {}
+    for label in labels:
+        counts[label] = counts.get(label, 0) + 1
+    return ", ".join(label + (f" x{n}" if n > 1 else "") for label, n in counts.items())
+
+
 def make_movers(bench_csv):
     """bench_csv: a lightnav bench.csv of scenarios swept over obstacle.mover.speed (and seeds): per
     scenario, the runs at the goal, contacts, contacts begun while the car moved, and the speeds of
@@ -391,10 +399,8 @@ def make_movers(bench_csv):
     rows = []
     total = {"runs": 0, "goal": 0, "coll": 0, "moving": 0}
     for name, g in groups.items():
-        counts = {}
-        for m in g["missed"]:
-            counts[m] = counts.get(m, 0) + 1
-        missed = ", ".join(f"{v} {why}" + (f" x{n}" if n > 1 else "") for (v, why), n in sorted(counts.items(), key=lambda kv: float(kv[0][0]) if kv[0][0] != "?" else 0))
+        by_speed = sorted(g["missed"], key=lambda m: float(m[0]) if m[0] != "?" else 0)
+        missed = counted(f"{v} {why}" for v, why in by_speed)
         rows.append([name, g["runs"], g["goal"], g["coll"], g["moving"], missed or "-"])
         for k in total:
             total[k] += g[k]
@@ -433,11 +439,7 @@ def make_wrong_belief(*groups):
         if not runs:
             sys.exit(f"results_tables: {path}: no runs")
         goal = sum(r["reason"] == "goal" for r in runs)
-        others = {}
-        for r in runs:
-            if r["reason"] != "goal":
-                others[r["reason"]] = others.get(r["reason"], 0) + 1
-        other = ", ".join(f"{why} x{n}" if n > 1 else why for why, n in sorted(others.items())) or "-"
+        other = counted(sorted(r["reason"] for r in runs if r["reason"] != "goal")) or "-"
         contacts = sum(int(r["collisions"]) > 0 for r in runs)
         moving = sum(int(r["collisions_while_moving"]) > 0 for r in runs)
         clearance = min(float(r["min_clearance_m"]) for r in runs)
