@@ -296,9 +296,9 @@ def make_teb_bench(only, *files):
         if not re.search(only, name):
             continue
         rows.append([f"`{name}`", f"{b['median_cpu_ms']:.2f} ms", f"{ms(b, 'cpu_time'):.2f} ms", f"{b['p90_cpu_ms']:.2f} ms",
-                     f"{b['iterations']:.2f}", f"{100 * b['ok_fraction']:.0f} %", f"{b['driven_m']:.2f} m"])
+                     f"{b['iterations']:.2f}", f"{b['poses']:.0f}", f"{100 * b['ok_fraction']:.0f} %", f"{b['driven_m']:.2f} m"])
     return table(["benchmark", "median cycle (`median_cpu_ms`)", "mean cycle (CPU)", "90th percentile", "Ipopt iterations",
-                  "cycles Ok", "driven"], rows)
+                  "poses (mean)", "cycles Ok", "driven"], rows)
 
 
 def make_reloc_bench(*files):

@@ -25,6 +25,10 @@ constexpr int kPoses = 50;
 constexpr int kObstacles = 20;
 constexpr int kCycles = 60;            // per variant, on one course
 constexpr int kCyclesPerCourse = 100;  // BM_TebCourses: on each of three courses
+// The courses' seeds: 7, 8, 9 are the ones the planner's cycle was made fast on; BM_TebCarCourses
+// drives 101, 102, 103, which no setting was tuned on.
+constexpr std::uint64_t kTuningSeed = 7;
+constexpr std::uint64_t kHeldOutSeed = 101;
 
 // The bench world: a straight reference along +x and obstacles that are moved ahead by kCorridor
 // once the car has passed them, so every cycle sees the same kind of problem.
@@ -113,13 +117,13 @@ class BenchDrive {
 struct CycleStats {
   std::vector<double> cycleMs;
   int ok = 0, iterations = 0;
-  std::size_t poses = 0;
+  std::size_t poses = 0;  // summed over the cycles
   double duration = 0, driven = 0;
 
   void add(const LocalPlan& plan, double ms) {
     cycleMs.push_back(ms);
     iterations += plan.iterations;
-    poses = plan.poses.size();
+    poses += plan.poses.size();
     if (plan.ok()) {
       ++ok;
       duration += std::accumulate(plan.dt.begin(), plan.dt.end(), 0.0);
@@ -129,7 +133,7 @@ struct CycleStats {
     const double cycles = double(cycleMs.size());
     state.counters["ok_fraction"] = ok / cycles;
     state.counters["iterations"] = iterations / cycles;
-    state.counters["poses"] = double(poses);
+    state.counters["poses"] = double(poses) / cycles;  // the bands' mean size
     // The target is on the median cycle; a few cycles (a new obstacle, a retry) cost several times more.
     std::sort(cycleMs.begin(), cycleMs.end());
     state.counters["median_cpu_ms"] = cycleMs[cycleMs.size() / 2];
@@ -142,11 +146,12 @@ struct CycleStats {
 };
 
 // One timed cycle per benchmark iteration, each drive `cyclesPerCourse` cycles long on its own
-// course (seeds 7, 8, ...).
-void runCourses(benchmark::State& state, const TebOptions& options, int cyclesPerCourse) {
+// course (seeds firstSeed, firstSeed + 1, ...).
+void runCourses(benchmark::State& state, const TebOptions& options, int cyclesPerCourse,
+                std::uint64_t firstSeed = kTuningSeed) {
   CycleStats stats;
   std::unique_ptr<BenchDrive> drive;
-  std::uint64_t seed = 7;
+  std::uint64_t seed = firstSeed;
   int cycle = 0;
   for (auto _ : state) {
     if (cycle++ % cyclesPerCourse == 0) {
@@ -178,6 +183,15 @@ void BM_TebCycle(benchmark::State& state, bool exactHessian, const char* linearS
 // sample (a different rounding changes the course, and with it the median by 20 %).
 void BM_TebCourses(benchmark::State& state) { runCourses(state, benchOptions(), kCyclesPerCourse); }
 
+// The planner as the car runs it (TebOptions' defaults: dt_ref 0.3 s, 2 m look-ahead, bands of about
+// 15 poses; TebController sets nothing of the band's size) on held-out courses, with the
+// reference-following term off (the default) and on (weight_viapoint 10).
+void BM_TebCarCourses(benchmark::State& state, double weightViapoint) {
+  TebOptions options;
+  options.weight_viapoint = weightViapoint;
+  runCourses(state, options, kCyclesPerCourse, kHeldOutSeed);
+}
+
 }  // namespace
 
 BENCHMARK_CAPTURE(BM_TebCycle, exact_hessian_ldl, true, "ldl")->Iterations(kCycles)->Unit(benchmark::kMillisecond);
@@ -185,3 +199,5 @@ BENCHMARK_CAPTURE(BM_TebCycle, exact_hessian_mumps, true, "mumps")->Iterations(k
 BENCHMARK_CAPTURE(BM_TebCycle, limited_memory_ldl, false, "ldl")->Iterations(kCycles)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TebCycle, limited_memory_mumps, false, "mumps")->Iterations(kCycles)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TebCourses)->Iterations(3 * kCyclesPerCourse)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TebCarCourses, reference_off, 0.0)->Iterations(3 * kCyclesPerCourse)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TebCarCourses, reference_on, 10.0)->Iterations(3 * kCyclesPerCourse)->Unit(benchmark::kMillisecond);
