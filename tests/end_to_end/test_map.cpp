@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli_runner.h"
+#include "sanitizers.h"
 #include "lightnav/mapping/grid_files.h"
 
 using namespace lightnav::testutil;
@@ -144,10 +145,7 @@ TEST(MapCommand, BadRoutesAreBadInput) {
 // all nine tables, each within 5 cm (centre) and 10 cm (size) of the truth, the occupied cells' IoU
 // with the true footprints at least 0.9, complete (coverage >= 0.95).
 TEST(MapCommand, ExploringMapsTheWholeRoomWithinTheBounds) {
-#ifdef __SANITIZE_ADDRESS__
-  GTEST_SKIP() << "the whole-room drive takes about 4 minutes in Release, far longer under ASan+UBSan; "
-                  "the Release suite runs it";
-#endif
+  LIGHTNAV_SKIP_UNDER_ASAN("the whole-room drive takes about 4 minutes in Release");
   const std::string dir = scratchDir("map_default") + "/m";
   // The 16,000-frame drive may lose single frames in its fastest turns (frame-to-frame matches
   // falling to about 30), each tracked again at the next frame: at most one in a thousand.

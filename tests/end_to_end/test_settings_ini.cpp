@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "cli_runner.h"
+#include "sanitizers.h"
 
 using namespace lightnav::testutil;
 
@@ -21,6 +22,7 @@ void expectSameRun(const std::string& a, const std::string& b) {
 }  // namespace
 
 TEST(SettingsIni, RepeatsARunWithOverridesSeedAndTarget) {
+  LIGHTNAV_SKIP_UNDER_ASAN("two TEB runs repeated for their bytes");
   const std::string dir = scratchDir("settings_ini");
   // Not the first target, a seed and overrides from the command line, the TEB (camera rendered).
   const CliResult first = runLightnav("run " + scenario("paper_room.ini") +
@@ -37,6 +39,7 @@ TEST(SettingsIni, RepeatsARunWithOverridesSeedAndTarget) {
 }
 
 TEST(SettingsIni, RepeatsACameraTrackedRun) {
+  LIGHTNAV_SKIP_UNDER_ASAN("two tracked runs repeated for their bytes");
   const std::string dir = scratchDir("settings_ini_vslam");
   const CliResult first =
       runLightnav("run " + scenario("paper_room.ini") + " --target t1 --localization vslam --set vslam.features=800 --out " + dir + "/first");

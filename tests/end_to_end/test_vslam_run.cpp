@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli_runner.h"
+#include "sanitizers.h"
 
 using namespace lightnav::testutil;
 
@@ -33,6 +34,7 @@ std::vector<std::vector<double>> csvRows(const std::string& text, std::string* h
 }  // namespace
 
 TEST(VslamRun, PaperRoomT1ReachesTheGoalOnTheTrackersPose) {
+  LIGHTNAV_SKIP_UNDER_ASAN("the tracked drive of MapCommand.ShortDriveMapsTheTablesItPasses covers it");
   const std::string dir = scratchDir("vslam_run");
   const std::string room = std::string(LIGHTNAV_SOURCE_DIR) + "/scenarios/paper_room.ini";
   const CliResult r = runLightnav("run " + room + " --target t1 --localization vslam --local-planner none --record --out " +

@@ -12,6 +12,7 @@
 
 #include "lightnav/common/error.h"
 #include "paper_room_atlas.h"
+#include "sanitizers.h"
 
 namespace {
 
@@ -151,6 +152,7 @@ std::vector<Pose2> roundedLoop(double hx, double hy, double r, double laps) {
 // = 0 the tracker ran on a few dozen points facing the far walls and ended 1 m off (measured: keyframes
 // max 0.13 m without loop closing, 0.03 m with it).
 TEST(LoopClosing, AClosedLoopInAnotherRoomLowersTheMapError) {
+  LIGHTNAV_SKIP_UNDER_ASAN("two drives of the loop closing ClosedDriveIsDetectedAndCorrected runs");
   const world::Scenario room = world::loadScenario(std::string(LIGHTNAV_SOURCE_DIR) + "/tests/data/scenarios/loop_room.ini");
   render::Renderer renderer{room, render::RenderOptions{}};
   const std::vector<Pose2> loop = roundedLoop(2.0, 1.8, 0.5, 1.25);
