@@ -1,14 +1,11 @@
-// lightnav map: the mapping drive (nav/mapping_drive.h) and its files (report/map_outputs.h).
+// lightnav map: the mapping drive (studies/mapping_drive.h) and its files (report/map_outputs.h), through map_making.h.
 #include <cstdio>
 #include <iostream>
 
 #include "cli_args.h"
 #include "commands.h"
 #include "lightnav/common/error.h"
-#include "lightnav/studies/exploration.h"
-#include "lightnav/studies/mapping_drive.h"
-#include "lightnav/studies/mapping_route.h"
-#include "lightnav/report/map_outputs.h"
+#include "map_making.h"
 #include "output_dir.h"
 #include "progress_bar.h"
 #include "scenario_args.h"
@@ -45,21 +42,15 @@ int mapCommand(const std::vector<std::string>& argv) {
   }
   if (args.positional().size() != 1) throw Error("map: expected one SCENARIO.ini (see lightnav map --help)");
   const world::Scenario s = loadScenarioFromArgs(args.positional()[0], args);  // --seed, --set
-  ConfigSection section = s.config.section("mapping");
-  const studies::MappingRouteOptions routeOptions = studies::MappingRouteOptions::readFrom(section, s);
-  const studies::ExplorationOptions exploration = studies::ExplorationOptions::readFrom(section);
-  const mapping::MappingOptions options = mapping::MappingOptions::loadFrom(section);
-  const bool explore = routeOptions.strategy == studies::MappingRouteOptions::Strategy::Explore;
-  const std::vector<Vec2> route = explore ? std::vector<Vec2>{} : studies::mappingRoute(s, routeOptions);
-  if (!explore && route.empty())
-    throw Error(s.source + ": [mapping] the default route has no free waypoint (set route = x1 y1 ...)");
+  const MapPlan plan = planMap(s);
+  const bool explore = plan.explore;
   const std::string dir = args.value("out").value_or("runs/" + s.name + "-map");
   checkOutputDirUsable(dir);
 
-  studies::MappingDriveResult r;
+  MadeMap made;
   {
     // On a terminal only; its line ends before the summary. Exploring: the bar is the time budget.
-    ProgressBar bar(explore ? std::size_t(exploration.time_budget) : route.size());
+    ProgressBar bar(explore ? std::size_t(plan.exploration.time_budget) : plan.route.size());
     const auto show = [&](const studies::MappingProgress& p) {
       char label[160];
       if (explore)
@@ -69,20 +60,16 @@ int mapCommand(const std::vector<std::string>& argv) {
         std::snprintf(label, sizeof label, "%.0f s simulated, %zu frames, %zu lost", p.sim_time_s, p.frames, p.lost_frames);
       bar.update(explore ? std::size_t(p.sim_time_s) : p.waypoint, label);
     };
-    r = explore ? studies::runExplorationDrive(s, options, exploration, show)
-                : studies::runMappingDrive(s, options, route, show);
+    made = makeMap(s, plan, dir, show);
   }
-  const report::MapResult m = report::evaluateMapDrive(s, r, options);
-  // Only a complete map is a success: a drive that kept its tracker but left too much of the free
-  // floor unseen ends as incomplete (exit 3), its files written all the same.
-  if (r.reason == "done" && m.evaluation.coverage < routeOptions.min_coverage) r.reason = "incomplete";
-  report::writeMapOutputs(dir, s, r, options, m);
+  const studies::MappingDriveResult& r = made.drive;
+  const report::MapResult& m = made.map;
   char drive[96];
   if (explore)
     std::snprintf(drive, sizeof drive, "explored %.0f s (%s), %d goals", r.sim_time_s, r.exploration_end.c_str(),
                   r.goals_reached + r.goals_given_up);
   else
-    std::snprintf(drive, sizeof drive, "%d of %zu waypoints", r.waypoints_reached, route.size());
+    std::snprintf(drive, sizeof drive, "%d of %zu waypoints", r.waypoints_reached, plan.route.size());
   char line[400];
   std::snprintf(line, sizeof line,
                 "lightnav: %s map: %s, %s, coverage %.3f, %zu frames (%zu lost), %zu loops closed, tracker ATE %.2f cm, "
@@ -90,7 +77,7 @@ int mapCommand(const std::vector<std::string>& argv) {
                 s.name.c_str(), r.reason.c_str(), drive, m.evaluation.coverage, r.frames, r.lost_frames, r.loop_closures,
                 r.ate_rmse_m * 100, r.collisions, dir.c_str());
   std::cerr << line;
-  return r.reason == "done" ? 0 : 3;
+  return made.complete() ? 0 : 3;
 }
 
 }  // namespace lightnav::cli

@@ -24,10 +24,12 @@ std::vector<OptionSpec> scenarioOptionSpecs() {
 }
 
 
-world::Scenario withOverrides(const world::Scenario& s, const Args& args) {
-  if (args.values("set").empty()) return s;
+world::Scenario withOverrides(const world::Scenario& s, const Args& args) { return withSettings(s, args.values("set")); }
+
+world::Scenario withSettings(const world::Scenario& s, const std::vector<std::string>& settings) {
+  if (settings.empty()) return s;
   Config cfg = Config::fromText(world::scenarioToIni(s), s.source);
-  for (const auto& o : args.values("set")) {
+  for (const auto& o : settings) {
     const auto ov = world::parseOverride(o);
     cfg.set(ov.section, ov.key, ov.value);
   }

@@ -19,6 +19,8 @@ world::Scenario loadScenarioFromArgs(const std::string& path, const Args& args, 
 
 // `s` with the --set overrides of `args` applied and everything validated again (for generated rooms).
 world::Scenario withOverrides(const world::Scenario& s, const Args& args);
+// `s` with `settings` (SECTION.KEY=VALUE each, in order) applied and everything validated again.
+world::Scenario withSettings(const world::Scenario& s, const std::vector<std::string>& settings);
 
 // One scenario per combination of the --sweep SECTION.KEY=V1,V2,... values of `args` (every
 // combination when there are several), each named NAME@SECTION.KEY=V... (spaces in V as '_') and

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cli_runner.h"
+#include "sanitizers.h"
 
 using namespace lightnav::testutil;
 
@@ -18,6 +19,14 @@ std::vector<std::string> lines(const std::string& text) {
   std::string l;
   while (std::getline(in, l)) out.push_back(l);
   return out;
+}
+
+// The comma-separated fields of a bench.csv line (the tests' rooms have no quoted names).
+std::vector<std::string> fields(const std::string& line) {
+  std::vector<std::string> f;
+  std::istringstream in(line);
+  for (std::string c; std::getline(in, c, ',');) f.push_back(c);
+  return f;
 }
 
 // bench.csv rows without the last column (plan_time_ms: wall clock).
@@ -35,15 +44,16 @@ TEST(Bench, PaperRoomStudyWritesItsFiles) {
   const auto csv = lines(readFile(dir + "/bench.csv"));
   ASSERT_EQ(csv.size(), 1u + 4 * 2);
   EXPECT_EQ(csv[0].rfind("job,scenario,target,planner,repeat,goal_reached,reason,collisions,collisions_while_moving,", 0), 0u);
-  EXPECT_NE(csv[0].find(",shortest_path_m,plan_time_ms"), std::string::npos) << csv[0];
+  EXPECT_NE(csv[0].find(",shortest_path_m,start,"), std::string::npos) << csv[0];
+  EXPECT_EQ(csv[0].substr(csv[0].rfind(',')), ",plan_time_ms") << csv[0];
   for (std::size_t i = 1; i < csv.size(); ++i) {
     EXPECT_NE(csv[i].find(",cbf,"), std::string::npos);
-    // The exact shortest path (column 17) is a lower bound of the path driven (column 11, up to the
+    // The exact shortest path (column 17, f[16]) is a lower bound of the path driven (column 11, up to the
     // goal tolerance), and the planner's path is near it.
-    std::vector<std::string> f;
-    std::istringstream in(csv[i]);
-    for (std::string c; std::getline(in, c, ',');) f.push_back(c);
-    ASSERT_EQ(f.size(), 18u);
+    const std::vector<std::string> f = fields(csv[i]);
+    ASSERT_EQ(f.size(), 26u);
+    EXPECT_EQ(f[17], "scenario");  // the start: the scenario's own
+    EXPECT_EQ(f[18], "nan");       // no tracker: no ATE
     const double path = std::stod(f[10]), shortest = std::stod(f[16]);
     EXPECT_GE(path, shortest - 0.1) << csv[i];
     EXPECT_LE(path, 1.1 * shortest) << csv[i];
@@ -84,9 +94,7 @@ TEST(Bench, GeneratedRoomRunsTheSameFromItsFile) {
   const auto rows = lines(readFile(dir + "/b/bench.csv"));
   ASSERT_EQ(rows.size(), 3u);
   // Row of room 1: path_length_m is column 11.
-  std::vector<std::string> f;
-  std::istringstream in(rows[2]);
-  for (std::string c; std::getline(in, c, ',');) f.push_back(c);
+  const std::vector<std::string> f = fields(rows[2]);
   EXPECT_EQ(f[1], "random_9_1");
   EXPECT_NEAR(std::stod(f[10]), std::stod(m["path_length_m"]), 1e-6);
 }
@@ -104,14 +112,10 @@ TEST(Bench, ASweepRunsEveryCombinationAsASetWould) {
   EXPECT_NE(rows[4].find(",paper_room@car.v_max=0.5@scenario.seed=2,t1,"), std::string::npos) << rows[4];
   const CliResult one = runLightnav("run " + kRoom + " --target t1 --set car.v_max=0.3 --out " + dir + "/run");
   ASSERT_EQ(one.exit_code, 0) << one.err;
-  std::vector<std::string> f;
-  std::istringstream in(rows[1]);
-  for (std::string c; std::getline(in, c, ',');) f.push_back(c);
+  const std::vector<std::string> f = fields(rows[1]);
   EXPECT_NEAR(std::stod(f[10]), std::stod(readFlatJson(dir + "/run/metrics.json")["path_length_m"]), 1e-6);
   // The slower car takes longer to the goal.
-  std::vector<std::string> g;
-  std::istringstream in4(rows[3]);
-  for (std::string c; std::getline(in4, c, ',');) g.push_back(c);
+  const std::vector<std::string> g = fields(rows[3]);
   EXPECT_GT(std::stod(f[9]), std::stod(g[9]));
   for (const char* bad : {"--sweep car.v_max=0.3,-1", "--sweep car.v_max=", "--sweep nodot=1"}) {
     const CliResult e = runLightnav("bench " + kRoom + " --planners cbf --targets t1 " + bad + " --out " + dir + "/bad");
@@ -119,4 +123,65 @@ TEST(Bench, ASweepRunsEveryCombinationAsASetWould) {
     EXPECT_EQ(std::count(e.err.begin(), e.err.end(), '\n'), 1) << e.err;
     EXPECT_FALSE(pathExists(dir + "/bad"));
   }
+}
+
+// --starts K: each target also from K free poses drawn from the scenario's seed; the exact shortest
+// path of such a row is from its drawn start (a lower bound of the path driven from there), and the
+// same seed draws the same starts.
+TEST(Bench, DrawnStartsAreDrivenAndMeasuredFromThere) {
+  const std::string dir = scratchDir("bench_starts");
+  const std::string common = "bench " + kRoom + " --planners cbf --targets t1 --starts 2";
+  ASSERT_EQ(runLightnav(common + " --out " + dir + "/a").exit_code, 0);
+  ASSERT_EQ(runLightnav(common + " --out " + dir + "/b").exit_code, 0);
+  const auto rows = lines(readFile(dir + "/a/bench.csv"));
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rowsWithoutTiming(readFile(dir + "/b/bench.csv")), rowsWithoutTiming(readFile(dir + "/a/bench.csv")));
+  std::vector<double> shortest;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const std::vector<std::string> f = fields(rows[i]);
+    ASSERT_EQ(f.size(), 26u);
+    EXPECT_EQ(f[17], i == 1 ? std::string("scenario") : "drawn" + std::to_string(i - 1));
+    EXPECT_EQ(f[5], "true") << rows[i];
+    EXPECT_GE(std::stod(f[10]), std::stod(f[16]) - 0.1) << rows[i];
+    shortest.push_back(std::stod(f[16]));
+  }
+  EXPECT_NE(shortest[0], shortest[1]);
+  EXPECT_NE(shortest[1], shortest[2]);
+  for (const char* bad : {"--starts -1", "--starts two", "--pipeline maybe"}) {
+    const CliResult e = runLightnav("bench " + kRoom + " --planners cbf --targets t1 " + std::string(bad) + " --out " + dir + "/bad");
+    EXPECT_EQ(e.exit_code, 2) << bad;
+    EXPECT_EQ(std::count(e.err.begin(), e.err.end(), '\n'), 1) << e.err;
+    EXPECT_FALSE(pathExists(dir + "/bad"));
+  }
+}
+
+// --pipeline full: the room mapped by exploring first (a `lightnav map` folder under maps/), then
+// each target driven from its atlas, the car not told where it starts (it relocalises), on the
+// tracker's pose with the TEB; the rows carry the map's columns and the run's relocalisation error.
+TEST(Bench, FullPipelineMapsTheRoomThenDrivesFromItsAtlas) {
+  LIGHTNAV_SKIP_UNDER_ASAN("a room explored, then two tracked runs");
+  const std::string dir = scratchDir("bench_pipeline") + "/b";
+  const std::string room = std::string(LIGHTNAV_SOURCE_DIR) + "/tests/data/scenarios/pocket_room.ini";
+  const CliResult r = runLightnav("bench " + room + " --pipeline full --out " + dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto map = readFlatJson(dir + "/maps/pocket_room/metrics.json");  // written last: a complete folder
+  ASSERT_FALSE(map.empty());
+  EXPECT_EQ(map["strategy"], "explore");
+  const auto rows = lines(readFile(dir + "/bench.csv"));
+  ASSERT_EQ(rows.size(), 3u);  // the room's start and one drawn start (the default)
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const std::vector<std::string> f = fields(rows[i]);
+    ASSERT_EQ(f.size(), 26u);
+    EXPECT_EQ(f[17], i == 1 ? "scenario" : "drawn1");
+    EXPECT_EQ(f[5], "true") << rows[i];
+    EXPECT_EQ(f[7], "0") << rows[i];
+    EXPECT_LT(std::stod(f[19]), 0.1) << rows[i];  // relocalised in the atlas within 10 cm
+    EXPECT_EQ(f[20], "done");                     // the map's columns: the map's metrics
+    EXPECT_NEAR(std::stod(f[21]), std::stod(map["coverage"]), 1e-6);
+    EXPECT_NEAR(std::stod(f[22]), std::stod(map["occupied_iou"]), 1e-6);
+    EXPECT_GE(std::stod(f[21]), 0.95);
+  }
+  const std::string md = readFile(dir + "/bench.md");
+  EXPECT_NE(md.find("## Full pipeline: the maps"), std::string::npos) << md;
+  EXPECT_NE(md.find("| drawn | 1/1 | 0 | 0 |"), std::string::npos) << md;
 }

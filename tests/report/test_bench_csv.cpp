@@ -36,6 +36,16 @@ studies::BenchRow row(std::size_t job, const std::string& scenario, const std::s
   r.min_h = -0.5;
   r.plan_time_ms = 1.5;
   r.shortest_path_m = job % 3 == 0 ? std::nan("") : 3.125;  // NaN: no exact path
+  if (job % 2 == 1) {  // a full-pipeline row: drawn start, the tracker's and the map's columns
+    r.start = "drawn" + std::to_string(job);
+    r.ate_m = 0.015625;
+    r.reloc_error_m = 0.03125;
+    r.map_reason = "incomplete, \"lost\"";
+    r.coverage = 0.875;
+    r.occupied_iou = 0.9375;
+    r.map_ate_m = 0.0078125;
+    r.map_time_s = 412.5;
+  }
   return r;
 }
 
@@ -59,7 +69,13 @@ void expectSameRows(const std::vector<studies::BenchRow>& a, const std::vector<s
     EXPECT_EQ(a[i].min_clearance_m, b[i].min_clearance_m);
     EXPECT_EQ(a[i].min_h, b[i].min_h);
     EXPECT_EQ(a[i].plan_time_ms, b[i].plan_time_ms);
-    EXPECT_TRUE(a[i].shortest_path_m == b[i].shortest_path_m || (std::isnan(a[i].shortest_path_m) && std::isnan(b[i].shortest_path_m)));
+    const auto same = [](double x, double y) { return x == y || (std::isnan(x) && std::isnan(y)); };
+    EXPECT_TRUE(same(a[i].shortest_path_m, b[i].shortest_path_m));
+    EXPECT_EQ(a[i].start, b[i].start);
+    EXPECT_EQ(a[i].map_reason, b[i].map_reason);
+    for (auto field : {&studies::BenchRow::ate_m, &studies::BenchRow::reloc_error_m, &studies::BenchRow::coverage,
+                       &studies::BenchRow::occupied_iou, &studies::BenchRow::map_ate_m, &studies::BenchRow::map_time_s})
+      EXPECT_TRUE(same(a[i].*field, b[i].*field)) << i;
   }
 }
 
@@ -93,8 +109,8 @@ TEST(BenchCsv, MalformedShardsNameTheFileAndLine) {
   // One field too many on line 3 (an unquoted comma, as a hand edit would leave).
   std::string extra = csv;
   extra.insert(extra.rfind(",cbf,"), ",x");
-  EXPECT_EQ(errorOf(extra), "shard/bench.csv:3: expected 18 fields, got 19");
-  EXPECT_EQ(errorOf(header + "0,a,t1\n"), "shard/bench.csv:2: expected 18 fields, got 3");
+  EXPECT_EQ(errorOf(extra), "shard/bench.csv:3: expected 26 fields, got 27");
+  EXPECT_EQ(errorOf(header + "0,a,t1\n"), "shard/bench.csv:2: expected 26 fields, got 3");
   EXPECT_EQ(errorOf(header + second + "2,\"open,t1,cbf\n"),
             "shard/bench.csv:4: field 2: the quote opened here is never closed");
   EXPECT_EQ(errorOf(""), "shard/bench.csv: empty file (expected a bench.csv header)");

@@ -28,6 +28,13 @@ double minSrpBarrier(const std::vector<Circle>& circles, const Vec2& p) {
   return h;
 }
 
+bool standsClear(const Vec2& q, const PlanningProblem& problem, const std::vector<Circle>& srp, double margin) {
+  const double r = problem.vehicle.safe_radius + margin;
+  const RoomBounds& room = problem.room;
+  if (q.x < room.min_x + r || q.x > room.max_x - r || q.y < room.min_y + r || q.y > room.max_y - r) return false;
+  return std::none_of(srp.begin(), srp.end(), [&](const Circle& c) { return (q - c.center).norm() < c.radius + margin; });
+}
+
 CircleIndex::CircleIndex(std::vector<Circle> circles, double cell_size)
     : circles_(std::move(circles)), cell_(cell_size) {
   if (circles_.empty()) return;

@@ -21,7 +21,8 @@ namespace {
 const std::vector<std::string> kColumns = {"job", "scenario", "target", "planner", "repeat", "goal_reached", "reason",
                                            "collisions", "collisions_while_moving", "time_to_goal_s", "path_length_m", "omega_sign_changes",
                                            "max_abs_omega", "rms_omega_rate", "min_clearance_m", "min_h", "shortest_path_m",
-                                           "plan_time_ms"};
+                                           "start", "ate_m", "reloc_error_m", "map_reason", "coverage", "occupied_iou",
+                                           "map_ate_m", "map_time_s", "plan_time_ms"};  // wall clock last
 
 std::string fmt(double v, int decimals) {
   if (!std::isfinite(v)) return "-";
@@ -61,6 +62,62 @@ const char* kHeader =
     "path / exact shortest (median of successes) | path / exact shortest (p90) | no path (exact / reported) | omega sign changes (median) | "
     "rms d omega/dt (rad/s^2, median) | min clearance (m) | plan time median (ms) | plan time p90 (ms) |\n";
 
+// The full pipeline's tables: one line per map (the rooms' maps, each once), and the runs by start.
+std::string pipelineMarkdown(const std::vector<studies::BenchRow>& rows) {
+  std::vector<const studies::BenchRow*> maps;  // the first row of each scenario
+  for (const auto& r : rows)
+    if (!r.map_reason.empty() &&
+        std::none_of(maps.begin(), maps.end(), [&](const studies::BenchRow* m) { return m->scenario == r.scenario; }))
+      maps.push_back(&r);
+  if (maps.empty()) return "";
+  int complete = 0, good = 0;
+  std::vector<double> ate, coverage, iou, time;
+  for (const auto* m : maps) {
+    complete += m->map_reason == "done" ? 1 : 0;
+    good += m->coverage >= 0.95 && m->occupied_iou >= 0.85 ? 1 : 0;
+    ate.push_back(m->map_ate_m);
+    coverage.push_back(m->coverage);
+    iou.push_back(m->occupied_iou);
+    time.push_back(m->map_time_s);
+  }
+  std::string md = "\n## Full pipeline: the maps\n\nEach room mapped by exploring (`lightnav map`), then driven from its atlas.\n\n"
+                   "| rooms | complete (exit 0) | coverage >= 0.95 and occupied IoU >= 0.85 | coverage (median) | occupied IoU (median) | "
+                   "map ATE (cm, median) | map ATE (cm, max) | map time (s simulated, median) |\n|---|---|---|---|---|---|---|---|\n";
+  const double maxAte = *std::max_element(ate.begin(), ate.end());
+  md += "| " + std::to_string(maps.size()) + " | " + std::to_string(complete) + " | " + std::to_string(good) + " | " +
+        fmt(median(coverage), 3) + " | " + fmt(median(iou), 3) + " | " + fmt(100 * median(ate), 2) + " | " + fmt(100 * maxAte, 2) +
+        " | " + fmt(median(time), 0) + " |\n";
+  if (maps.size() <= 60) {
+    md += "\n| scenario | map | coverage | occupied IoU | map ATE (cm) | map time (s) |\n|---|---|---|---|---|---|\n";
+    for (const auto* m : maps)
+      md += "| " + m->scenario + " | " + m->map_reason + " | " + fmt(m->coverage, 3) + " | " + fmt(m->occupied_iou, 3) + " | " +
+            fmt(100 * m->map_ate_m, 2) + " | " + fmt(m->map_time_s, 0) + " |\n";
+  }
+  md += "\n## Full pipeline: the runs by start\n\nscenario: the room's own start; drawn: free poses drawn from the room's seed.\n\n"
+        "| start | success | collisions | collisions while moving | relocalisation error (cm, median) | relocalised | ATE (cm, median) | "
+        "min clearance (m) |\n|---|---|---|---|---|---|---|---|\n";
+  for (const bool drawn : {false, true}) {
+    int n = 0, ok = 0, collisions = 0, whileMoving = 0, relocalised = 0;
+    std::vector<double> reloc, runAte;
+    double minClear = INFINITY;
+    for (const auto& r : rows) {
+      if (r.map_reason.empty() || (r.start != "scenario") != drawn) continue;
+      ++n;
+      ok += r.goal_reached ? 1 : 0;
+      collisions += r.collisions;
+      whileMoving += r.collisions_while_moving;
+      if (std::isfinite(r.reloc_error_m)) reloc.push_back(r.reloc_error_m), ++relocalised;
+      if (std::isfinite(r.ate_m)) runAte.push_back(r.ate_m);
+      minClear = std::min(minClear, r.min_clearance_m);
+    }
+    if (n == 0) continue;
+    md += std::string("| ") + (drawn ? "drawn" : "scenario") + " | " + std::to_string(ok) + "/" + std::to_string(n) + " | " +
+          std::to_string(collisions) + " | " + std::to_string(whileMoving) + " | " + fmt(100 * median(reloc), 1) + " | " +
+          std::to_string(relocalised) + "/" + std::to_string(n) + " | " + fmt(100 * median(runAte), 2) + " | " + fmt(minClear, 3) + " |\n";
+  }
+  return md;
+}
+
 }  // namespace
 
 double percentile(std::vector<double> v, double p) {
@@ -75,7 +132,9 @@ std::string benchCsv(const std::vector<studies::BenchRow>& rows) {
   for (const auto& r : rows) {
     t.row().cell(double(r.job)).cell(r.scenario).cell(r.target).cell(r.planner).cell(double(r.repeat)).cell(r.goal_reached)
         .cell(r.reason).cell(double(r.collisions)).cell(double(r.collisions_while_moving)).cell(r.time_to_goal_s).cell(r.path_length_m).cell(double(r.omega_sign_changes))
-        .cell(r.max_abs_omega).cell(r.rms_omega_rate).cell(r.min_clearance_m).cell(r.min_h).cell(r.shortest_path_m).cell(r.plan_time_ms);
+        .cell(r.max_abs_omega).cell(r.rms_omega_rate).cell(r.min_clearance_m).cell(r.min_h).cell(r.shortest_path_m)
+        .cell(r.start).cell(r.ate_m).cell(r.reloc_error_m).cell(r.map_reason).cell(r.coverage).cell(r.occupied_iou)
+        .cell(r.map_ate_m).cell(r.map_time_s).cell(r.plan_time_ms);
   }
   return t.str();
 }
@@ -123,7 +182,15 @@ std::vector<studies::BenchRow> parseBenchCsv(const std::string& text, const std:
     r.min_clearance_m = number(14);
     r.min_h = number(15);
     r.shortest_path_m = number(16);
-    r.plan_time_ms = number(17);
+    r.start = f[17];
+    r.ate_m = number(18);
+    r.reloc_error_m = number(19);
+    r.map_reason = f[20];
+    r.coverage = number(21);
+    r.occupied_iou = number(22);
+    r.map_ate_m = number(23);
+    r.map_time_s = number(24);
+    r.plan_time_ms = number(25);
     rows.push_back(r);
   }
   return rows;
@@ -157,7 +224,7 @@ std::string benchMarkdown(const std::vector<studies::BenchRow>& rows) {
           "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& k : order) md += summaryLine(k, groups[k]);
   }
-  return md;
+  return md + pipelineMarkdown(rows);
 }
 
 std::string compareFigure(const world::Scenario& scenario, const std::vector<std::string>& planners,

@@ -21,12 +21,6 @@ Vec2 drawnDirection(Random& rng) {
   return {std::cos(a), std::sin(a)};
 }
 
-bool freeInMap(const Vec2& q, const planning::PlanningProblem& p, const std::vector<Circle>& srp) {
-  const double r = p.vehicle.safe_radius;
-  if (q.x < p.room.min_x + r || q.x > p.room.max_x - r || q.y < p.room.min_y + r || q.y > p.room.max_y - r) return false;
-  return std::none_of(srp.begin(), srp.end(), [&](const Circle& c) { return (q - c.center).norm() < c.radius; });
-}
-
 }  // namespace
 
 void applyMapFaults(const world::FaultSpec& faults, std::uint64_t seed, std::vector<planning::MapObstacle>& map) {
@@ -53,7 +47,7 @@ Pose2 believedStart(const world::FaultSpec& faults, std::uint64_t seed, const pl
   const std::vector<Circle> srp = planning::srpCircles(problem.obstacles, problem.vehicle.safe_radius);
   for (int k = 0; k < kStartTries; ++k) {
     const Vec2 q = problem.start.position() + drawnDirection(rng) * faults.pose_offset;
-    if (freeInMap(q, problem, srp)) return {q.x, q.y, problem.start.theta};
+    if (planning::standsClear(q, problem, srp)) return {q.x, q.y, problem.start.theta};
   }
   throw Error("[faults] pose_offset: no point " + formatNumber(faults.pose_offset) +
               " m from the start is free in the car's map (" + std::to_string(kStartTries) + " directions drawn)");

@@ -25,6 +25,10 @@ inline double srpBarrier(const Circle& c, const Vec2& p) {
 // min_i h_i at p (+inf when there are no circles).
 double minSrpBarrier(const std::vector<Circle>& circles, const Vec2& p);
 
+// Whether the car's centre may stand at q: inside the room's walls by the safe radius plus `margin`
+// and at least `margin` outside every circle of `srp` (problem.obstacles' SRP circles) (m).
+bool standsClear(const Vec2& q, const PlanningProblem& problem, const std::vector<Circle>& srp, double margin = 0);
+
 // A uniform-grid index over circles so a controller looks only at those near the car: the cost of
 // a query does not grow with the number of obstacles in the room.
 class CircleIndex {
