@@ -2,6 +2,8 @@
 // off by a fixed distance, each drawn from the seed (same seed, same wrong map and start).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "lightnav/common/error.h"
@@ -27,7 +29,7 @@ bool sameRect(const OrientedRect& a, const OrientedRect& b) {
 
 TEST(MapFaults, WithoutFaultsTheMapAndStartAreTheTrueOnes) {
   std::vector<planning::MapObstacle> map = gridOfBoxes();
-  rig::applyMapFaults(world::FaultSpec{}, 7, map);
+  EXPECT_FALSE(rig::applyMapFaults(world::FaultSpec{}, 7, map).any());
   ASSERT_EQ(map.size(), 9u);
   for (std::size_t i = 0; i < map.size(); ++i) EXPECT_TRUE(sameRect(map[i].rect, gridOfBoxes()[i].rect));
   planning::PlanningProblem p;
@@ -45,8 +47,19 @@ TEST(MapFaults, OneObstacleMovesByTheShiftAndTheDroppedOnesAreGone) {
   for (std::uint64_t seed : {1u, 2u, 3u, 99u}) {
     const std::vector<planning::MapObstacle> truth = gridOfBoxes();
     std::vector<planning::MapObstacle> map = truth;
-    rig::applyMapFaults(f, seed, map);
+    const rig::AppliedMapFaults applied = rig::applyMapFaults(f, seed, map);
     ASSERT_EQ(map.size(), truth.size() - 2) << "seed " << seed;
+    // The record says what changed: the moved obstacle's true and believed centres, and the true
+    // centres of the two left out (none of them in the car's map).
+    ASSERT_TRUE(applied.shifted);
+    EXPECT_NEAR((applied.shifted_to - applied.shifted_from).norm(), 0.5, 1e-12);
+    const auto inMap = [&](const Vec2& c) {
+      return std::any_of(map.begin(), map.end(), [&](const planning::MapObstacle& m) { return (m.rect.center - c).norm() < 1e-12; });
+    };
+    EXPECT_FALSE(inMap(applied.shifted_from));
+    EXPECT_TRUE(inMap(applied.shifted_to));
+    ASSERT_EQ(applied.dropped.size(), 2u);
+    for (const Vec2& c : applied.dropped) EXPECT_FALSE(inMap(c)) << "seed " << seed;
     int unchanged = 0, moved = 0;
     for (const planning::MapObstacle& m : map) {
       bool found = false;

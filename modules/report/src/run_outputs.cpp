@@ -3,6 +3,7 @@
 #include "lightnav/common/atomic_file.h"
 #include "lightnav/common/csv_writer.h"
 #include "lightnav/common/json_writer.h"
+#include "lightnav/common/text.h"
 #include "lightnav/report/html_report.h"
 #include "lightnav/report/time_series_figure.h"
 #include "lightnav/report/top_view.h"
@@ -53,6 +54,15 @@ JsonObject metricsObject(const rig::RunResult& r, std::uint64_t seed) {
         .add("longest_loss_s", r.longest_loss_s)
         .add("search_cycles", r.search_cycles);
   j.add("dropped_frames", (long long)r.dropped_frames).add("kidnapped", r.kidnapped);
+  // The wrong map and start of [faults], as applied (the obstacles by their true centres, x y in m).
+  if (r.map_faults.any() || r.start_offset_m > 0) {
+    const auto xy = [](const Vec2& p) { return formatNumber(p.x) + " " + formatNumber(p.y); };
+    std::string dropped;
+    for (const Vec2& c : r.map_faults.dropped) dropped += (dropped.empty() ? "" : "; ") + xy(c);
+    j.add("fault_shifted_obstacle", r.map_faults.shifted ? xy(r.map_faults.shifted_from) + " -> " + xy(r.map_faults.shifted_to) : "")
+        .add("fault_dropped_obstacles", dropped)
+        .add("fault_start_offset_m", r.start_offset_m);
+  }
   return j;
 }
 

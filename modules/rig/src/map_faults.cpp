@@ -23,8 +23,9 @@ Vec2 drawnDirection(Random& rng) {
 
 }  // namespace
 
-void applyMapFaults(const world::FaultSpec& faults, std::uint64_t seed, std::vector<planning::MapObstacle>& map) {
-  if ((faults.map_shift <= 0 && faults.map_drop <= 0) || map.empty()) return;
+AppliedMapFaults applyMapFaults(const world::FaultSpec& faults, std::uint64_t seed, std::vector<planning::MapObstacle>& map) {
+  AppliedMapFaults applied;
+  if ((faults.map_shift <= 0 && faults.map_drop <= 0) || map.empty()) return applied;
   Random rng = Random(seed).split(kMapStream);
   std::vector<std::size_t> order(map.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
@@ -33,12 +34,19 @@ void applyMapFaults(const world::FaultSpec& faults, std::uint64_t seed, std::vec
   std::size_t next = 0;
   if (faults.map_shift > 0) {
     planning::MapObstacle& o = map[order[next++]];
+    applied.shifted = true;
+    applied.shifted_from = o.rect.center;
     o.rect.center = o.rect.center + drawnDirection(rng) * faults.map_shift;
+    applied.shifted_to = o.rect.center;
   }
   const std::size_t drop = std::min(std::size_t(faults.map_drop), map.size() - next);
   std::vector<std::size_t> gone(order.begin() + std::ptrdiff_t(next), order.begin() + std::ptrdiff_t(next + drop));
   std::sort(gone.rbegin(), gone.rend());
-  for (std::size_t i : gone) map.erase(map.begin() + std::ptrdiff_t(i));
+  for (std::size_t i : gone) {
+    applied.dropped.push_back(map[i].rect.center);
+    map.erase(map.begin() + std::ptrdiff_t(i));
+  }
+  return applied;
 }
 
 Pose2 believedStart(const world::FaultSpec& faults, std::uint64_t seed, const planning::PlanningProblem& problem) {

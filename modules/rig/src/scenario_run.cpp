@@ -92,8 +92,9 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
   const world::FaultSpec faults = world::FaultSpec::load(s.config);
   if (faults.pose_offset > 0 && !options.map_dir.empty())
     s.config.fail("faults", "pose_offset", "applies to a run without --atlas (with one the car finds its pose in the atlas)");
-  applyMapFaults(faults, s.seed, r.problem.obstacles);
+  r.map_faults = applyMapFaults(faults, s.seed, r.problem.obstacles);
   r.problem.start = believedStart(faults, s.seed, r.problem);
+  r.start_offset_m = (r.problem.start.position() - s.car.start.position()).norm();
   r.srp_circles = planning::srpCircles(r.problem.obstacles, r.problem.vehicle.safe_radius);
   auto planner = planning::makePlanner(s.run.planner, s.config);
 

@@ -11,9 +11,17 @@
 
 namespace lightnav::rig {
 
+// What applyMapFaults changed, for the run's metrics.
+struct AppliedMapFaults {
+  bool shifted = false;
+  Vec2 shifted_from, shifted_to;  // the moved obstacle's centre in the true map and in the car's (m)
+  std::vector<Vec2> dropped;      // the centres of the obstacles left out (m)
+  bool any() const { return shifted || !dropped.empty(); }
+};
+
 // The map the car plans on, made wrong: one obstacle, drawn, moved by map_shift in a drawn
 // direction; then map_drop others, drawn, left out (all others when the map holds fewer).
-void applyMapFaults(const world::FaultSpec& faults, std::uint64_t seed, std::vector<planning::MapObstacle>& map);
+AppliedMapFaults applyMapFaults(const world::FaultSpec& faults, std::uint64_t seed, std::vector<planning::MapObstacle>& map);
 
 // Where the car believes it starts: `problem.start`, or with pose_offset a point that far from it in
 // a drawn direction, same heading, free in the car's map (inside the walls and outside every SRP

@@ -9,6 +9,7 @@
 #include "lightnav/nav/run_metrics.h"
 #include "lightnav/planning/problem.h"
 #include "lightnav/rig/camera_thumbnails.h"
+#include "lightnav/rig/map_faults.h"
 #include "lightnav/world/scenario.h"
 
 namespace lightnav::nav {
@@ -60,6 +61,10 @@ struct RunResult {
   // [faults]: camera frames lost before reaching anyone; whether the kidnap happened.
   std::size_t dropped_frames = 0;
   bool kidnapped = false;
+  // [faults] map_shift, map_drop: what the car's map got wrong; pose_offset: how far from the true
+  // start the car believed it started (m).
+  AppliedMapFaults map_faults;
+  double start_offset_m = 0;
   double plan_time_ms = 0;     // global plan (wall clock)
   double wall_time_s = 0;      // the whole drive (wall clock)
   double sim_time_s = 0;
