@@ -93,5 +93,21 @@ TEST(BandScan, BadInputIsRefused) {
   EXPECT_THROW(makeBandScan(f, f.sensor_on_car, o), std::invalid_argument);
 }
 
+// A mapping drive keeps a frame's scan only when the car moved or turned enough since the last kept
+// one, so a car standing still adds nothing; both thresholds 0 keep every frame.
+TEST(ScanKeeping, AFrameIsKeptOnlyWhenTheCarMovedOrTurnedEnough) {
+  const ScanKeepingOptions o;  // 3 cm, 3 degrees
+  const Pose2 last{1.0, 2.0, 0.5};
+  EXPECT_FALSE(o.keeps(last, last));
+  EXPECT_FALSE(o.keeps(last, {1.02, 2.0, 0.5 + 0.04}));
+  EXPECT_TRUE(o.keeps(last, {1.0, 2.031, 0.5}));
+  EXPECT_TRUE(o.keeps(last, {1.0, 2.0, 0.5 - 0.06}));
+  // Turning through +-pi is a small turn, not a full one.
+  EXPECT_FALSE(o.keeps({0, 0, M_PI - 0.01}, {0, 0, -M_PI + 0.01}));
+  ScanKeepingOptions every;
+  every.min_distance = every.min_angle = 0;
+  EXPECT_TRUE(every.keeps(last, last));
+}
+
 }  // namespace
 }  // namespace lightnav::mapping

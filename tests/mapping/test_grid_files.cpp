@@ -249,7 +249,8 @@ TEST(MappingOptions, DefaultsAndValidation) {
     return MappingOptions::fromConfig(Config::fromText("[mapping]\n" + body, "m.ini"));
   };
   const MappingOptions o = load("resolution = 0.05\nz_max = 0.8\ncircle_cover = multiple\nmax_circles = 4\n"
-                                "inflation_radius = 1.0\ntrack_unknown = false\nmerge_distance = 0.2\n");
+                                "inflation_radius = 1.0\ntrack_unknown = false\nmerge_distance = 0.2\n"
+                                "keep_scan_distance = 0\nkeep_scan_angle_deg = 10\n");
   EXPECT_DOUBLE_EQ(o.grid.resolution, 0.05);
   EXPECT_DOUBLE_EQ(o.grid.z_max, 0.8);
   EXPECT_EQ(o.circles.cover, CircleCover::Multiple);
@@ -257,6 +258,8 @@ TEST(MappingOptions, DefaultsAndValidation) {
   EXPECT_DOUBLE_EQ(o.costmap.inflation_radius, 1.0);
   EXPECT_FALSE(o.costmap.track_unknown);
   EXPECT_DOUBLE_EQ(o.extraction.merge_distance, 0.2);
+  EXPECT_DOUBLE_EQ(o.kept_scans.min_distance, 0.0);
+  EXPECT_NEAR(o.kept_scans.min_angle, 10 * M_PI / 180, 1e-12);
   const auto expectError = [&](const std::string& body, const std::string& what) {
     try {
       load(body);
@@ -273,6 +276,8 @@ TEST(MappingOptions, DefaultsAndValidation) {
   expectError("inscribed_radius = 0.6\n", "[mapping] inflation_radius");
   expectError("circle_cover = several\n", "[mapping] circle_cover");
   expectError("free_thresh = 0.7\n", "[mapping] free_thresh");
+  expectError("keep_scan_distance = -0.1\n", "[mapping] keep_scan_distance");
+  expectError("keep_scan_angle_deg = 120\n", "[mapping] keep_scan_angle_deg");
   // A caller may read its own keys from the same section first.
   const Config withRoute = Config::fromText("[mapping]\nroute = 0 0 1 1\nresolution = 0.05\n", "r.ini");
   ConfigSection s = withRoute.section("mapping");

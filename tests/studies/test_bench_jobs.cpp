@@ -50,8 +50,9 @@ TEST(BenchJobs, ShardsSplitJobByJobOrRoomByRoomWithoutOverlap) {
           EXPECT_TRUE(seen.insert(j.index).second);
           roomsOfShard.insert(j.scenario);
         }
-      if (byScenario)  // each room's jobs in one shard: rooms i, i + 3, ...
+      if (byScenario) {  // each room's jobs in one shard: rooms i, i + 3, ...
         for (std::size_t r : roomsOfShard) EXPECT_EQ(int(r % 3), i);
+      }
     }
     EXPECT_EQ(seen.size(), jobs.size());
   }

@@ -62,12 +62,20 @@ CircleCoverOptions CircleCoverOptions::readFrom(ConfigSection& s) {
   return o;
 }
 
+ScanKeepingOptions ScanKeepingOptions::readFrom(ConfigSection& s) {
+  ScanKeepingOptions o;
+  o.min_distance = s.number("keep_scan_distance", o.min_distance, NumberRule::between(0, 1));
+  o.min_angle = deg2rad(s.number("keep_scan_angle_deg", rad2deg(o.min_angle), NumberRule::between(0, 90)));
+  return o;
+}
+
 MappingOptions MappingOptions::loadFrom(ConfigSection& s) {
   MappingOptions o;
   o.grid = GridBuilderOptions::readFrom(s);
   o.costmap = CostmapOptions::readFrom(s);
   o.extraction = ObstacleExtractionOptions::readFrom(s);
   o.circles = CircleCoverOptions::readFrom(s);
+  o.kept_scans = ScanKeepingOptions::readFrom(s);
   s.rejectUnreadKeys();
   return o;
 }

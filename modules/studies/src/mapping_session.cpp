@@ -36,8 +36,11 @@ MappingSession::MappingSession(const world::Scenario& scenario, const mapping::M
       [this, onFrame = std::move(onFrame)](const render::RgbdFrame& frame, const nav::CameraPoseEstimate& e) {
         const std::size_t index = observed_++;
         if (!e.ok) return;
-        kept_.emplace_back(mapping::makeBandScan(frame, frame.sensor_on_car, options_.grid), index);
-        if (onFrame) onFrame(kept_.back().first, e);
+        mapping::BandScan scan = mapping::makeBandScan(frame, frame.sensor_on_car, options_.grid);
+        if (onFrame) onFrame(scan, e);  // the explorer's online grid: every tracked frame
+        if (!kept_.empty() && !options_.kept_scans.keeps(last_kept_, e.car)) return;
+        last_kept_ = e.car;
+        kept_.emplace_back(std::move(scan), index);
       });
 }
 

@@ -38,6 +38,7 @@ class MappingSession {
   rig::SimulatedRig rig_;
   std::vector<std::pair<mapping::BandScan, std::size_t>> kept_;  // band scan on the car, estimate index
   std::size_t observed_ = 0;  // frames whose estimate came into use: the next one's estimate index
+  Pose2 last_kept_;           // the car's estimated pose at the last kept scan (ScanKeepingOptions)
   std::chrono::steady_clock::time_point t0_;
 };
 

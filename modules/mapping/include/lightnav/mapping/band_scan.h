@@ -4,14 +4,36 @@
 // farthest point seen, all in a planar base frame the camera is fixed to (the car). Made once from
 // the frame, it can be fused at any pose of that base: the mapping drive keeps one per tracked
 // frame and fuses them again at the poses the finished map gives (docs/mapping.md "Memory").
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
+#include "lightnav/common/geometry.h"
 #include "lightnav/render/rgbd_frame.h"
+
+namespace lightnav {
+class ConfigSection;
+}
 
 namespace lightnav::mapping {
 
 struct GridBuilderOptions;
+
+// Which tracked frames a mapping drive keeps a scan of for its final grid (docs/mapping.md
+// "Memory"): a frame whose car moved less than min_distance and turned less than min_angle since
+// the last kept one sees nearly what that one saw, and its evidence would only count twice. The
+// drive's memory then grows with the ground it covers, not with the time it takes (a car standing
+// still keeps nothing). Both 0: every frame.
+struct ScanKeepingOptions {
+  double min_distance = 0.03;  // (m)
+  double min_angle = 0.0524;   // (rad; [mapping] keep_scan_angle_deg, 3 deg)
+  bool keeps(const Pose2& lastKept, const Pose2& now) const {
+    return (now.position() - lastKept.position()).norm() >= min_distance ||
+           std::abs(wrapToPi(now.theta - lastKept.theta)) >= min_angle;
+  }
+  // Reads keep_scan_distance and keep_scan_angle_deg (no check for unknown keys: MappingOptions does that).
+  static ScanKeepingOptions readFrom(ConfigSection& section);
+};
 
 struct BandScan {
   static constexpr double kHitQuantum = 0.005;  // (m) the hits' grid: a quarter of a 2 cm cell

@@ -2,6 +2,7 @@
 // The scenario's [mapping] section: the options of every mapping algorithm, read and validated
 // together so that a key no algorithm knows is an error (docs/scenario-format.md lists them).
 #include "lightnav/common/config.h"
+#include "lightnav/mapping/band_scan.h"
 #include "lightnav/mapping/circle_cover.h"
 #include "lightnav/mapping/costmap.h"
 #include "lightnav/mapping/grid_builder.h"
@@ -14,6 +15,7 @@ struct MappingOptions {
   CostmapOptions costmap;
   ObstacleExtractionOptions extraction;
   CircleCoverOptions circles;
+  ScanKeepingOptions kept_scans;
 
   // Reads every key above from `section`, then rejects any key of the section that nothing read
   // (a caller may read its own keys, e.g. a route, from the same object first). Throws Error
