@@ -89,7 +89,7 @@ RunResult runScenario(const world::Scenario& s, const std::string& target_name, 
   if (!options.map_dir.empty()) r.problem.obstacles = nav::mappedObstacles(options.map_dir, s);
   // What the car believes: its map and, without an atlas, its start ([faults] map_shift, map_drop,
   // pose_offset; none by default).
-  const world::FaultSpec faults = world::FaultSpec::load(s.config);
+  const world::FaultSpec& faults = s.faults;
   if (faults.pose_offset > 0 && !options.map_dir.empty())
     s.config.fail("faults", "pose_offset", "applies to a run without --atlas (with one the car finds its pose in the atlas)");
   r.map_faults = applyMapFaults(faults, s.seed, r.problem.obstacles);

@@ -13,7 +13,7 @@ namespace lightnav::rig {
 SimulatedRig::SimulatedRig(const world::Scenario& s, bool camera, bool localize, const vslam::Atlas* atlas,
                            const std::optional<Pose2>& believed_start)
     : simulator_(s), physics_dt_(1.0 / s.run.physics_rate_hz), car_(simulator_, physics_dt_),
-      faults_(world::FaultSpec::load(s.config)),
+      faults_(s.faults),
       stop_check_(s.car.length, s.car.width, nav::DepthStopOptions::load(s.config)),
       min_clearance_(simulator_.clearance()),
       min_time_to_collision_(simulator_.timeToCollision()) {

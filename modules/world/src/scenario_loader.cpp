@@ -241,11 +241,11 @@ Scenario scenarioFromConfig(const Config& cfg, const ScenarioSchema& schema) {
     cfg.fail("run", "target", "'" + s.run.target + "' is not a [target.NAME] of the scenario" +
                                   didYouMeanHint(s.run.target, names));
   }
-  // The faults are the simulated rig's to apply; read here too so that a bad [faults] is bad input.
-  const FaultSpec faults = FaultSpec::load(cfg);
-  if (faults.kidnap_time) checkPoseIsFree(s, "faults", "kidnap_pose", faults.kidnap_pose.position());
+  // The faults are the simulated rig's to apply; read here so that a bad [faults] is bad input.
+  s.faults = FaultSpec::load(cfg);
+  if (s.faults.kidnap_time) checkPoseIsFree(s, "faults", "kidnap_pose", s.faults.kidnap_pose.position());
   // With the true pose (truth) there is no belief to be wrong: the offset is the tracker's start.
-  if (faults.pose_offset > 0 && s.run.localization != "vslam")
+  if (s.faults.pose_offset > 0 && s.run.localization != "vslam")
     cfg.fail("faults", "pose_offset", "needs [run] localization = vslam (the offset is where the tracker believes it starts)");
   for (const SectionOwner& o : schema.sections) o.validate(s);
   return s;

@@ -9,6 +9,7 @@
 
 #include "lightnav/common/config.h"
 #include "lightnav/common/geometry.h"
+#include "lightnav/world/faults.h"
 
 namespace lightnav::world {
 
@@ -105,6 +106,8 @@ struct Scenario {
   std::vector<Obstacle> obstacles;
   std::vector<Target> targets;
   RunSpec run;
+  // [faults], read and checked once by the loader (none for a scenario built in code).
+  FaultSpec faults;
   // The whole configuration, for the algorithm sections ([planner.cbf], [vslam], [teb], ...), which
   // each algorithm's options struct reads and validates itself.
   Config config;
