@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 #include <type_traits>
 
 #include "lightnav/common/error.h"
@@ -41,6 +42,24 @@ class Writer {
       for (int c = 0; c < 4; ++c) f64(T.matrix()(r, c));
   }
   void vec3(const Eigen::Vector3d& v) { f64(v.x()), f64(v.y()), f64(v.z()); }
+};
+
+// Writer's interface, adding up the bytes it would write.
+struct SizeCounter {
+  std::size_t n = 0;
+  template <class T>
+  void put(T) {
+    n += sizeof(T);
+  }
+  void u32(std::uint32_t) { n += 4; }
+  void i32(std::int32_t) { n += 4; }
+  void u64(std::uint64_t) { n += 8; }
+  void f32(float) { n += 4; }
+  void f64(double) { n += 8; }
+  void str(const std::string& s) { n += 4 + s.size(); }
+  void bytes(const void*, std::size_t k) { n += k; }
+  void pose(const Eigen::Isometry3d&) { n += 12 * 8; }
+  void vec3(const Eigen::Vector3d&) { n += 3 * 8; }
 };
 
 class Reader {
@@ -114,8 +133,13 @@ std::uint32_t crc(const char* p, std::size_t n) {
 
 }  // namespace
 
-std::string encodeAtlas(const AtlasData& d) {
-  Writer w;
+namespace {
+
+// The payload, written through `w`: a Writer, or a SizeCounter that only adds up its size, so the
+// file's one buffer is allocated once at its final size (a map of a whole room is about 100 MB; a
+// buffer grown by doubling and then prefixed with its header would peak near three times that).
+template <class Sink>
+void encodePayload(const AtlasData& d, Sink& w) {
   const RgbdCamera& c = d.camera;
   w.str(c.name);
   w.i32(c.width), w.i32(c.height);
@@ -127,7 +151,7 @@ std::string encodeAtlas(const AtlasData& d) {
   w.u64(m.keyframes.size());
   for (const KeyFrame& k : m.keyframes) {
     w.i32(k.bad ? 1 : 0);
-    w.put<std::int64_t>(k.frame);
+    w.template put<std::int64_t>(k.frame);
     w.f64(k.timestamp);
     w.pose(k.T_cw);
     const FeatureGrid& g = k.features.grid;
@@ -156,12 +180,24 @@ std::string encodeAtlas(const AtlasData& d) {
     w.u64(p.observations.size());
     for (const auto& [kf, idx] : p.observations) w.i32(kf), w.i32(idx);
   }
-  Writer h;
-  h.bytes(kMagic, 8);
-  h.u32(Atlas::kFormatVersion);
-  h.u32(crc(w.out.data(), w.out.size()));
-  h.u64(w.out.size());
-  return h.out + w.out;
+}
+
+}  // namespace
+
+std::string encodeAtlas(const AtlasData& d) {
+  SizeCounter size;
+  encodePayload(d, size);
+  Writer w;
+  w.out.reserve(kHeaderSize + size.n);
+  w.bytes(kMagic, 8);
+  w.u32(Atlas::kFormatVersion);
+  w.u32(0);  // the payload's CRC-32, filled in below
+  w.u64(size.n);
+  encodePayload(d, w);
+  if (w.out.size() != kHeaderSize + size.n) throw std::logic_error("encodeAtlas: SizeCounter and Writer disagree");
+  const std::uint32_t payloadCrc = crc(w.out.data() + kHeaderSize, w.out.size() - kHeaderSize);
+  std::memcpy(w.out.data() + 12, &payloadCrc, 4);
+  return std::move(w.out);
 }
 
 AtlasData decodeAtlas(const std::string& b, const std::string& path) {
