@@ -1,4 +1,5 @@
 // lightnav: the command-line program. Thin: parses, calls the modules, prints.
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -9,7 +10,22 @@
 #include "lightnav/common/interrupt.h"
 #include "lightnav/common/text.h"
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 namespace {
+
+// One malloc arena for all threads unless the user set MALLOC_ARENA_MAX: glibc gives each thread
+// that allocates its own arena and keeps what is freed in them resident, which put the whole-room
+// mapping drive 115 MB higher (566 MB peak resident against 450 MB, the same atlas); on two cores
+// the shared arena's lock cost no measurable time (docs/PERFORMANCE.md "Memory of the whole-room
+// mapping drive").
+void useOneMallocArena() {
+#if defined(__GLIBC__)
+  if (!std::getenv("MALLOC_ARENA_MAX")) mallopt(M_ARENA_MAX, 1);
+#endif
+}
 
 const char* kUsage =
     "usage: lightnav SUBCOMMAND [args]\n"
@@ -40,6 +56,7 @@ std::string firstLine(const std::string& s) { return s.substr(0, s.find('\n')); 
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
+  useOneMallocArena();
   lightnav::installInterruptHandlers();
   try {
     if (args.empty()) {
