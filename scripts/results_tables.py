@@ -52,6 +52,19 @@ def make_bench_targets(bench_md):
     return bench_section(bench_md, "Per scenario, target and planner")
 
 
+def make_bench_pipeline(bench_md):
+    """The tables of a `lightnav bench --pipeline full` bench.md: the maps (summary and per room) and
+    the runs by start."""
+    text = open(bench_md).read()
+    out = []
+    for heading in ("Full pipeline: the maps", "Full pipeline: the runs by start"):
+        m = re.search(r"^## " + re.escape(heading) + r"\n(.*?)(?=^## |\Z)", text, re.M | re.S)
+        if not m:
+            sys.exit(f"results_tables: {bench_md}: no '## {heading}' section")
+        out += re.findall(r"(?:^\|.*\n)+", m.group(1), re.M)
+    return "\n".join(out)
+
+
 # --- scaling_study: its printed table ------------------------------------------------------------
 
 def make_scaling(stdout_file):
@@ -470,6 +483,7 @@ def make_reloc_study(*runs):
 
 MAKERS = {
     "bench-planners": make_bench_planners,
+    "bench-pipeline": make_bench_pipeline,
     "bench-targets": make_bench_targets,
     "no-path": make_no_path,
     "wrong-belief": make_wrong_belief,
