@@ -80,7 +80,11 @@ TEST(MapCommand, ShortDriveMapsTheTablesItPasses) {
   EXPECT_EQ(m["waypoints_reached"], "3");
   EXPECT_GT(std::stod(m["coverage"]), 0.2);
   EXPECT_LT(std::stod(m["coverage"]), 0.95);
-  EXPECT_EQ(m["frames_mapped"], m["frames"]);
+  // A scan is kept each time the car moved 3 cm or turned 3 degrees (moving about 1.2 cm a frame):
+  // far fewer than the frames, at least one per 5 cm of path.
+  const int mapped = std::stoi(m["frames_mapped"]);
+  EXPECT_LT(mapped, std::stoi(m["frames"]) / 2);
+  EXPECT_GE(mapped, int(std::stod(m["path_length_m"]) / 0.05));
   EXPECT_LT(std::stod(m["ate_rmse_m"]), 0.03);
   // The grid's poses (the frames at their keyframe anchors after the full BA) are as good.
   EXPECT_LT(std::stod(m["map_ate_rmse_m"]), 0.03);
