@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <stdexcept>
 #include <type_traits>
 
 #include "lightnav/common/error.h"
@@ -17,15 +16,18 @@ constexpr std::size_t kHeaderSize = 24;
 // Hard ceilings far above any real map; a count beyond them is damage, not data.
 constexpr std::uint64_t kMaxKeyframes = 1u << 20, kMaxPoints = 1u << 26, kMaxFeatures = 1u << 20;
 
-class Writer {
+// The file's encodings of numbers, strings, poses and vectors, over a byte sink: BufferSink appends
+// the bytes, CountingSink only counts them (so the one buffer can be sized before it is written).
+template <class Sink>
+class Encoder {
  public:
-  std::string out;
+  Sink sink;
   template <class T>
   void put(T v) {
     static_assert(std::is_arithmetic_v<T>);
     unsigned char b[sizeof(T)];
     std::memcpy(b, &v, sizeof(T));  // this project targets little-endian x86-64 / arm64
-    out.append(reinterpret_cast<const char*>(b), sizeof(T));
+    sink.append(b, sizeof(T));
   }
   void u32(std::uint32_t v) { put(v); }
   void i32(std::int32_t v) { put(v); }
@@ -34,9 +36,9 @@ class Writer {
   void f64(double v) { put(v); }
   void str(const std::string& s) {
     u32(std::uint32_t(s.size()));
-    out += s;
+    sink.append(s.data(), s.size());
   }
-  void bytes(const void* p, std::size_t n) { out.append(static_cast<const char*>(p), n); }
+  void bytes(const void* p, std::size_t n) { sink.append(p, n); }
   void pose(const Eigen::Isometry3d& T) {
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 4; ++c) f64(T.matrix()(r, c));
@@ -44,23 +46,18 @@ class Writer {
   void vec3(const Eigen::Vector3d& v) { f64(v.x()), f64(v.y()), f64(v.z()); }
 };
 
-// Writer's interface, adding up the bytes it would write.
-struct SizeCounter {
-  std::size_t n = 0;
-  template <class T>
-  void put(T) {
-    n += sizeof(T);
-  }
-  void u32(std::uint32_t) { n += 4; }
-  void i32(std::int32_t) { n += 4; }
-  void u64(std::uint64_t) { n += 8; }
-  void f32(float) { n += 4; }
-  void f64(double) { n += 8; }
-  void str(const std::string& s) { n += 4 + s.size(); }
-  void bytes(const void*, std::size_t k) { n += k; }
-  void pose(const Eigen::Isometry3d&) { n += 12 * 8; }
-  void vec3(const Eigen::Vector3d&) { n += 3 * 8; }
+struct BufferSink {
+  std::string out;
+  void append(const void* p, std::size_t n) { out.append(static_cast<const char*>(p), n); }
 };
+
+struct CountingSink {
+  std::size_t n = 0;
+  void append(const void*, std::size_t k) { n += k; }
+};
+
+using Writer = Encoder<BufferSink>;
+using SizeCounter = Encoder<CountingSink>;
 
 class Reader {
  public:
@@ -188,16 +185,16 @@ std::string encodeAtlas(const AtlasData& d) {
   SizeCounter size;
   encodePayload(d, size);
   Writer w;
-  w.out.reserve(kHeaderSize + size.n);
+  std::string& out = w.sink.out;
+  out.reserve(kHeaderSize + size.sink.n);
   w.bytes(kMagic, 8);
   w.u32(Atlas::kFormatVersion);
   w.u32(0);  // the payload's CRC-32, filled in below
-  w.u64(size.n);
+  w.u64(size.sink.n);
   encodePayload(d, w);
-  if (w.out.size() != kHeaderSize + size.n) throw std::logic_error("encodeAtlas: SizeCounter and Writer disagree");
-  const std::uint32_t payloadCrc = crc(w.out.data() + kHeaderSize, w.out.size() - kHeaderSize);
-  std::memcpy(w.out.data() + 12, &payloadCrc, 4);
-  return std::move(w.out);
+  const std::uint32_t payloadCrc = crc(out.data() + kHeaderSize, out.size() - kHeaderSize);
+  std::memcpy(out.data() + 12, &payloadCrc, 4);
+  return std::move(out);
 }
 
 AtlasData decodeAtlas(const std::string& b, const std::string& path) {
