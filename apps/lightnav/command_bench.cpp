@@ -159,9 +159,6 @@ int benchCommand(const std::vector<std::string>& argv) {
     for (auto& s : scenarios) s = withSettings(s, settings);
   }
   const auto jobs = studies::benchJobs(scenarios, planners, targets, int(*repeats), drawnStarts);
-  // A room without a free start is bad input before anything runs (each drawn start once, not per job).
-  for (const auto& s : scenarios)
-    for (int k = 1; k <= drawnStarts; ++k) studies::drawnStart(s, k);
   std::optional<PipelineMaps> maps;
   if (fullPipeline) maps.emplace(scenarios, out);
 

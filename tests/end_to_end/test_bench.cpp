@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <sstream>
 
 #include "cli_runner.h"
@@ -29,6 +30,15 @@ std::vector<std::string> fields(const std::string& line) {
   return f;
 }
 
+// A bench.csv line's fields by column name, from the header line.
+std::map<std::string, std::string> named(const std::string& header, const std::string& line) {
+  const std::vector<std::string> names = fields(header), values = fields(line);
+  EXPECT_EQ(values.size(), names.size()) << line;
+  std::map<std::string, std::string> out;
+  for (std::size_t i = 0; i < names.size() && i < values.size(); ++i) out[names[i]] = values[i];
+  return out;
+}
+
 // bench.csv rows without the last column (plan_time_ms: wall clock).
 std::vector<std::string> rowsWithoutTiming(const std::string& csv) {
   std::vector<std::string> out;
@@ -48,13 +58,12 @@ TEST(Bench, PaperRoomStudyWritesItsFiles) {
   EXPECT_EQ(csv[0].substr(csv[0].rfind(',')), ",plan_time_ms") << csv[0];
   for (std::size_t i = 1; i < csv.size(); ++i) {
     EXPECT_NE(csv[i].find(",cbf,"), std::string::npos);
-    // The exact shortest path (column 17, f[16]) is a lower bound of the path driven (column 11, up to the
-    // goal tolerance), and the planner's path is near it.
-    const std::vector<std::string> f = fields(csv[i]);
-    ASSERT_EQ(f.size(), 26u);
-    EXPECT_EQ(f[17], "scenario");  // the start: the scenario's own
-    EXPECT_EQ(f[18], "nan");       // no tracker: no ATE
-    const double path = std::stod(f[10]), shortest = std::stod(f[16]);
+    // The exact shortest path is a lower bound of the path driven (up to the goal tolerance), and the
+    // planner's path is near it.
+    auto f = named(csv[0], csv[i]);
+    EXPECT_EQ(f["start"], "scenario");  // the start: the scenario's own
+    EXPECT_EQ(f["ate_m"], "nan");       // no tracker: no ATE
+    const double path = std::stod(f["path_length_m"]), shortest = std::stod(f["shortest_path_m"]);
     EXPECT_GE(path, shortest - 0.1) << csv[i];
     EXPECT_LE(path, 1.1 * shortest) << csv[i];
   }
@@ -138,15 +147,20 @@ TEST(Bench, DrawnStartsAreDrivenAndMeasuredFromThere) {
   EXPECT_EQ(rowsWithoutTiming(readFile(dir + "/b/bench.csv")), rowsWithoutTiming(readFile(dir + "/a/bench.csv")));
   std::vector<double> shortest;
   for (std::size_t i = 1; i < rows.size(); ++i) {
-    const std::vector<std::string> f = fields(rows[i]);
-    ASSERT_EQ(f.size(), 26u);
-    EXPECT_EQ(f[17], i == 1 ? std::string("scenario") : "drawn" + std::to_string(i - 1));
-    EXPECT_EQ(f[5], "true") << rows[i];
-    EXPECT_GE(std::stod(f[10]), std::stod(f[16]) - 0.1) << rows[i];
-    shortest.push_back(std::stod(f[16]));
+    auto f = named(rows[0], rows[i]);
+    EXPECT_EQ(f["start"], i == 1 ? std::string("scenario") : "drawn" + std::to_string(i - 1));
+    EXPECT_EQ(f["goal_reached"], "true") << rows[i];
+    EXPECT_GE(std::stod(f["path_length_m"]), std::stod(f["shortest_path_m"]) - 0.1) << rows[i];
+    shortest.push_back(std::stod(f["shortest_path_m"]));
   }
   EXPECT_NE(shortest[0], shortest[1]);
   EXPECT_NE(shortest[1], shortest[2]);
+  // A row's start pose drives it again with `run --set car.start`: the same path.
+  auto drawn = named(rows[0], rows[3]);
+  const CliResult again = runLightnav("run " + kRoom + " --target t1 --set 'car.start=" + drawn["start_x_m"] + " " +
+                                      drawn["start_y_m"] + " " + drawn["start_yaw_deg"] + "' --out " + dir + "/again");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NEAR(std::stod(readFlatJson(dir + "/again/metrics.json")["path_length_m"]), std::stod(drawn["path_length_m"]), 1e-6);
   for (const char* bad : {"--starts -1", "--starts two", "--pipeline maybe"}) {
     const CliResult e = runLightnav("bench " + kRoom + " --planners cbf --targets t1 " + std::string(bad) + " --out " + dir + "/bad");
     EXPECT_EQ(e.exit_code, 2) << bad;
@@ -170,16 +184,15 @@ TEST(Bench, FullPipelineMapsTheRoomThenDrivesFromItsAtlas) {
   const auto rows = lines(readFile(dir + "/bench.csv"));
   ASSERT_EQ(rows.size(), 3u);  // the room's start and one drawn start (the default)
   for (std::size_t i = 1; i < rows.size(); ++i) {
-    const std::vector<std::string> f = fields(rows[i]);
-    ASSERT_EQ(f.size(), 26u);
-    EXPECT_EQ(f[17], i == 1 ? "scenario" : "drawn1");
-    EXPECT_EQ(f[5], "true") << rows[i];
-    EXPECT_EQ(f[7], "0") << rows[i];
-    EXPECT_LT(std::stod(f[19]), 0.1) << rows[i];  // relocalised in the atlas within 10 cm
-    EXPECT_EQ(f[20], "done");                     // the map's columns: the map's metrics
-    EXPECT_NEAR(std::stod(f[21]), std::stod(map["coverage"]), 1e-6);
-    EXPECT_NEAR(std::stod(f[22]), std::stod(map["occupied_iou"]), 1e-6);
-    EXPECT_GE(std::stod(f[21]), 0.95);
+    auto f = named(rows[0], rows[i]);
+    EXPECT_EQ(f["start"], i == 1 ? "scenario" : "drawn1");
+    EXPECT_EQ(f["goal_reached"], "true") << rows[i];
+    EXPECT_EQ(f["collisions"], "0") << rows[i];
+    EXPECT_LT(std::stod(f["reloc_error_m"]), 0.1) << rows[i];  // relocalised in the atlas within 10 cm
+    EXPECT_EQ(f["map_reason"], "done");                        // the map's columns: the map's metrics
+    EXPECT_NEAR(std::stod(f["coverage"]), std::stod(map["coverage"]), 1e-6);
+    EXPECT_NEAR(std::stod(f["occupied_iou"]), std::stod(map["occupied_iou"]), 1e-6);
+    EXPECT_GE(std::stod(f["coverage"]), 0.95);
   }
   const std::string md = readFile(dir + "/bench.md");
   EXPECT_NE(md.find("## Full pipeline: the maps"), std::string::npos) << md;

@@ -38,6 +38,9 @@ studies::BenchRow row(std::size_t job, const std::string& scenario, const std::s
   r.shortest_path_m = job % 3 == 0 ? std::nan("") : 3.125;  // NaN: no exact path
   if (job % 2 == 1) {  // a full-pipeline row: drawn start, the tracker's and the map's columns
     r.start = "drawn" + std::to_string(job);
+    r.start_x_m = -1.25;
+    r.start_y_m = 2.5;
+    r.start_yaw_deg = 71.25;
     r.ate_m = 0.015625;
     r.reloc_error_m = 0.03125;
     r.map_reason = "incomplete, \"lost\"";
@@ -73,7 +76,8 @@ void expectSameRows(const std::vector<studies::BenchRow>& a, const std::vector<s
     EXPECT_TRUE(same(a[i].shortest_path_m, b[i].shortest_path_m));
     EXPECT_EQ(a[i].start, b[i].start);
     EXPECT_EQ(a[i].map_reason, b[i].map_reason);
-    for (auto field : {&studies::BenchRow::ate_m, &studies::BenchRow::reloc_error_m, &studies::BenchRow::coverage,
+    for (auto field : {&studies::BenchRow::start_x_m, &studies::BenchRow::start_y_m, &studies::BenchRow::start_yaw_deg,
+                       &studies::BenchRow::ate_m, &studies::BenchRow::reloc_error_m, &studies::BenchRow::coverage,
                        &studies::BenchRow::occupied_iou, &studies::BenchRow::map_ate_m, &studies::BenchRow::map_time_s})
       EXPECT_TRUE(same(a[i].*field, b[i].*field)) << i;
   }
@@ -109,8 +113,8 @@ TEST(BenchCsv, MalformedShardsNameTheFileAndLine) {
   // One field too many on line 3 (an unquoted comma, as a hand edit would leave).
   std::string extra = csv;
   extra.insert(extra.rfind(",cbf,"), ",x");
-  EXPECT_EQ(errorOf(extra), "shard/bench.csv:3: expected 26 fields, got 27");
-  EXPECT_EQ(errorOf(header + "0,a,t1\n"), "shard/bench.csv:2: expected 26 fields, got 3");
+  EXPECT_EQ(errorOf(extra), "shard/bench.csv:3: expected 29 fields, got 30");
+  EXPECT_EQ(errorOf(header + "0,a,t1\n"), "shard/bench.csv:2: expected 29 fields, got 3");
   EXPECT_EQ(errorOf(header + second + "2,\"open,t1,cbf\n"),
             "shard/bench.csv:4: field 2: the quote opened here is never closed");
   EXPECT_EQ(errorOf(""), "shard/bench.csv: empty file (expected a bench.csv header)");

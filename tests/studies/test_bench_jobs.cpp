@@ -36,6 +36,11 @@ TEST(BenchJobs, DrawnStartsComeAfterTheScenariosOwnInTheFixedOrder) {
   EXPECT_EQ(jobs[2].start, 1);
   EXPECT_EQ(jobs[4].start, 2);
   EXPECT_EQ(jobs[6].scenario, 1u);
+  // Each job carries its start's pose: the scenario's own, or the one drawn for (scenario, k).
+  EXPECT_TRUE(same(jobs[0].start_pose, scenarios[0].car.start));
+  EXPECT_TRUE(same(jobs[2].start_pose, studies::drawnStart(scenarios[0], 1)));
+  EXPECT_TRUE(same(jobs[3].start_pose, jobs[2].start_pose));
+  EXPECT_TRUE(same(jobs[6].start_pose, scenarios[1].car.start));
 }
 
 TEST(BenchJobs, ShardsSplitJobByJobOrRoomByRoomWithoutOverlap) {

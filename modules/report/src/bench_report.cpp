@@ -21,7 +21,7 @@ namespace {
 const std::vector<std::string> kColumns = {"job", "scenario", "target", "planner", "repeat", "goal_reached", "reason",
                                            "collisions", "collisions_while_moving", "time_to_goal_s", "path_length_m", "omega_sign_changes",
                                            "max_abs_omega", "rms_omega_rate", "min_clearance_m", "min_h", "shortest_path_m",
-                                           "start", "ate_m", "reloc_error_m", "map_reason", "coverage", "occupied_iou",
+                                           "start", "start_x_m", "start_y_m", "start_yaw_deg", "ate_m", "reloc_error_m", "map_reason", "coverage", "occupied_iou",
                                            "map_ate_m", "map_time_s", "plan_time_ms"};  // wall clock last
 
 std::string fmt(double v, int decimals) {
@@ -133,7 +133,7 @@ std::string benchCsv(const std::vector<studies::BenchRow>& rows) {
     t.row().cell(double(r.job)).cell(r.scenario).cell(r.target).cell(r.planner).cell(double(r.repeat)).cell(r.goal_reached)
         .cell(r.reason).cell(double(r.collisions)).cell(double(r.collisions_while_moving)).cell(r.time_to_goal_s).cell(r.path_length_m).cell(double(r.omega_sign_changes))
         .cell(r.max_abs_omega).cell(r.rms_omega_rate).cell(r.min_clearance_m).cell(r.min_h).cell(r.shortest_path_m)
-        .cell(r.start).cell(r.ate_m).cell(r.reloc_error_m).cell(r.map_reason).cell(r.coverage).cell(r.occupied_iou)
+        .cell(r.start).cell(r.start_x_m).cell(r.start_y_m).cell(r.start_yaw_deg).cell(r.ate_m).cell(r.reloc_error_m).cell(r.map_reason).cell(r.coverage).cell(r.occupied_iou)
         .cell(r.map_ate_m).cell(r.map_time_s).cell(r.plan_time_ms);
   }
   return t.str();
@@ -183,14 +183,17 @@ std::vector<studies::BenchRow> parseBenchCsv(const std::string& text, const std:
     r.min_h = number(15);
     r.shortest_path_m = number(16);
     r.start = f[17];
-    r.ate_m = number(18);
-    r.reloc_error_m = number(19);
-    r.map_reason = f[20];
-    r.coverage = number(21);
-    r.occupied_iou = number(22);
-    r.map_ate_m = number(23);
-    r.map_time_s = number(24);
-    r.plan_time_ms = number(25);
+    r.start_x_m = number(18);
+    r.start_y_m = number(19);
+    r.start_yaw_deg = number(20);
+    r.ate_m = number(21);
+    r.reloc_error_m = number(22);
+    r.map_reason = f[23];
+    r.coverage = number(24);
+    r.occupied_iou = number(25);
+    r.map_ate_m = number(26);
+    r.map_time_s = number(27);
+    r.plan_time_ms = number(28);
     rows.push_back(r);
   }
   return rows;

@@ -33,10 +33,12 @@ std::vector<BenchJob> benchJobs(const std::vector<world::Scenario>& scenarios, c
         names.push_back(t);
       }
     }
-    for (int start = 0; start <= drawnStarts; ++start)
+    for (int start = 0; start <= drawnStarts; ++start) {
+      const Pose2 pose = drawnStart(scenarios[si], start);
       for (const auto& t : names)
         for (const auto& p : planners)
-          for (int r = 0; r < repeats; ++r) jobs.push_back({jobs.size(), si, start, t, p, r});
+          for (int r = 0; r < repeats; ++r) jobs.push_back({jobs.size(), si, start, t, p, r, pose});
+    }
   }
   return jobs;
 }
@@ -69,6 +71,9 @@ BenchRow benchRow(const BenchJob& job, const world::Scenario& scenario, const ri
   b.target = r.target;
   b.planner = r.planner;
   b.start = startName(job.start);
+  b.start_x_m = job.start_pose.x;
+  b.start_y_m = job.start_pose.y;
+  b.start_yaw_deg = rad2deg(job.start_pose.theta);
   b.repeat = job.repeat;
   b.goal_reached = r.goal_reached;
   b.reason = r.reason;
@@ -96,7 +101,7 @@ BenchRow benchRow(const BenchJob& job, const world::Scenario& scenario, const ri
   const world::Target* target = scenario.findTarget(job.target);
   if (!target) throw Error(scenario.source + ": no target " + job.target);
   planning::PlanningProblem problem = planning::problemFromScenario(scenario, *target);
-  problem.start = drawnStart(scenario, job.start);
+  problem.start = job.start_pose;
   const planning::ShortestPath exact = planning::shortestSrpPath(problem);
   b.shortest_path_m = exact.found() ? exact.length : std::nan("");
   return b;
@@ -105,7 +110,7 @@ BenchRow benchRow(const BenchJob& job, const world::Scenario& scenario, const ri
 rig::RunResult runBenchJob(const world::Scenario& scenario, const BenchJob& job, const rig::RunOptions& options) {
   world::Scenario s = scenario;
   s.run.planner = job.planner;
-  s.car.start = drawnStart(scenario, job.start);
+  s.car.start = job.start_pose;
   return rig::runScenario(s, job.target, options);
 }
 

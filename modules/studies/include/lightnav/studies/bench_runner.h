@@ -19,6 +19,7 @@ struct BenchJob {
   int start = 0;             // 0: the scenario's start; k >= 1: drawnStart(scenario, k)
   std::string target, planner;
   int repeat = 0;
+  Pose2 start_pose;          // where the car is put: start `start`'s pose, drawn once per scenario and k
 };
 
 // A bench.csv column a run does not measure (written "nan").
@@ -29,6 +30,9 @@ struct BenchRow {
   std::size_t job = 0;
   std::string scenario, target, planner;
   std::string start = "scenario";  // scenario | drawn<k> (drawnStart)
+  // The start's pose, so that a row is one `lightnav run --set car.start="X Y YAW"` away from
+  // being driven again: (m, m, deg).
+  double start_x_m = 0, start_y_m = 0, start_yaw_deg = 0;
   int repeat = 0;
   bool goal_reached = false;
   std::string reason;
@@ -60,7 +64,8 @@ struct BenchMap {
 };
 
 // `targets`: names, or {"all"} for every target of each scenario; `drawnStarts`: free starts drawn
-// per scenario besides its own (jobs with start 1..drawnStarts).
+// per scenario besides its own (jobs with start 1..drawnStarts), each drawn once here: a room
+// without a free start throws lightnav::Error before any job runs.
 std::vector<BenchJob> benchJobs(const std::vector<world::Scenario>& scenarios, const std::vector<std::string>& planners,
                                 const std::vector<std::string>& targets, int repeats, int drawnStarts = 0);
 
