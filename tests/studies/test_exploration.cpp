@@ -1,6 +1,7 @@
 // The explorer's choices on grids made by hand: it looks at the unknown from a reachable pose,
 // facing it, from the distance the camera proves floor free at; it never picks a frontier it cannot
-// see (behind a fence: exploring ends); frontier looked at and left unresolved is set aside.
+// see (behind a fence: exploring ends); frontier looked at and left unresolved is set aside; with no
+// frontier left it visits the places it has not driven near.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -87,6 +88,47 @@ TEST(Explorer, TheCarsFootprintIsFreeFloorWhateverTheCameraSaw) {
   const auto home = explorer.cheapestOf(g, {-1.2, 0, 0}, {kCar}, 0.3);
   ASSERT_TRUE(home.has_value());
   EXPECT_LT((home->pose.position() - kCar.position()).norm(), 0.3);
+}
+
+TEST(Explorer, VisitsTheReachablePlacesFarFromWhereItDroveUntilNoneIsLeft) {
+  // All of the room known free, the car driven along y = 0 only: the places more than
+  // visit_distance off that line call for visits; the east half fenced off does not.
+  mapping::OccupancyGrid g = roomGrid();
+  fill(g, -3, 3, -3, 3, kFree);
+  fill(g, 0.4, 0.5, -3, 3, kOccupied);
+  studies::ExplorationOptions o;
+  o.visit_distance = 1.5;
+  studies::Explorer explorer(o, kRoom, kCar, 0.25);
+  for (double x = -2.5; x <= 0; x += 0.1) explorer.markDriven({x, 0});
+  const Pose2 car{0, 0, 0};
+  auto visit = explorer.nextVisit(g, car);
+  ASSERT_TRUE(visit.has_value());
+  EXPECT_GT(std::abs(visit->pose.y), 1.5);        // into the places far from the track
+  EXPECT_LT(visit->pose.x, 0.4 - o.clearance);    // on the car's side of the fence
+  ASSERT_GE(visit->path.size(), 2u);
+  EXPECT_LT((visit->path.back() - visit->pose.position()).norm(), 1e-9);
+  // Driven there and to the other side: nothing far from the track is left (but what is set aside).
+  std::size_t visits = 0;
+  Pose2 at = car;
+  while (visit && visits < 20) {
+    ++visits;
+    if (visits == 1) {
+      explorer.setAsideVisit(*visit);  // the first given up: the places near it are no visits
+    } else {
+      for (const Vec2& p : visit->path) explorer.markDriven(p);
+      at = visit->pose;
+    }
+    const auto next = explorer.nextVisit(g, at);
+    if (next && visits == 1) {
+      EXPECT_GT((next->pose.position() - visit->pose.position()).norm(), o.visit_distance);
+    }
+    visit = next;
+  }
+  EXPECT_FALSE(visit.has_value());
+  EXPECT_LE(visits, 6u);
+  // visit_distance 0: never a visit.
+  o.visit_distance = 0;
+  EXPECT_FALSE(studies::Explorer(o, kRoom, kCar, 0.25).nextVisit(g, car).has_value());
 }
 
 TEST(ExplorationOptions, BadKeysNameThemselves) {

@@ -45,6 +45,8 @@ ExplorationOptions ExplorationOptions::readFrom(ConfigSection& sec) {
   o.revisit_distance = sec.number("explore_revisit_distance", o.revisit_distance, NumberRule::atLeast(0));
   o.revisit_age = sec.number("explore_revisit_age", o.revisit_age, NumberRule::atLeast(0));
   o.return_home = sec.flag("explore_return_home", o.return_home);
+  o.visit_distance = sec.number("explore_visit_distance", o.visit_distance, NumberRule::between(0, 100));
+  o.min_visit_area = sec.number("explore_min_visit_area", o.min_visit_area, NumberRule::atLeast(0));
   return o;
 }
 
@@ -87,6 +89,7 @@ std::size_t Explorer::bucketOf(const Vec2& p) const {
 }
 
 void Explorer::markDriven(const Vec2& p) {
+  if (driven_track_.empty() || (driven_track_.back() - p).norm() >= o_.candidate_spacing) driven_track_.push_back(p);
   const double r = safe_radius_, res = o_.grid_resolution;
   const int n = int(std::ceil(r / res));
   const int cx = int(std::floor(p.x / res)), cy = int(std::floor(p.y / res));
@@ -234,6 +237,46 @@ std::optional<ExplorationGoal> Explorer::cheapestOf(const mapping::OccupancyGrid
   if (bx < 0) return std::nullopt;
   const Vec2 c = paths.cellCenter(bx, by);
   return ExplorationGoal{{c.x, c.y, yaw}, paths.pathTo(bx, by), 0.0, bestCost, {}};
+}
+
+std::optional<ExplorationGoal> Explorer::nextVisit(const mapping::OccupancyGrid& grid, const Pose2& car) const {
+  if (o_.visit_distance <= 0) return std::nullopt;
+  const Workspace w = workspace(grid, &car);
+  const mapping::CostmapPaths& paths = *w.paths;
+  const double r = o_.visit_distance;
+  const auto farFromAll = [&](const Vec2& p, const std::vector<Vec2>& places) {
+    return std::none_of(places.begin(), places.end(), [&](const Vec2& q) { return (p - q).norm() <= r; });
+  };
+  // The lattice of reachable places, and those of them not yet within reach of the track.
+  const int step = std::max(1, int(std::lround(o_.candidate_spacing / grid.resolution)));
+  const double cellArea = (step * grid.resolution) * (step * grid.resolution);
+  std::vector<std::pair<int, int>> lattice;
+  std::vector<Vec2> unvisited;
+  for (int cy = 0; cy < paths.costmap().height; cy += step)
+    for (int cx = 0; cx < paths.costmap().width; cx += step) {
+      if (!paths.reachable(cx, cy)) continue;
+      lattice.push_back({cx, cy});
+      const Vec2 p = paths.cellCenter(cx, cy);
+      if (farFromAll(p, driven_track_) && farFromAll(p, visits_set_aside_)) unvisited.push_back(p);
+    }
+  // The place that brings the most of them within reach for its path cost (gain_weight m of path
+  // per m^2), at least min_visit_area of them.
+  int bx = -1, by = -1;
+  double bestScore = -std::numeric_limits<double>::infinity();
+  for (const auto& [cx, cy] : lattice) {
+    const Vec2 p = paths.cellCenter(cx, cy);
+    const double area =
+        cellArea * double(std::count_if(unvisited.begin(), unvisited.end(), [&](const Vec2& q) { return (q - p).norm() <= r; }));
+    if (area < o_.min_visit_area) continue;
+    const double score = o_.gain_weight * area - paths.cost(cx, cy);
+    if (score > bestScore) bestScore = score, bx = cx, by = cy;
+  }
+  if (bx < 0) return std::nullopt;
+  std::vector<Vec2> path = paths.pathTo(bx, by);
+  const Vec2 at = paths.cellCenter(bx, by);
+  const Vec2 from = path.size() >= 2 ? path[path.size() - 2] : car.position();
+  const double yaw = (at - from).norm() > 1e-9 ? std::atan2(at.y - from.y, at.x - from.x) : car.theta;
+  return ExplorationGoal{{at.x, at.y, yaw}, std::move(path), 0.0, paths.cost(bx, by), {}};
 }
 
 void Explorer::setAside(const mapping::OccupancyGrid& grid, const ExplorationGoal& goal) {

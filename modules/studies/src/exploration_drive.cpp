@@ -11,7 +11,7 @@
 namespace lightnav::studies {
 namespace {
 
-enum class GoalKind { Frontier, Revisit, Home, LookAround };
+enum class GoalKind { Frontier, Revisit, Visit, Home, LookAround };
 
 // How one leg to a goal ended.
 enum class LegEnd { Reached, Resolved, GivenUp, Lost, Collision };
@@ -20,6 +20,7 @@ const char* toString(GoalKind k) {
   switch (k) {
     case GoalKind::Frontier: return "frontier";
     case GoalKind::Revisit: return "revisit";
+    case GoalKind::Visit: return "visit";
     case GoalKind::Home: return "home";
     case GoalKind::LookAround: return "look_around";
   }
@@ -182,6 +183,8 @@ MappingDriveResult runExplorationDrive(const world::Scenario& scenario, const ma
       lookAround();
       continue;
     }
+    // No frontier left: the places not driven near yet, each looked around at.
+    if (!goal && (goal = explorer.nextVisit(grid, now.pose))) kind = GoalKind::Visit;
     if (!goal) {
       if (exploration.return_home && !home) {
         goal = explorer.cheapestOf(grid, now.pose, {s.car.start}, 0.3);
@@ -224,6 +227,11 @@ MappingDriveResult runExplorationDrive(const world::Scenario& scenario, const ma
       break;
     }
     if (kind == GoalKind::Revisit) ++r.revisits;
+    if (kind == GoalKind::Visit) {
+      if (end == LegEnd::Reached) lookAround();
+      else explorer.setAsideVisit(*goal);
+      if (r.reason != "done") break;
+    }
     if (end == LegEnd::Reached) ++r.goals_reached;
     if (end == LegEnd::GivenUp) ++r.goals_given_up;
     // What the goal was to look at and is still unresolved is set aside: from where the car can go,

@@ -6,8 +6,8 @@
 // treated as free), each scored by the frontier length it sees between view_min and view_max, in
 // line of sight and within the camera's field of view at the best heading, against the path there.
 // Frontiers looked at and still there afterwards are set aside (they cannot be resolved from where
-// the car can go). The explorer also plans the drives back to places seen before (loop closing) and
-// home. It only reads grids and poses: studies/mapping_drive.cpp drives the car.
+// the car can go). The explorer also plans the drives back to places seen before (loop closing), to
+// the places not driven near yet (views for relocalisation) and home. It only reads grids and poses: studies/mapping_drive.cpp drives the car.
 #include <cstddef>
 #include <optional>
 #include <set>
@@ -40,6 +40,11 @@ struct ExplorationOptions {
   double revisit_distance = 12;   // (m) driven since the last loop closure: drive back to a place seen before
   double revisit_age = 60;        // (s) a place revisited was seen at least this long ago
   bool return_home = true;        // at the end, back to the start pose (a last loop where the map began)
+  // (m) with no frontier left, the car drives to each reachable place farther than this from
+  // everywhere it has driven and looks around there, so that the atlas holds views from all over the
+  // room: a car relocalises only where it sees what a keyframe saw. 0: never.
+  double visit_distance = 1.5;
+  double min_visit_area = 1.0;    // (m^2) a visit brings at least this much of such places within reach
 
   // Reads the explore_* keys of [mapping] (no check for unknown keys: MappingOptions does that).
   static ExplorationOptions readFrom(ConfigSection& section);
@@ -75,6 +80,13 @@ class Explorer {
   std::optional<ExplorationGoal> cheapestOf(const mapping::OccupancyGrid& grid, const Pose2& car,
                                             const std::vector<Pose2>& poses, double tolerance,
                                             const std::vector<double>& credit = {}) const;
+  // The next visit: of the reachable places farther than visit_distance from everywhere the car has
+  // driven (and from every visit given up, setAsideVisit), the reachable pose that brings the most
+  // within visit_distance for its path cost (gain_weight m of path per m^2), at least min_visit_area;
+  // heading as the path arrives. nullopt when there is none or visit_distance is 0.
+  std::optional<ExplorationGoal> nextVisit(const mapping::OccupancyGrid& grid, const Pose2& car) const;
+  // A visit that could not be reached: the places within visit_distance of it are no visit any more.
+  void setAsideVisit(const ExplorationGoal& visit) { visits_set_aside_.push_back(visit.pose.position()); }
   // Sets aside the frontier buckets of `goal` that `grid` still holds as frontier (looked at from
   // the goal and still unresolved, or the goal was not reached): they are no longer counted.
   void setAside(const mapping::OccupancyGrid& grid, const ExplorationGoal& goal);
@@ -88,6 +100,8 @@ class Explorer {
   double safe_radius_;
   std::set<std::pair<int, int>> driven_;  // grid cells under the car's footprint so far (cx, cy at grid_resolution)
   std::set<std::size_t> set_aside_;       // frontier buckets (see bucketOf)
+  std::vector<Vec2> driven_track_;        // where the car has been, a point per candidate_spacing driven
+  std::vector<Vec2> visits_set_aside_;    // visits given up (setAsideVisit)
   struct Workspace;
   Workspace workspace(const mapping::OccupancyGrid& grid, const Pose2* car) const;  // car null: no paths
   std::size_t bucketOf(const Vec2& p) const;
