@@ -74,6 +74,39 @@ TEST(Atlas, MappingDriveBuildsAnAtlas) {
   EXPECT_LT(after, 1.0);
 }
 
+// A full turn on the spot, then a drive: the turn's keyframes follow each other at most
+// keyframe_max_angle_deg apart (and one frame's turn), and the heading stays within a degree of the
+// truth. Without the angle rule the temporary points keep the tracked count high through the turn
+// and keyframes come 50 degrees apart, sharing only their images' edges: a weak link the local BA
+// can bend (in a random room's corner by 1.2 degrees, which the whole map then kept).
+TEST(Tracker, ATurnOnTheSpotKeepsItsKeyframesCloseAndItsHeading) {
+  const world::Scenario scenario = paper_room::scenario();
+  render::Renderer renderer(scenario, render::RenderOptions{});
+  const std::vector<Pose2> route =
+      paper_room::routePoses({{-4.2, -4.2, false}, {-3.7, -4.2, true}, {-1.7, -4.2, false}}, 0.0, 0.4, 0.8, 15.0);
+  const auto worstHeading = [&](const vslam::TrackerOptions& o, double& widestGap) {
+    const paper_room::MappingRun run = paper_room::mapRoom(renderer, route, 1, false, o);
+    EXPECT_EQ(run.lost, 0);
+    double worst = 0;
+    for (std::size_t k = 0; k < run.estimate.size(); ++k)
+      worst = std::max(worst, paper_room::planarPoseError(run.estimate[k].T_wc, run.truth[k].T_wc).heading_deg);
+    const std::vector<StampedPose> kfs = run.atlas.keyframePoses();
+    widestGap = 0;
+    for (std::size_t k = 1; k < kfs.size(); ++k)
+      widestGap = std::max(widestGap, angleDeg(kfs[k - 1].T_wc.linear().transpose() * kfs[k].T_wc.linear()));
+    return worst;
+  };
+  vslam::TrackerOptions withRule, without;
+  without.keyframe_max_angle_deg = 0;
+  double gapWith = 0, gapWithout = 0;
+  const double headingWith = worstHeading(withRule, gapWith), headingWithout = worstHeading(without, gapWithout);
+  std::printf("turn on the spot: worst heading error %.2f deg, widest keyframe gap %.1f deg (without the angle "
+              "rule: %.2f deg, %.1f deg)\n", headingWith, gapWith, headingWithout, gapWithout);
+  EXPECT_LE(gapWith, withRule.keyframe_max_angle_deg + 5);  // one 15 Hz frame turns 3 degrees
+  EXPECT_LT(headingWith, 1.0);
+  EXPECT_GT(gapWithout, 45.0);
+}
+
 TEST(Atlas, FullBundleAdjustmentLowersTheCostAndKeepsTheOrigin) {
   const Shared& s = shared();
   std::printf("full BA: %d keyframes (+%d fixed), %d points, %d observations, %d outliers, cost %.1f -> %.1f (first pass) "
@@ -282,7 +315,7 @@ TEST(Relocalization, PoseOnOnePlaneAloneIsRefused) {
   const auto wrong = [](const FrameResult& r, const Eigen::Isometry3d& T) {
     return (r.T_wc.translation() - T.translation()).norm() > 0.2 || angleDeg(r.T_wc.linear().transpose() * T.linear()) > 3.0;
   };
-  for (std::size_t k = 0; k < s.run.truth.size(); k += 15) {
+  for (std::size_t k = 0; k < s.run.truth.size(); k += 5) {
     render::Pose3 p = sensorPoseOfOptical(s.run.truth[k].T_wc);
     p.pitch = 0.45;  // 26 degrees down: the upper edge of the view 1.4 degrees below the horizon
     s.renderer.renderFromPose(p, 0, 300000 + k, f);
@@ -297,7 +330,8 @@ TEST(Relocalization, PoseOnOnePlaneAloneIsRefused) {
   }
   std::printf("floor views: %d; with the spread check %d relocalised, %d wrong; without it %d, %d wrong\n", views, acceptedWith,
               wrongWith, acceptedWithout, wrongWithout);
-  // Measured: 91 views; with the check 47 relocalised, none wrong; without it 51, 3 wrong.
+  // Measured: 271 views (every fifth route frame); with the check 131 relocalised, none wrong;
+  // without it 142, 8 wrong.
   EXPECT_EQ(wrongWith, 0);
   EXPECT_GE(wrongWithout, 2);
   EXPECT_GT(acceptedWith, 30);

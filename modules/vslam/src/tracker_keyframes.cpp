@@ -2,7 +2,9 @@
 // from depth, local BA, map-point culling and the loop step; a new map's first keyframe.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
+#include "lightnav/common/geometry.h"
 #include "lightnav/common/stopwatch.h"
 #include "local_ba.h"
 #include "tracker_impl.h"
@@ -14,7 +16,8 @@ using detail::KeyFrame;
 using detail::MapPoint;
 
 // ORB-SLAM's rule: enough frames since the last keyframe (or tracking getting weak), and fewer
-// tracked points than a share of the reference keyframe's, or too few of the close points tracked.
+// tracked points than a share of the reference keyframe's, or too few of the close points tracked;
+// or the view turned keyframe_max_angle_deg from the last keyframe's.
 bool Tracker::Impl::needKeyFrame(const Frame& f, int inliers) const {
   const int nKfs = int(map.keyframes.size());
   const int minObs = nKfs <= 2 ? std::min(2, opt.keyframe_min_observations) : opt.keyframe_min_observations;
@@ -35,12 +38,18 @@ bool Tracker::Impl::needKeyFrame(const Frame& f, int inliers) const {
   const bool needClose = trackedClose < opt.keyframe_close_tracked && untrackedClose > opt.keyframe_close_untracked;
   // A view of far surfaces: few points tracked at all while features with depth go unused.
   const bool starved = inliers < opt.keyframe_min_tracked && untracked > opt.keyframe_min_tracked;
+  // The view turned away from the last keyframe's.
+  bool turned = false;
+  if (opt.keyframe_max_angle_deg > 0 && nKfs > 0) {
+    const Eigen::Vector3d axis = f.T_cw.linear().row(2).transpose(), kfAxis = map.keyframes.back().T_cw.linear().row(2).transpose();
+    turned = axis.dot(kfAxis) < std::cos(deg2rad(opt.keyframe_max_angle_deg));
+  }
   const double ratio = nKfs < 2 ? 0.4 : opt.keyframe_ratio;
   const long since = f.id - lastKfFrame;
   const bool c1a = since >= opt.keyframe_max_frames;
   const bool c1b = since >= opt.keyframe_min_frames;
-  const bool c1c = inliers < 0.25 * refMatches || needClose || starved;
-  const bool c2 = (inliers < ratio * refMatches || needClose || starved) && inliers > 15;
+  const bool c1c = inliers < 0.25 * refMatches || needClose || starved || turned;
+  const bool c2 = (inliers < ratio * refMatches || needClose || starved || turned) && inliers > 15;
   return (c1a || c1b || c1c) && c2;
 }
 

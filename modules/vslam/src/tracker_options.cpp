@@ -84,6 +84,7 @@ TrackerOptions TrackerOptions::loadFrom(ConfigSection& s) {
   o.keyframe_close_tracked = int(s.integer("keyframe_close_tracked", o.keyframe_close_tracked, 0, 100000));
   o.keyframe_close_untracked = int(s.integer("keyframe_close_untracked", o.keyframe_close_untracked, 0, 100000));
   o.keyframe_min_tracked = int(s.integer("keyframe_min_tracked", o.keyframe_min_tracked, 0, 100000));
+  o.keyframe_max_angle_deg = s.number("keyframe_max_angle_deg", o.keyframe_max_angle_deg, NumberRule::between(0, 180));
   o.new_points_min = int(s.integer("new_points_min", o.new_points_min, 0, 100000));
 
   o.local_ba = s.flag("local_ba", o.local_ba);

@@ -107,6 +107,11 @@ struct TrackerOptions {
   // view of far surfaces has no close points, and a keyframe of few points yields no ratio to fall
   // under, so without it the tracker could run for seconds on a few dozen points (0: off).
   int keyframe_min_tracked = 100;
+  // ... or the camera's optical axis has turned this far from the last keyframe's: a turn on the
+  // spot keeps enough points tracked (the last frame's temporary points among them) to pass the
+  // ratio long after the view has left the keyframe's, and two keyframes that share only their
+  // images' edges give the local BA a weak link, which it bends (deg; 0: off).
+  double keyframe_max_angle_deg = 30;
   int new_points_min = 100;         // a keyframe creates at least this many (closest) new points
 
   // Local bundle adjustment on keyframe insertion (paper eq. 8-9).
