@@ -147,13 +147,17 @@ TEST(MapCommand, BadRoutesAreBadInput) {
 // Exploring the paper room (the default strategy): the car knows nothing of the room but its walls,
 // plans only on what its camera mapped so far, and ends when no frontier is worth a drive. The map:
 // all nine tables, each within 5 cm (centre) and 10 cm (size) of the truth, the occupied cells' IoU
-// with the true footprints at least 0.9, complete (coverage >= 0.95).
+// with the true footprints at least 0.9, complete (coverage >= 0.95). Without the visits to the
+// places far from the track (explore_visit_distance = 0): they add half again to the drive (855
+// against 568 s simulated, 12 minutes of CI's wall clock) and change nothing this test asserts; they
+// are tested by Explorer.VisitsTheReachablePlacesFarFromWhereItDroveUntilNoneIsLeft and driven by
+// the pocket-room tests, and the default drive's figures are in docs/RESULTS.md.
 TEST(MapCommand, ExploringMapsTheWholeRoomWithinTheBounds) {
   LIGHTNAV_SKIP_UNDER_ASAN("the whole-room drive takes about 4 minutes in Release");
   const std::string dir = scratchDir("map_default") + "/m";
   // The 16,000-frame drive may lose single frames in its fastest turns (frame-to-frame matches
   // falling to about 30), each tracked again at the next frame: at most one in a thousand.
-  auto m = completedMapDrive("", dir, "done", 16);
+  auto m = completedMapDrive(" --set mapping.explore_visit_distance=0", dir, "done", 16);
   ASSERT_FALSE(m.empty());
   EXPECT_EQ(m["strategy"], "explore");
   EXPECT_EQ(m["exploration_end"], "no_frontier");
