@@ -154,46 +154,55 @@ std::vector<studies::BenchRow> parseBenchCsv(const std::string& text, const std:
     const std::string where = source + ":" + std::to_string(records[k].line) + ": ";
     if (f.size() != kColumns.size())
       throw Error(where + "expected " + std::to_string(kColumns.size()) + " fields, got " + std::to_string(f.size()));
-    auto number = [&](std::size_t i) {
+    // Fields by column name (kColumns), so a column added to the file moves no other's read.
+    const auto at = [&](const char* name) {
+      const auto it = std::find(kColumns.begin(), kColumns.end(), name);
+      if (it == kColumns.end()) throw Error(std::string("bench.csv: no column ") + name);  // a misspelt read
+      return std::size_t(it - kColumns.begin());
+    };
+    const auto text = [&](const char* name) { return f[at(name)]; };
+    const auto number = [&](const char* name) {
+      const std::size_t i = at(name);
       if (trim(f[i]) == "nan") return std::nan("");
       const auto v = parseDouble(f[i]);
       if (!v) throw Error(where + kColumns[i] + ": '" + f[i] + "' is not a number");
       return *v;
     };
-    auto boolean = [&](std::size_t i) {
+    const auto boolean = [&](const char* name) {
+      const std::size_t i = at(name);
       if (f[i] != "true" && f[i] != "false") throw Error(where + kColumns[i] + ": '" + f[i] + "' is not true or false");
       return f[i] == "true";
     };
     studies::BenchRow r;
-    r.job = std::size_t(number(0));
-    r.scenario = f[1];
-    r.target = f[2];
-    r.planner = f[3];
-    r.repeat = int(number(4));
-    r.goal_reached = boolean(5);
-    r.reason = f[6];
-    r.collisions = int(number(7));
-    r.collisions_while_moving = int(number(8));
-    r.time_to_goal_s = number(9);
-    r.path_length_m = number(10);
-    r.omega_sign_changes = int(number(11));
-    r.max_abs_omega = number(12);
-    r.rms_omega_rate = number(13);
-    r.min_clearance_m = number(14);
-    r.min_h = number(15);
-    r.shortest_path_m = number(16);
-    r.start = f[17];
-    r.start_x_m = number(18);
-    r.start_y_m = number(19);
-    r.start_yaw_deg = number(20);
-    r.ate_m = number(21);
-    r.reloc_error_m = number(22);
-    r.map_reason = f[23];
-    r.coverage = number(24);
-    r.occupied_iou = number(25);
-    r.map_ate_m = number(26);
-    r.map_time_s = number(27);
-    r.plan_time_ms = number(28);
+    r.job = std::size_t(number("job"));
+    r.scenario = text("scenario");
+    r.target = text("target");
+    r.planner = text("planner");
+    r.repeat = int(number("repeat"));
+    r.goal_reached = boolean("goal_reached");
+    r.reason = text("reason");
+    r.collisions = int(number("collisions"));
+    r.collisions_while_moving = int(number("collisions_while_moving"));
+    r.time_to_goal_s = number("time_to_goal_s");
+    r.path_length_m = number("path_length_m");
+    r.omega_sign_changes = int(number("omega_sign_changes"));
+    r.max_abs_omega = number("max_abs_omega");
+    r.rms_omega_rate = number("rms_omega_rate");
+    r.min_clearance_m = number("min_clearance_m");
+    r.min_h = number("min_h");
+    r.shortest_path_m = number("shortest_path_m");
+    r.start = text("start");
+    r.start_x_m = number("start_x_m");
+    r.start_y_m = number("start_y_m");
+    r.start_yaw_deg = number("start_yaw_deg");
+    r.ate_m = number("ate_m");
+    r.reloc_error_m = number("reloc_error_m");
+    r.map_reason = text("map_reason");
+    r.coverage = number("coverage");
+    r.occupied_iou = number("occupied_iou");
+    r.map_ate_m = number("map_ate_m");
+    r.map_time_s = number("map_time_s");
+    r.plan_time_ms = number("plan_time_ms");
     rows.push_back(r);
   }
   return rows;
