@@ -249,7 +249,7 @@ int trackCommand(const std::vector<std::string>& argv) {
       .add("association", tum ? seq->association() : std::string("rawlog"))
       .add("epipolar_culling", options.epipolar_culling).add("seed", (long long)seed)
       .add("frames", int(results.size())).add("tracked_frames", int(estimate.size())).add("lost_frames", lost)
-      .add("keyframes", keyframes).add("maps_started", int(st.maps_started)).add("map_points", int(st.map_points))
+      .add("keyframes", keyframes).add("keyframes_culled", int(st.keyframes_culled)).add("maps_started", int(st.maps_started)).add("map_points", int(st.map_points))
       .add("ms_per_frame_mean", mean(trackMs)).add("ms_per_frame_median", median(trackMs))
       .add("ms_per_frame_max", trackMs.empty() ? 0.0 : *std::max_element(trackMs.begin(), trackMs.end()))
       .add("frames_per_s", mean(trackMs) > 0 ? 1000.0 / mean(trackMs) : 0.0)

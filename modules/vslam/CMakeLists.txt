@@ -11,7 +11,7 @@ find_package(Threads REQUIRED)
 lightnav_add_module(vslam
   SOURCES
     src/se3.cpp src/camera.cpp src/features.cpp src/matching.cpp src/epipolar.cpp src/pose_optimizer.cpp
-    src/map.cpp src/local_ba.cpp src/full_ba.cpp src/pose_graph.cpp src/loop_closing.cpp src/atlas.cpp src/atlas_file.cpp src/relocalizer.cpp
+    src/map.cpp src/keyframe_culling.cpp src/local_ba.cpp src/full_ba.cpp src/pose_graph.cpp src/loop_closing.cpp src/atlas.cpp src/atlas_file.cpp src/relocalizer.cpp
     src/tracker_options.cpp src/tracker.cpp src/frame_pipeline.cpp src/tracker_stages.cpp src/tracker_keyframes.cpp
     src/tum_reader.cpp src/png_decoder.cpp src/trajectory.cpp src/trajectory_plot.cpp src/mrpt_pose.cpp
   PUBLIC_DEPS lightnav::common Eigen3::Eigen mrpt::poses

@@ -107,6 +107,67 @@ TEST(Tracker, ATurnOnTheSpotKeepsItsKeyframesCloseAndItsHeading) {
   EXPECT_GT(gapWithout, 45.0);
 }
 
+// Three full turns on one spot, then a drive: the later turns see what the first saw, so some of
+// the keyframes are redundant and culled (with two other observers per point: at lightnav's keyframe
+// density the default three are rarely reached, docs/tracker.md). What stays must still do the
+// map's jobs: every frame, anchored to its keyframe (culled or not), stays where the truth is; the
+// atlas passes its loader's consistency checks; and views from the spot relocalise in it. Measured:
+// 37 of 45 keyframes kept, worst anchored frame 6.6 mm (6.7 without culling), 9/12 views both ways.
+TEST(Atlas, KeyframeCullingDropsTheRedundantLookAroundAndKeepsTheMapsJobs) {
+  const world::Scenario scenario = paper_room::scenario();
+  render::Renderer renderer(scenario, render::RenderOptions{});
+  const std::vector<Pose2> route =
+      paper_room::routePoses({{-4.2, -4.2, false}, {-3.7, -4.2, true}, {-3.7, -4.2, true}, {-3.7, -4.2, true}, {-1.7, -4.2, false}}, 0.0, 0.4, 0.8, 15.0);
+  TrackerOptions culling, keeping;
+  culling.keyframe_culling = true;
+  culling.keyframe_culling_observers = 2;
+  keeping.keyframe_culling = false;
+  const paper_room::MappingRun on = paper_room::mapRoom(renderer, route, 1, false, culling);
+  const paper_room::MappingRun off = paper_room::mapRoom(renderer, route, 1, false, keeping);
+  const auto worstAnchored = [](const paper_room::MappingRun& run) {
+    double worst = 0;
+    for (std::size_t k = 0; k < run.anchored.size(); ++k)
+      worst = std::max(worst, (run.anchored[k].T_wc.translation() - run.truth[k].T_wc.translation()).norm());
+    return worst;
+  };
+  const double worstOn = worstAnchored(on), worstOff = worstAnchored(off);
+  std::printf("three turns on the spot: %zu of %zu keyframes kept with culling (%zu without); worst anchored frame "
+              "%.1f mm (%.1f mm without)\n", on.atlas.keyframeCount(), on.stats.keyframes, off.atlas.keyframeCount(),
+              1e3 * worstOn, 1e3 * worstOff);
+  EXPECT_EQ(on.lost, 0);
+  EXPECT_EQ(off.stats.keyframes_culled, 0u);
+  EXPECT_EQ(on.atlas.keyframeCount() + on.stats.keyframes_culled, on.atlas.keyframePoses().size());
+  EXPECT_LE(double(on.atlas.keyframeCount()), 0.9 * double(off.atlas.keyframeCount()));
+  EXPECT_LT(worstOn, worstOff + 0.01);
+  EXPECT_LT(worstOn, 0.05);
+
+  const std::string d = scratchDir("culled");
+  on.atlas.save(d);
+  const Atlas loaded = Atlas::load(d);  // throws on an observation or covisibility link to a culled keyframe
+  ASSERT_EQ(loaded.keyframePoses().size(), on.atlas.keyframePoses().size());
+
+  // Views from the spot, every 30 degrees: the culled atlas relocalises them as the full one does
+  // (a view of the corner's two walls alone is refused by the plane check in both).
+  const RgbdCamera cam = cameraFor(renderer.intrinsics());
+  const auto relocalised = [&](const Atlas& atlas) {
+    render::RgbdFrame f;
+    int good = 0;
+    for (int q = 0; q < 12; ++q) {
+      render::Pose3 p;
+      p.x = -3.7, p.y = -4.2, p.z = 0.25, p.yaw = 2 * kPi * q / 12 + 0.1;
+      renderer.renderFromPose(p, 0, 200000 + std::uint64_t(q), f);
+      Tracker t(cam, TrackerOptions(), atlas, 1);
+      const FrameResult r = t.track(inputFromFrame(f));
+      good += r.relocalized && (r.T_wc.translation() - opticalPoseInWorld(p).translation()).norm() <= 0.05;
+    }
+    return good;
+  };
+  const int goodOn = relocalised(loaded), goodOff = relocalised(off.atlas);
+  std::printf("views from the spot relocalised within 5 cm: %d/12 in the culled atlas, %d/12 in the full one\n", goodOn, goodOff);
+  EXPECT_GE(goodOn, goodOff - 1);
+  EXPECT_GE(goodOn, 6);
+}
+
 TEST(Atlas, FullBundleAdjustmentLowersTheCostAndKeepsTheOrigin) {
   const Shared& s = shared();
   std::printf("full BA: %d keyframes (+%d fixed), %d points, %d observations, %d outliers, cost %.1f -> %.1f (first pass) "

@@ -175,6 +175,32 @@ TEST(LoopClosing, AClosedLoopInAnotherRoomLowersTheMapError) {
   EXPECT_LT(onAnchored, 0.8 * offAnchored);
 }
 
+// Dropping the bad points from the map's storage (compact_points) renumbers every point id the
+// tracker holds: the loop room's drive with loop closing (culled points, fused duplicates, a
+// pending loop detection's matches) gives the same poses, bit for bit, with fewer points stored.
+TEST(LoopClosing, DroppingBadPointsChangesNothingButTheStorage) {
+  LIGHTNAV_SKIP_UNDER_ASAN("two drives of the loop closing ClosedDriveIsDetectedAndCorrected runs");
+  const world::Scenario room = world::loadScenario(std::string(LIGHTNAV_SOURCE_DIR) + "/tests/data/scenarios/loop_room.ini");
+  render::Renderer renderer{room, render::RenderOptions{}};
+  const std::vector<Pose2> loop = roundedLoop(2.0, 1.8, 0.5, 1.25);
+  TrackerOptions keepAll = loopOptions(true);
+  keepAll.compact_points = false;
+  const paper_room::MappingRun compacted = paper_room::mapRoom(renderer, loop, 1, false, loopOptions(true));
+  const paper_room::MappingRun kept = paper_room::mapRoom(renderer, loop, 1, false, keepAll);
+  std::printf("loop room: %zu bad points dropped from storage, %zu map points, %zu loop closures\n",
+              compacted.stats.bad_points_dropped, compacted.atlas.pointCount(), compacted.stats.loop_closures);
+  EXPECT_GT(compacted.stats.bad_points_dropped, 0u);
+  EXPECT_EQ(kept.stats.bad_points_dropped, 0u);
+  EXPECT_GE(compacted.stats.loop_closures, 1u);
+  ASSERT_EQ(compacted.estimate.size(), kept.estimate.size());
+  for (std::size_t k = 0; k < kept.estimate.size(); ++k) {
+    ASSERT_TRUE(compacted.estimate[k].T_wc.matrix() == kept.estimate[k].T_wc.matrix()) << "frame " << k;
+    ASSERT_TRUE(compacted.anchored[k].T_wc.matrix() == kept.anchored[k].T_wc.matrix()) << "frame " << k;
+  }
+  EXPECT_EQ(compacted.atlas.pointCount(), kept.atlas.pointCount());
+  EXPECT_TRUE(compacted.atlas.pointPositions() == kept.atlas.pointPositions());
+}
+
 // The revisit pass after the drive (Atlas::closeRevisits) closes the same loop on the map tracked
 // without loop closing: the keyframes come nearer the truth, and points are fused.
 TEST(LoopClosing, RevisitPassClosesTheLoopAfterTheDrive) {

@@ -75,6 +75,7 @@ std::string mapMetricsJson(const world::Scenario& s, const studies::MappingDrive
       .add("revisit_loops", (long long)r.revisit_loops)
       .add("revisit_points_fused", (long long)r.revisit_points_fused)
       .add("atlas_keyframes", (long long)r.atlas_keyframes)
+      .add("atlas_keyframes_culled", (long long)r.atlas_keyframes_culled)
       .add("atlas_points", (long long)r.atlas_points)
       .add("full_ba_cost_before", r.ba_cost_before)
       .add("full_ba_cost_after", r.ba_cost_after)

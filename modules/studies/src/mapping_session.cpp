@@ -101,6 +101,7 @@ MappingDriveResult MappingSession::finish() {
   }
   r_.grid = grid.grid();
   r_.atlas_keyframes = atlas->keyframeCount();
+  r_.atlas_keyframes_culled = atlas->keyframePoses().size() - r_.atlas_keyframes;
   r_.atlas_points = atlas->pointCount();
   r_.ba_cost_before = ba.cost_before;
   r_.ba_cost_after = ba.cost_after;

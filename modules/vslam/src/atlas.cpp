@@ -24,23 +24,11 @@ namespace detail {
 
 namespace {
 
-// Keeps the good points of `m` (its keyframes and points already copied or moved in), renumbered.
+// Keeps the good points of `m` (its keyframes and points already copied or moved in), renumbered,
+// with the tracker's per-frame scratch cleared.
 void dropBadPoints(Map& m) {
-  std::vector<int> newId(m.points.size(), -1);
-  std::size_t kept = 0;
-  for (std::size_t p = 0; p < m.points.size(); ++p) {
-    if (m.points[p].bad) continue;
-    newId[p] = int(kept);
-    MapPoint& mp = m.points[p];
-    mp.matched_in_frame = -1;
-    mp.local_map_frame = -1;
-    if (kept != p) m.points[kept] = std::move(mp);
-    ++kept;
-  }
-  m.points.resize(kept);
-  m.points.shrink_to_fit();
-  for (KeyFrame& k : m.keyframes)
-    for (int& p : k.points) p = p >= 0 ? newId[std::size_t(p)] : -1;
+  m.dropBadPoints();
+  for (MapPoint& mp : m.points) mp.matched_in_frame = -1, mp.local_map_frame = -1;
 }
 
 }  // namespace
@@ -115,8 +103,8 @@ std::size_t Atlas::pointCount() const { return impl_->data.map.points.size(); }
 
 std::vector<StampedPose> Atlas::keyframePoses() const {
   std::vector<StampedPose> v;
-  for (const auto& k : impl_->data.map.keyframes)
-    if (!k.bad) v.push_back({k.timestamp, k.T_cw.inverse()});
+  const detail::Map& m = impl_->data.map;
+  for (const auto& k : m.keyframes) v.push_back({k.timestamp, m.keyframePose(k.id).inverse()});
   return v;
 }
 std::vector<Eigen::Vector3d> Atlas::pointPositions() const {

@@ -150,7 +150,7 @@ void encodePayload(const AtlasData& d, Sink& w) {
     w.i32(k.bad ? 1 : 0);
     w.template put<std::int64_t>(k.frame);
     w.f64(k.timestamp);
-    w.pose(k.T_cw);
+    w.pose(m.keyframePose(k.id));  // a culled keyframe's through its parent: the file keeps no parents
     const FeatureGrid& g = k.features.grid;
     w.f64(g.cell_size), w.f64(g.min_x), w.f64(g.min_y), w.f64(g.max_x), w.f64(g.max_y);
     w.i32(g.cols), w.i32(g.rows);

@@ -93,6 +93,11 @@ bool LoopCloser::agree(const Detection& a, const Detection& b) const {
   return D.translation().norm() <= opt_.loop.consistency_distance && angleDeg(D) <= opt_.loop.consistency_angle_deg;
 }
 
+void LoopCloser::remapPoints(const std::vector<int>& newId) {
+  if (!previous_) return;
+  for (int& p : previous_->loop.points) p = p >= 0 ? newId[std::size_t(p)] : -1;
+}
+
 std::pair<double, double> LoopCloser::correct(Map& map, const std::vector<Detection>& loops) const {
   const LoopClosingOptions& lo = opt_.loop;
   const std::size_t n = map.keyframes.size();

@@ -44,6 +44,8 @@ class LoopCloser {
   LoopCloser(const RgbdCamera& camera, const TrackerOptions& options, const std::vector<double>& levelInvSigma2);
   // The loop step for the new keyframe `kf`; `database` indexes the map's keyframes up to kf.
   LoopReport process(Map& map, int kf, const Relocalizer& database, std::uint64_t seed);
+  // The map's points were renumbered (Map::dropBadPoints): the pending detection's follow.
+  void remapPoints(const std::vector<int>& newId);
   void reset() { previous_.reset(); }  // a new map: earlier detections are void
   // The revisit pass after a drive (Atlas::closeRevisits): every keyframe K is checked against the
   // `candidates` nearest keyframes (camera within 2 m, optical axes within 40 degrees: the map is off

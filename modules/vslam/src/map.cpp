@@ -103,4 +103,53 @@ std::vector<int> Map::bestCovisible(int kf, std::size_t n) const {
   return out;
 }
 
+void Map::cullKeyFrame(int kf, int parent) {
+  KeyFrame& k = keyframes[std::size_t(kf)];
+  for (std::size_t i = 0; i < k.points.size(); ++i)
+    if (k.points[i] >= 0) eraseObservation(k.points[i], kf);
+  for (const auto& [other, w] : k.covisibility) keyframes[std::size_t(other)].covisibility.erase(kf);
+  k.covisibility.clear();
+  k.parent = parent;
+  k.T_cp = k.T_cw * keyframes[std::size_t(parent)].T_cw.inverse();
+  k.bad = true;
+  // The memory a keyframe holds is its features; the grid keeps its geometry, empty.
+  k.features.keypoints = {};
+  k.features.descriptors = {};
+  k.features.grid_id = {};
+  for (auto& cell : k.features.grid.cells) cell = {};
+  k.points = {};
+}
+
+Eigen::Isometry3d Map::keyframePose(int kf) const {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  // Parents were good when chosen, so the chain ends (a bad keyframe is never made a parent).
+  for (int k = kf;; k = keyframes[std::size_t(k)].parent) {
+    const KeyFrame& K = keyframes[std::size_t(k)];
+    if (!K.bad || K.parent < 0) return T * K.T_cw;
+    T = T * K.T_cp;
+  }
+}
+
+std::vector<int> Map::dropBadPoints() {
+  std::vector<int> newId(points.size(), -1);
+  std::size_t kept = 0;
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    if (points[p].bad) continue;
+    newId[p] = int(kept);
+    if (kept != p) points[kept] = std::move(points[p]);
+    ++kept;
+  }
+  points.resize(kept);
+  points.shrink_to_fit();
+  for (KeyFrame& k : keyframes)
+    for (int& p : k.points) p = p >= 0 ? newId[std::size_t(p)] : -1;
+  return newId;
+}
+
+std::size_t Map::badPoints() const {
+  std::size_t n = 0;
+  for (const MapPoint& p : points) n += p.bad;
+  return n;
+}
+
 }  // namespace lightnav::vslam::detail

@@ -45,7 +45,11 @@ struct KeyFrame {
   FeatureSet features;
   std::vector<int> points;         // map point id per keypoint, -1 if none
   std::map<int, int> covisibility; // keyframe id -> number of shared points
-  bool bad = false;
+  bool bad = false;                // culled as redundant (Map::cullKeyFrame): no features, no points
+  // A culled keyframe's pose follows the keyframe that stood in for it: T_cw = T_cp T_cw(parent),
+  // so frames anchored to it move with later corrections (Map::keyframePose). -1: its own T_cw.
+  int parent = -1;
+  Eigen::Isometry3d T_cp = Eigen::Isometry3d::Identity();
 
   Eigen::Vector3d center() const { return T_cw.inverse().translation(); }
   int trackedPoints(const std::vector<MapPoint>& mps, int minObservations) const;
@@ -67,6 +71,15 @@ struct Map {
   void updateCovisibility(int kf);
   // Keyframes sharing points with `kf`, most shared first.
   std::vector<int> bestCovisible(int kf, std::size_t n) const;
+  // Marks `kf` bad: its observations and covisibility links are removed (points left without an
+  // observation turn bad), its features released, and its pose tied to `parent` (a good keyframe).
+  void cullKeyFrame(int kf, int parent);
+  // T_cw of keyframe `kf`; a culled one's through its chain of parents.
+  Eigen::Isometry3d keyframePose(int kf) const;
+  // Drops the bad points, the good ones keeping their order, and renumbers the keyframes' slots.
+  // Returns the new id per old id (-1: dropped): point ids held outside the map must follow it.
+  std::vector<int> dropBadPoints();
+  std::size_t badPoints() const;
 };
 
 }  // namespace lightnav::vslam::detail

@@ -103,7 +103,9 @@ void Relocalizer::build(const Map& map) {
     for (std::size_t w = 0; w < K; ++w)
       if (has[w]) ++kfWordCount[w];
   }
-  const double nKf = double(std::max<std::size_t>(1, map.keyframes.size()));
+  std::size_t kept = 0;
+  for (const KeyFrame& k : map.keyframes) kept += !k.bad;
+  const double nKf = double(std::max<std::size_t>(1, kept));
   ix_.idf.assign(K, 0);
   for (std::size_t w = 0; w < K; ++w) ix_.idf[w] = std::log(nKf / double(std::max(1, kfWordCount[w])));
   ix_.inverted.assign(K, {});
@@ -113,6 +115,15 @@ void Relocalizer::build(const Map& map) {
 void Relocalizer::addKeyFrame(const Map& map, int kf) {
   if (ix_.words.empty() || kf < 0 || std::size_t(kf) >= map.keyframes.size() || map.keyframes[std::size_t(kf)].bad) return;
   for (const auto& [w, v] : bagOf(map.keyframes[std::size_t(kf)].features).words) ix_.inverted[std::size_t(w)].emplace_back(kf, v);
+}
+
+void Relocalizer::removeKeyFrame(const Map& map, int kf) {
+  if (ix_.words.empty() || kf < 0 || std::size_t(kf) >= map.keyframes.size()) return;
+  for (const auto& [w, v] : bagOf(map.keyframes[std::size_t(kf)].features).words) {
+    (void)v;
+    auto& list = ix_.inverted[std::size_t(w)];
+    list.erase(std::remove_if(list.begin(), list.end(), [kf](const auto& e) { return e.first == kf; }), list.end());
+  }
 }
 
 std::vector<int> Relocalizer::candidates(const FeatureSet& query, std::size_t n) const {

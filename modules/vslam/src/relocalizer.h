@@ -65,6 +65,8 @@ class Relocalizer {
   const RelocIndex& index() const { return ix_; }
   // Indexes a keyframe added after build() (same vocabulary).
   void addKeyFrame(const Map& map, int kf);
+  // Takes keyframe `kf` out of the index (before it is culled: its features give its words).
+  void removeKeyFrame(const Map& map, int kf);
   bool built() const { return !ix_.words.empty(); }
   // Keyframes ranked by retrieval score, best first (at most n).
   std::vector<int> candidates(const FeatureSet& query, std::size_t n) const;

@@ -161,6 +161,7 @@ bool Tracker::Impl::relocalize(Frame& cur, const RgbdInput& in, FrameResult& res
   none.kp.assign(cur.features.size(), 0);
   if (!trackLocalMap(cur, none, res)) return false;
   lastKfFrame = cur.id;
+  lastKf = r.keyframe;  // the view it was found in stands for the last keyframe
   haveVelocity = false;
   lastOmega = Eigen::Vector3d::Zero();
   backfillKf = -1;
@@ -173,7 +174,7 @@ bool Tracker::Impl::relocalize(Frame& cur, const RgbdInput& in, FrameResult& res
 void Tracker::Impl::anchor(FrameResult& res) const {
   if (refKf < 0 || std::size_t(refKf) >= map.keyframes.size()) return;
   res.reference_keyframe = refKf;
-  res.T_kc = map.keyframes[std::size_t(refKf)].T_cw * res.T_wc;
+  res.T_kc = map.keyframePose(refKf) * res.T_wc;
 }
 
 Tracker::Tracker(const RgbdCamera& camera, const TrackerOptions& options, std::uint64_t seed, const Eigen::Isometry3d& initialPose)
@@ -260,7 +261,7 @@ Eigen::Isometry3d Tracker::keyframePose(int id) const {
   const auto& kfs = impl_->map.keyframes;
   if (id < 0 || std::size_t(id) >= kfs.size())
     throw Error("tracker: no keyframe " + std::to_string(id) + " (the map has " + std::to_string(kfs.size()) + ")");
-  return kfs[std::size_t(id)].T_cw.inverse();
+  return impl_->map.keyframePose(id).inverse();
 }
 Atlas Tracker::Impl::atlasOf(detail::Map compacted) const {
   detail::AtlasData d;

@@ -95,8 +95,10 @@ struct Tracker::Impl {
   int lostInRow = 0;
   long frames = 0;
   long lastKfFrame = -1;
+  int lastKf = -1;  // the keyframe this tracker made last (or relocalised against): the angle rule's
   int refKf = -1;
   std::vector<int> recentPoints;  // candidates for map-point culling
+  std::size_t goodPointsAtDrop = 0;  // good points when dropBadPoints last counted
   TrackerStats stats;
   // With an atlas: relocalise in `map` (instead of starting a new one) when lost.
   bool hasAtlas = false;
@@ -162,6 +164,13 @@ struct Tracker::Impl {
   int createKeyFrame(detail::Frame& f, bool allDepthPoints);
   void localBundleAdjustment(detail::Frame& cur, int kf);
   void cullMapPoints(int currentKf);
+  // Culls the keyframes covisible with `currentKf` that are redundant (keyframe_culling); frame f's
+  // points that turned bad with them are unlinked.
+  void cullKeyFrames(detail::Frame& f, int currentKf);
+  // Once most of the map's points are bad (culled, fused, merged), drops them and renumbers every
+  // point id the tracker holds (frame f's, the last frame's, the recent points, the loop closer's):
+  // a long drive's map would otherwise keep every point it ever made.
+  void dropBadPoints(detail::Frame& f);
   void closeLoop(detail::Frame& f, int kf, FrameResult& res);
   void startMap(detail::Frame& f, const Eigen::Isometry3d& T);
 

@@ -6,6 +6,7 @@
 
 #include "lightnav/common/geometry.h"
 #include "lightnav/common/stopwatch.h"
+#include "keyframe_culling.h"
 #include "local_ba.h"
 #include "tracker_impl.h"
 
@@ -40,8 +41,8 @@ bool Tracker::Impl::needKeyFrame(const Frame& f, int inliers) const {
   const bool starved = inliers < opt.keyframe_min_tracked && untracked > opt.keyframe_min_tracked;
   // The view turned away from the last keyframe's.
   bool turned = false;
-  if (opt.keyframe_max_angle_deg > 0 && nKfs > 0) {
-    const Eigen::Vector3d axis = f.T_cw.linear().row(2).transpose(), kfAxis = map.keyframes.back().T_cw.linear().row(2).transpose();
+  if (opt.keyframe_max_angle_deg > 0 && lastKf >= 0) {
+    const Eigen::Vector3d axis = f.T_cw.linear().row(2).transpose(), kfAxis = map.keyframePose(lastKf).linear().row(2).transpose();
     turned = axis.dot(kfAxis) < std::cos(deg2rad(opt.keyframe_max_angle_deg));
   }
   const double ratio = nKfs < 2 ? 0.4 : opt.keyframe_ratio;
@@ -59,6 +60,8 @@ void Tracker::Impl::insertKeyFrame(Frame& cur, FrameResult& res) {
   res.keyframe = true;
   if (opt.local_ba) localBundleAdjustment(cur, kf);
   if (opt.map_point_culling) cullMapPoints(kf);
+  if (opt.keyframe_culling) cullKeyFrames(cur, kf);
+  if (opt.compact_points) dropBadPoints(cur);
   if (opt.loop.enabled) closeLoop(cur, kf, res);
 }
 
@@ -110,6 +113,7 @@ int Tracker::Impl::createKeyFrame(Frame& f, bool allDepthPoints) {
   map.updateCovisibility(id);
   if (reloc) reloc->addKeyFrame(map, id);
   lastKfFrame = f.id;
+  lastKf = id;
   refKf = id;
   stats.keyframes = map.keyframes.size();
   return id;
@@ -169,6 +173,48 @@ void Tracker::Impl::cullMapPoints(int currentKf) {
   recentPoints.swap(keep);
 }
 
+void Tracker::Impl::cullKeyFrames(Frame& f, int currentKf) {
+  detail::KeyFrameCullingOptions co;
+  co.redundancy = opt.keyframe_culling_redundancy;
+  co.observers = opt.keyframe_culling_observers;
+  co.close_depth = opt.close_depth;
+  // Kept whatever their points: the map's first keyframe (the gauge; the one the rolling-shutter
+  // backfill corrects) and the new keyframe, the tracker's reference.
+  std::vector<int> candidates;
+  for (const auto& [other, shared] : map.keyframes[std::size_t(currentKf)].covisibility)
+    if (other != 0 && other != backfillKf && other != refKf) candidates.push_back(other);
+  bool culled = false;
+  for (int k : candidates) {
+    if (map.keyframes[std::size_t(k)].bad || !detail::redundantKeyFrame(map, k, co)) continue;
+    const std::vector<int> best = map.bestCovisible(k, 1);
+    if (reloc) reloc->removeKeyFrame(map, k);
+    map.cullKeyFrame(k, best.empty() ? currentKf : best.front());
+    ++stats.keyframes_culled;
+    culled = true;
+  }
+  if (!culled) return;
+  for (std::size_t i = 0; i < f.points.size(); ++i)
+    if (f.points[i] >= 0 && map.points[std::size_t(f.points[i])].bad) f.points[i] = -1;
+}
+
+void Tracker::Impl::dropBadPoints(Frame& f) {
+  // Amortised: a pass over the points when their number has doubled since the good ones were counted.
+  if (map.points.size() < 2 * std::max<std::size_t>(goodPointsAtDrop, 1000)) return;
+  const std::size_t bad = map.badPoints();
+  goodPointsAtDrop = map.points.size() - bad;
+  if (bad < goodPointsAtDrop) return;
+  const std::vector<int> newId = map.dropBadPoints();
+  stats.bad_points_dropped += bad;
+  const auto renumber = [&](std::vector<int>& ids) {
+    for (int& p : ids) p = p >= 0 ? newId[std::size_t(p)] : -1;
+  };
+  renumber(f.points);
+  renumber(last.points);
+  renumber(recentPoints);
+  recentPoints.erase(std::remove(recentPoints.begin(), recentPoints.end(), -1), recentPoints.end());
+  loopCloser.remapPoints(newId);
+}
+
 // The loop step for keyframe kf, made from frame f (docs/tracker.md "Loop closing"). After a
 // correction the frame takes its keyframe's new pose and points (fused duplicates replaced); the
 // motion model, a relative step, stays valid.
@@ -207,6 +253,7 @@ void Tracker::Impl::closeLoop(Frame& f, int kf, FrameResult& res) {
 void Tracker::Impl::startMap(Frame& f, const Eigen::Isometry3d& T) {
   map.clear();
   recentPoints.clear();
+  goodPointsAtDrop = 0;
   loopCloser.reset();
   if (!hasAtlas) reloc.reset();
   indexBuildAt = std::size_t(opt.loop.min_gap);

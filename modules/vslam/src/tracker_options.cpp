@@ -91,6 +91,10 @@ TrackerOptions TrackerOptions::loadFrom(ConfigSection& s) {
   o.local_ba_keyframes = int(s.integer("local_ba_keyframes", o.local_ba_keyframes, 1, 1000));
   o.local_ba_iterations = int(s.integer("local_ba_iterations", o.local_ba_iterations, 1, 100));
   o.map_point_culling = s.flag("map_point_culling", o.map_point_culling);
+  o.keyframe_culling = s.flag("keyframe_culling", o.keyframe_culling);
+  o.keyframe_culling_redundancy = s.number("keyframe_culling_redundancy", o.keyframe_culling_redundancy, NumberRule::between(0.0, 1.0));
+  o.keyframe_culling_observers = int(s.integer("keyframe_culling_observers", o.keyframe_culling_observers, 1, 100));
+  o.compact_points = s.flag("compact_points", o.compact_points);
   o.max_jump_rate = s.number("max_jump_rate", o.max_jump_rate, NumberRule::atLeast(0));
   o.max_jump_rate_deg = s.number("max_jump_rate_deg", o.max_jump_rate_deg, NumberRule::atLeast(0));
   o.lost_reset_frames = int(s.integer("lost_reset_frames", o.lost_reset_frames, 1, 100000));

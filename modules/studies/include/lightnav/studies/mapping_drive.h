@@ -68,7 +68,8 @@ struct MappingDriveResult {
   // The tracker's map after the drive, refined by a full BA (origin keyframe fixed): `run --atlas`
   // relocalises in it.
   std::shared_ptr<const vslam::Atlas> atlas;
-  std::size_t atlas_keyframes = 0, atlas_points = 0;
+  std::size_t atlas_keyframes = 0, atlas_points = 0;  // kept in the atlas
+  std::size_t atlas_keyframes_culled = 0;              // made, then culled as redundant
   double ba_cost_before = 0, ba_cost_after = 0;  // robust reprojection cost of the full BA
   std::vector<nav::RunSample> trajectory;  // every control cycle: true pose, command, estimate
 };

@@ -68,9 +68,11 @@ class Atlas {
   static constexpr const char* kFileName = "atlas.bin";
   static constexpr std::uint32_t kFormatVersion = 2;
 
-  std::size_t keyframeCount() const;
+  std::size_t keyframeCount() const;  // keyframes kept (culled ones not counted)
   std::size_t pointCount() const;
-  // Keyframe camera poses (timestamp of the frame, T_wc), in keyframe order: for plots and checks.
+  // Keyframe camera poses (timestamp of the frame, T_wc), in keyframe order (index = keyframe id,
+  // FrameResult::reference_keyframe): every keyframe made, a culled one where it stands relative to
+  // the keyframe that replaced it. For plots, checks and re-anchoring frames.
   std::vector<StampedPose> keyframePoses() const;
   std::vector<Eigen::Vector3d> pointPositions() const;   // world positions, in point order
   std::vector<Descriptor> pointDescriptors() const;      // in point order

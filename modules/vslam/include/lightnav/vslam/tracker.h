@@ -86,7 +86,9 @@ struct FrameResult {
 };
 
 struct TrackerStats {
-  std::size_t keyframes = 0, map_points = 0, maps_started = 0;
+  std::size_t keyframes = 0, map_points = 0, maps_started = 0;  // keyframes: made, culled ones included
+  std::size_t keyframes_culled = 0;       // keyframes dropped as redundant (keyframe_culling)
+  std::size_t bad_points_dropped = 0;     // culled or fused points taken out of the map's storage
   double local_ba_ms_total = 0;
   std::size_t local_ba_runs = 0;
   std::size_t local_ba_dropped = 0;       // local BAs whose result was dropped (diverged: moved the new keyframe too far)

@@ -107,7 +107,8 @@ struct TrackerOptions {
   // view of far surfaces has no close points, and a keyframe of few points yields no ratio to fall
   // under, so without it the tracker could run for seconds on a few dozen points (0: off).
   int keyframe_min_tracked = 100;
-  // ... or the camera's optical axis has turned this far from the last keyframe's: a turn on the
+  // ... or the camera's optical axis has turned this far from the last keyframe's (the last one this
+  // tracker made, or after a relocalisation the one it was found in): a turn on the
   // spot keeps enough points tracked (the last frame's temporary points among them) to pass the
   // ratio long after the view has left the keyframe's, and two keyframes that share only their
   // images' edges give the local BA a weak link, which it bends (deg; 0: off).
@@ -119,6 +120,18 @@ struct TrackerOptions {
   int local_ba_keyframes = 10;      // optimised keyframes: the new one and its best covisible ones
   int local_ba_iterations = 5;      // Gauss-Newton steps before and after removing outliers
   bool map_point_culling = true;    // drop new points seen by too few keyframes (ORB-SLAM)
+  // Keyframe culling on keyframe insertion (ORB-SLAM's): a keyframe covisible with the new one is
+  // dropped when more than `keyframe_culling_redundancy` of its close points are each seen by at
+  // least `keyframe_culling_observers` other keyframes at the same or a finer scale. A camera that
+  // looks around in the same place keeps making keyframes. Off: at lightnav's keyframe density (one
+  // per 30 degrees of turn) it culls under 1 % of an exploring drive's keyframes (docs/tracker.md).
+  bool keyframe_culling = false;
+  double keyframe_culling_redundancy = 0.9;
+  int keyframe_culling_observers = 3;
+  // Once the map's bad points (culled, fused) outnumber its good ones, they are dropped from its
+  // storage and the point ids renumbered; the results are the same either way (a test checks),
+  // only the memory differs. false: keep every point ever made.
+  bool compact_points = true;
 
   // Lost this many frames in a row: start a new map at the last pose or, with an atlas, relocalise in it.
   int lost_reset_frames = 5;
