@@ -94,8 +94,7 @@ bool LoopCloser::agree(const Detection& a, const Detection& b) const {
 }
 
 void LoopCloser::remapPoints(const std::vector<int>& newId) {
-  if (!previous_) return;
-  for (int& p : previous_->loop.points) p = p >= 0 ? newId[std::size_t(p)] : -1;
+  if (previous_) renumberPoints(previous_->loop.points, newId);
 }
 
 std::pair<double, double> LoopCloser::correct(Map& map, const std::vector<Detection>& loops) const {

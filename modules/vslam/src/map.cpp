@@ -141,9 +141,12 @@ std::vector<int> Map::dropBadPoints() {
   }
   points.resize(kept);
   points.shrink_to_fit();
-  for (KeyFrame& k : keyframes)
-    for (int& p : k.points) p = p >= 0 ? newId[std::size_t(p)] : -1;
+  for (KeyFrame& k : keyframes) renumberPoints(k.points, newId);
   return newId;
+}
+
+void renumberPoints(std::vector<int>& ids, const std::vector<int>& newId) {
+  for (int& p : ids) p = p >= 0 ? newId[std::size_t(p)] : -1;
 }
 
 std::size_t Map::badPoints() const {

@@ -55,6 +55,9 @@ struct KeyFrame {
   int trackedPoints(const std::vector<MapPoint>& mps, int minObservations) const;
 };
 
+// Point ids renumbered by Map::dropBadPoints' table: each id >= 0 takes its new id (-1: dropped).
+void renumberPoints(std::vector<int>& ids, const std::vector<int>& newId);
+
 struct Map {
   std::vector<KeyFrame> keyframes;
   std::vector<MapPoint> points;

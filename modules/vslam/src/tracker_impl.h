@@ -167,6 +167,8 @@ struct Tracker::Impl {
   // Culls the keyframes covisible with `currentKf` that are redundant (keyframe_culling); frame f's
   // points that turned bad with them are unlinked.
   void cullKeyFrames(detail::Frame& f, int currentKf);
+  // Frame f's links to points that turned bad (culled, fused) are cleared.
+  void unlinkBadPoints(detail::Frame& f) const;
   // Once most of the map's points are bad (culled, fused, merged), drops them and renumbers every
   // point id the tracker holds (frame f's, the last frame's, the recent points, the loop closer's):
   // a long drive's map would otherwise keep every point it ever made.

@@ -147,8 +147,7 @@ void Tracker::Impl::localBundleAdjustment(Frame& cur, int kf) {
   ++stats.local_ba_runs;
   // The frame is the keyframe: it takes the corrected pose (the motion model keeps its step).
   cur.T_cw = map.keyframes[std::size_t(kf)].T_cw;
-  for (std::size_t i = 0; i < cur.points.size(); ++i)
-    if (cur.points[i] >= 0 && map.points[std::size_t(cur.points[i])].bad) cur.points[i] = -1;
+  unlinkBadPoints(cur);
 }
 
 // Recent points found in too few of the frames that should have seen them, or observed by too few
@@ -179,22 +178,24 @@ void Tracker::Impl::cullKeyFrames(Frame& f, int currentKf) {
   co.observers = opt.keyframe_culling_observers;
   co.close_depth = opt.close_depth;
   // Kept whatever their points: the map's first keyframe (the gauge; the one the rolling-shutter
-  // backfill corrects) and the new keyframe, the tracker's reference.
+  // backfill corrects). The new keyframe, the tracker's reference, is not among its covisible ones.
   std::vector<int> candidates;
   for (const auto& [other, shared] : map.keyframes[std::size_t(currentKf)].covisibility)
-    if (other != 0 && other != backfillKf && other != refKf) candidates.push_back(other);
-  bool culled = false;
+    if (other != 0 && other != backfillKf) candidates.push_back(other);
+  const std::size_t before = stats.keyframes_culled;
   for (int k : candidates) {
     if (map.keyframes[std::size_t(k)].bad || !detail::redundantKeyFrame(map, k, co)) continue;
     const std::vector<int> best = map.bestCovisible(k, 1);
     if (reloc) reloc->removeKeyFrame(map, k);
     map.cullKeyFrame(k, best.empty() ? currentKf : best.front());
     ++stats.keyframes_culled;
-    culled = true;
   }
-  if (!culled) return;
-  for (std::size_t i = 0; i < f.points.size(); ++i)
-    if (f.points[i] >= 0 && map.points[std::size_t(f.points[i])].bad) f.points[i] = -1;
+  if (stats.keyframes_culled > before) unlinkBadPoints(f);
+}
+
+void Tracker::Impl::unlinkBadPoints(Frame& f) const {
+  for (int& p : f.points)
+    if (p >= 0 && map.points[std::size_t(p)].bad) p = -1;
 }
 
 void Tracker::Impl::dropBadPoints(Frame& f) {
@@ -205,12 +206,9 @@ void Tracker::Impl::dropBadPoints(Frame& f) {
   if (bad < goodPointsAtDrop) return;
   const std::vector<int> newId = map.dropBadPoints();
   stats.bad_points_dropped += bad;
-  const auto renumber = [&](std::vector<int>& ids) {
-    for (int& p : ids) p = p >= 0 ? newId[std::size_t(p)] : -1;
-  };
-  renumber(f.points);
-  renumber(last.points);
-  renumber(recentPoints);
+  detail::renumberPoints(f.points, newId);
+  detail::renumberPoints(last.points, newId);
+  detail::renumberPoints(recentPoints, newId);
   recentPoints.erase(std::remove(recentPoints.begin(), recentPoints.end(), -1), recentPoints.end());
   loopCloser.remapPoints(newId);
 }
