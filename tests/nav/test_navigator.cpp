@@ -7,6 +7,7 @@
 
 #include "lightnav/nav/navigator.h"
 #include "lightnav/planning/planner_registry.h"
+#include "lightnav/planning/voronoi/path_follower.h"
 #include "lightnav/world/scenario_loader.h"
 #include "lightnav/planning/scenario_problem.h"
 
@@ -164,4 +165,60 @@ TEST(TurnInPlace, ClearOnlyWithTheSafeRadiusFreeOfWallsAndObstacles) {
   EXPECT_FALSE(nav::turnInPlaceIsClear(p, {-2, 0.54, 0}));
   // The room corner side of a rectangle: distance to its corner, not its edge lines.
   EXPECT_TRUE(nav::turnInPlaceIsClear(p, {1.5 + 0.2, 0.5 + 0.2, 0}));
+}
+
+namespace {
+
+// A car whose pose estimate is off by a fixed offset in its own frame (a camera mount known 3 cm
+// wrong): turning in place, the estimate circles around the true position.
+class MountOffsetCar : public nav::RobotInterface {
+ public:
+  Pose2 truth;
+  Vec2 offset{0.03, 0.0};  // (m, car frame)
+  nav::RobotState state() override {
+    nav::RobotState s;
+    s.t = t_;
+    const double c = std::cos(truth.theta), sn = std::sin(truth.theta);
+    s.pose = {truth.x + c * offset.x - sn * offset.y, truth.y + sn * offset.x + c * offset.y, truth.theta};
+    s.pose_valid = true;
+    return s;
+  }
+  void sendVelocityCommand(double v, double omega) override { v_ = v, w_ = omega; }
+  void waitForNextCycle(double period) override {
+    truth.x += v_ * std::cos(truth.theta) * period;
+    truth.y += v_ * std::sin(truth.theta) * period;
+    truth.theta = wrapToPi(truth.theta + w_ * period);
+    t_ += period;
+  }
+
+ private:
+  double t_ = 0, v_ = 0, w_ = 0;
+};
+
+nav::NavStatus finalTurnWithAWobblingEstimate(double latch_margin) {
+  // Just short of the goal, facing away from it, the goal heading 149 degrees: within the tolerance
+  // the final turn swings the estimate out of it, and outside it the follower turns back toward
+  // the goal (the exploring drive's way home in a room of seed 38000 dithered like this).
+  planning::PlanningProblem p;
+  p.goal = {0, 0};
+  p.goal_yaw = 2.6;
+  p.goal_tolerance = 0.15;
+  p.goal_yaw_tolerance = 0.2;
+  p.goal_latch_margin = latch_margin;
+  p.vehicle = {0.25, 0.0, 0.35, 0.5};
+  p.deadlock_time = 10;
+  MountOffsetCar car;
+  car.truth = {-0.16, -0.05, kPi};
+  p.start = car.state().pose;
+  planning::PathFollower follower(planning::VoronoiOptions{}, p, {p.start.position(), p.goal});
+  nav::Navigator nav(car, follower, p, {0.05, 60.0, 1.5});
+  return runToEnd(nav);
+}
+
+}  // namespace
+
+TEST(Navigator, AtTheGoalsPositionItFinishesTheTurnThoughTheEstimateWobblesAcrossTheTolerance) {
+  EXPECT_EQ(finalTurnWithAWobblingEstimate(0.10), nav::NavStatus::GoalReached);
+  // Without the latch the car dithers between the final turn and heading back until it gives up.
+  EXPECT_NE(finalTurnWithAWobblingEstimate(0.0), nav::NavStatus::GoalReached);
 }

@@ -28,7 +28,8 @@ Navigator::Navigator(RobotInterface& robot, planning::Controller& controller,
 NavStatus Navigator::cycle() {
   const RobotState s = robot_.state();
   last_ = CycleRecord{s, 0.0, 0.0, false, false, {}};
-  if (s.pose_valid && planning::goalReached(problem_, s.pose)) {
+  if (s.pose_valid) goal_latch_.update(problem_, s.pose);
+  if (s.pose_valid && goal_latch_.goalReached(problem_, s.pose)) {
     robot_.stop();
     return NavStatus::GoalReached;
   }
@@ -45,12 +46,12 @@ NavStatus Navigator::cycle() {
     lost_since_ = -1;
   }
   last_valid_pose_ = s.pose;
-  if (!planning::goalPositionReached(problem_, s.pose) && s.t >= progress_from_ &&
+  if (!goal_latch_.held() && s.t >= progress_from_ &&
       progress_.update(s.t, planning::distanceToGo(controller_, problem_, s.pose))) {
     robot_.stop();
     return NavStatus::Deadlock;
   }
-  const planning::ControlOutput u = controller_.compute({s.t, s.pose, last_cmd_v_, last_cmd_omega_});
+  const planning::ControlOutput u = controller_.compute({s.t, s.pose, last_cmd_v_, last_cmd_omega_, goal_latch_.held()});
   last_.v = u.v;
   last_.omega = u.omega;
   last_.fallback = u.fallback;

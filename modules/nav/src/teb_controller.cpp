@@ -181,7 +181,7 @@ local::LocalProblem TebController::localProblem(const planning::ControlInput& in
 }
 
 planning::ControlOutput TebController::compute(const planning::ControlInput& in) {
-  if (auto atGoal = planning::atGoalControl(problem_, in.pose, options_.final_turn_gain)) {
+  if (auto atGoal = planning::atGoalControl(problem_, in, options_.final_turn_gain)) {
     last_ = {};  // no band this cycle: the car turns in place at the goal
     return *atGoal;
   }

@@ -30,11 +30,11 @@ double distanceToGo(const Controller& controller, const PlanningProblem& p, cons
   return controller.distanceToGo(pose).value_or((pose.position() - p.goal).norm());
 }
 
-std::optional<ControlOutput> atGoalControl(const PlanningProblem& p, const Pose2& pose, double turn_gain) {
-  if (!goalPositionReached(p, pose)) return std::nullopt;
+std::optional<ControlOutput> atGoalControl(const PlanningProblem& p, const ControlInput& in, double turn_gain) {
+  if (!in.at_goal_position && !goalPositionReached(p, in.pose)) return std::nullopt;
   ControlOutput out;
   if (p.goal_yaw) {
-    const double err = wrapToPi(*p.goal_yaw - pose.theta);
+    const double err = wrapToPi(*p.goal_yaw - in.pose.theta);
     out.omega = std::clamp(turn_gain * err, -p.vehicle.omega_max, p.vehicle.omega_max);
   }
   return out;
@@ -44,9 +44,24 @@ bool goalPositionReached(const PlanningProblem& p, const Pose2& pose) {
   return (pose.position() - p.goal).norm() <= p.goal_tolerance;
 }
 
-bool goalReached(const PlanningProblem& p, const Pose2& pose) {
-  if (!goalPositionReached(p, pose)) return false;
+namespace {
+bool goalHeadingReached(const PlanningProblem& p, const Pose2& pose) {
   return !p.goal_yaw || std::abs(wrapToPi(*p.goal_yaw - pose.theta)) <= p.goal_yaw_tolerance;
+}
+}  // namespace
+
+bool goalReached(const PlanningProblem& p, const Pose2& pose) {
+  return goalPositionReached(p, pose) && goalHeadingReached(p, pose);
+}
+
+bool GoalLatch::update(const PlanningProblem& p, const Pose2& pose) {
+  const double d = (pose.position() - p.goal).norm();
+  held_ = d <= p.goal_tolerance || (held_ && d <= p.goal_tolerance + p.goal_latch_margin);
+  return held_;
+}
+
+bool GoalLatch::goalReached(const PlanningProblem& p, const Pose2& pose) const {
+  return held_ && goalHeadingReached(p, pose);
 }
 
 }  // namespace lightnav::planning

@@ -104,7 +104,8 @@ MappingDriveResult runExplorationDrive(const world::Scenario& scenario, const ma
           p.goals = r.goals_reached + r.goals_given_up, p.frontier_m = explorer.frontierLength(grid);
           progress(p);
         }
-        if (status == nav::NavStatus::Running && now.t >= replanAt) break;
+        // No new plan once at the goal's position: a new navigator would begin its final turn afresh.
+        if (status == nav::NavStatus::Running && now.t >= replanAt && !navigator.atGoalPosition()) break;
       }
       if (status == nav::NavStatus::GoalReached) return LegEnd::Reached;
       if (status == nav::NavStatus::Lost) return LegEnd::Lost;

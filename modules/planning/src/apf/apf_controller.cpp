@@ -11,7 +11,7 @@ ApfController::ApfController(const ApfOptions& options, const PlanningProblem& p
 ControlOutput ApfController::compute(const ControlInput& in) {
   ControlOutput out;
   const VehicleLimits& lim = problem_.vehicle;
-  if (const auto hold = atGoalControl(problem_, in.pose, o_.final_turn_gain)) return *hold;
+  if (const auto hold = atGoalControl(problem_, in, o_.final_turn_gain)) return *hold;
   const Vec2 f = potential_.evaluate(in.pose.position()).force();
   // A vanishing force is the minimum itself: hold still (the progress monitor will call it).
   if (f.norm() < 1e-12) return out;

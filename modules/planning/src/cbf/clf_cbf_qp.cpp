@@ -199,7 +199,7 @@ QpSolution ClfCbfController::solveAt(const Pose2& s, const Vec2& aim, const Cont
 ControlOutput ClfCbfController::compute(const ControlInput& in) {
   ControlOutput out;
   const VehicleLimits& lim = problem_.vehicle;
-  if (const auto hold = atGoalControl(problem_, in.pose, o_.final_turn_gain)) return *hold;
+  if (const auto hold = atGoalControl(problem_, in, o_.final_turn_gain)) return *hold;
   if (!carrot_.empty() && o_.guide_stall_time > 0) {
     // Stall watch: no progress (route left plus turn to make) for guide_stall_time re-routes.
     const double d = *distanceToGo(in.pose);

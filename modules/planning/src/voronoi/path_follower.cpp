@@ -40,7 +40,7 @@ std::optional<double> PathFollower::distanceToGo(const Pose2& pose) const {
 ControlOutput PathFollower::compute(const ControlInput& in) {
   ControlOutput out;
   const VehicleLimits& lim = problem_.vehicle;
-  if (const auto hold = atGoalControl(problem_, in.pose, o_.final_turn_gain)) return *hold;
+  if (const auto hold = atGoalControl(problem_, in, o_.final_turn_gain)) return *hold;
   if (path_.size() < 2) return out;
   const Vec2 p = in.pose.position();
   advanceProgress(p);

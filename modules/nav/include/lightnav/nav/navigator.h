@@ -55,6 +55,8 @@ class Navigator {
   // One control cycle; returns Running until the run is over (the robot is then stopped).
   NavStatus cycle();
   const CycleRecord& last() const { return last_; }
+  // The car reached the goal's position (latched) and is turning to its heading.
+  bool atGoalPosition() const { return goal_latch_.held(); }
 
  private:
   RobotInterface& robot_;
@@ -62,6 +64,7 @@ class Navigator {
   planning::PlanningProblem problem_;
   NavigatorOptions options_;
   planning::ProgressMonitor progress_;
+  planning::GoalLatch goal_latch_;  // at the goal's position: the final turn, whatever the estimate's wobble
   CycleRecord last_;
   NavStatus whileLost(const RobotState& s);
 

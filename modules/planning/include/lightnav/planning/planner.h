@@ -16,6 +16,7 @@ struct ControlInput {
   double t = 0;                 // (s)
   Pose2 pose;                   // the state the controller acts on
   double last_v = 0, last_omega = 0;  // the previous command (m/s, rad/s)
+  bool at_goal_position = false;  // the caller's GoalLatch holds: turn to the goal heading wherever pose is
 };
 
 struct ControlOutput {
@@ -35,10 +36,10 @@ class Controller {
   virtual std::vector<Pose2> localPath() const { return {}; }
 };
 
-// The command of any controller once the car is within the goal's position tolerance: stop, and
-// turn in place toward the target heading if it has one (omega = turn_gain * heading error,
-// saturated). nullopt while the car is not there yet.
-std::optional<ControlOutput> atGoalControl(const PlanningProblem& problem, const Pose2& pose, double turn_gain);
+// The command of any controller once the car is within the goal's position tolerance (or the
+// caller's latch says so, in.at_goal_position): stop, and turn in place toward the target heading if
+// it has one (omega = turn_gain * heading error, saturated). nullopt while the car is not there yet.
+std::optional<ControlOutput> atGoalControl(const PlanningProblem& problem, const ControlInput& in, double turn_gain);
 
 // controller.distanceToGo(pose), or the straight-line distance to the problem's goal.
 double distanceToGo(const Controller& controller, const PlanningProblem& problem, const Pose2& pose);

@@ -35,6 +35,9 @@ struct PlanningProblem {
   std::optional<double> goal_yaw;    // (rad) final heading, if the target fixes one
   double goal_tolerance = 0.10;      // (m)
   double goal_yaw_tolerance = 0.17;  // (rad)
+  // (m) once within goal_tolerance, the position counts as reached while the car turns to goal_yaw
+  // until it is this much farther off (GoalLatch)
+  double goal_latch_margin = 0.10;
   RoomBounds room;
   std::vector<MapObstacle> obstacles;
   VehicleLimits vehicle;
@@ -68,5 +71,22 @@ struct PlanResult {
 // True when `pose` is within the problem's position (and, if set, heading) tolerance of the goal.
 bool goalReached(const PlanningProblem& problem, const Pose2& pose);
 bool goalPositionReached(const PlanningProblem& problem, const Pose2& pose);
+
+// The goal's position as reached, latched (Nav2's latch_xy_goal_tolerance): once the car is within
+// goal_tolerance it counts as there while it turns to the goal heading, unless it ends up
+// goal_latch_margin farther off. Without the latch, a pose estimate that wobbles across the
+// tolerance as the car turns flips the controller between the final turn and heading back to the
+// goal, and the car dithers on the spot.
+class GoalLatch {
+ public:
+  // Updates the latch with the car's pose; returns held().
+  bool update(const PlanningProblem& problem, const Pose2& pose);
+  bool held() const { return held_; }
+  // held() and the heading (if the problem fixes one) within its tolerance.
+  bool goalReached(const PlanningProblem& problem, const Pose2& pose) const;
+
+ private:
+  bool held_ = false;
+};
 
 }  // namespace lightnav::planning
