@@ -141,6 +141,17 @@ TEST(ExplorationOptions, BadKeysNameThemselves) {
     EXPECT_NE(std::string(e.what()).find("explore_view_max"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("room.ini"), std::string::npos) << e.what();
   }
+  const Config rate = Config::fromText("[mapping]\nexplore_look_around_rate = 0\n", "room.ini");
+  ConfigSection rateSec = rate.section("mapping");
+  try {
+    studies::ExplorationOptions::readFrom(rateSec);
+    FAIL() << "accepted a look-around rate of 0";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("explore_look_around_rate"), std::string::npos) << e.what();
+  }
+  const Config fine = Config::fromText("[mapping]\nexplore_look_around_rate = 0.8\n", "room.ini");
+  ConfigSection fineSec = fine.section("mapping");
+  EXPECT_DOUBLE_EQ(studies::ExplorationOptions::readFrom(fineSec).look_around_rate, 0.8);
 }
 
 }  // namespace

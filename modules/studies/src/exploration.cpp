@@ -40,6 +40,7 @@ ExplorationOptions ExplorationOptions::readFrom(ConfigSection& sec) {
   o.clearance = sec.number("explore_clearance", o.clearance, NumberRule::between(0, 5));
   o.speed = sec.number("explore_speed", o.speed, NumberRule::positiveValue());
   o.turn_rate = sec.number("explore_turn_rate", o.turn_rate, NumberRule::positiveValue());
+  o.look_around_rate = sec.number("explore_look_around_rate", o.look_around_rate, NumberRule::positiveValue());
   o.replan_period = sec.number("explore_replan_period", o.replan_period, NumberRule::positiveValue());
   o.leg_time = sec.number("explore_leg_time", o.leg_time, NumberRule::positiveValue());
   o.revisit_distance = sec.number("explore_revisit_distance", o.revisit_distance, NumberRule::atLeast(0));

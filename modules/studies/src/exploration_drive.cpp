@@ -79,6 +79,7 @@ MappingDriveResult runExplorationDrive(const world::Scenario& scenario, const ma
     double best = std::numeric_limits<double>::infinity(), bestAt = legStart;
     while (true) {
       planning::PlanningProblem problem = base;
+      if (kind == GoalKind::LookAround) problem.vehicle.omega_max = std::min(exploration.look_around_rate, s.car.omega_max);
       problem.start = robot.state().pose;
       problem.goal = goal.pose.position();
       problem.goal_yaw = goal.pose.theta;

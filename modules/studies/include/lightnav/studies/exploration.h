@@ -34,7 +34,8 @@ struct ExplorationOptions {
   double min_gain = 0.4;          // (m of frontier) a view pose seeing less is not worth a drive
   double clearance = 0.35;        // (m) path cells keep this from occupied cells (the safe radius and a margin)
   double speed = 0.35;            // (m/s) forward speed while exploring (at most the car's v_max)
-  double turn_rate = 0.5;         // (rad/s) turn-rate limit while exploring (the tracker's comfort)
+  double turn_rate = 0.5;         // (rad/s) turn-rate limit while driving to a goal (pure pursuit's arcs)
+  double look_around_rate = 1.0;  // (rad/s) turn rate of a look-around on the spot (at most the car's omega_max)
   double replan_period = 2.0;     // (s) the path to the current goal is planned again on the grown grid
   double leg_time = 60;           // (s) a goal not reached in this time is given up
   double revisit_distance = 12;   // (m) driven since the last loop closure: drive back to a place seen before
