@@ -186,8 +186,8 @@ if ((full)); then
   done
   py table "$tables/explore-rooms.md" explore-rooms "$out/explore-rooms/*-map"
 
-  step "the whole camera-only system on random rooms held out from tuning (seed 38000): map, relocalise, drive"
-  $L bench --random 8 --seed 38000 --tables 9 --pipeline full --starts 2 --out "$out/pipeline-rooms" 2>"$out/pipeline-rooms.log"
+  step "the whole camera-only system on random rooms held out from tuning (seed 39000): map, relocalise, drive"
+  $L bench --random 8 --seed 39000 --tables 9 --pipeline full --starts 2 --out "$out/pipeline-rooms" 2>"$out/pipeline-rooms.log"
   py table "$tables/pipeline-rooms.md" bench-pipeline "$out/pipeline-rooms/bench.md"
 
   step "TEB on the camera's pose in the whole-room atlas"

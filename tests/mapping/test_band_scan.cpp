@@ -81,6 +81,42 @@ TEST(BandScan, FusedAtTheCarsPoseMarksTheWallWhereTheFrameDoes) {
   EXPECT_GT(occupied, 10u);
 }
 
+// One bin along +x from the camera at the base: a hit at `hit` m (or none, the floor seen to
+// `seen` m), the view spanning the height band from `fullBand` m on.
+BandScan rayScan(const GridBuilderOptions& o, double hit, double seen, double fullBand) {
+  BandScan s;
+  s.half_span = 0.01, s.bin_width = 0.02, s.full_band_distance = fullBand;
+  s.z_min = o.z_min, s.z_max = o.z_max, s.range_max = o.range_max;
+  if (std::isfinite(hit)) s.hits = {std::int16_t(std::lround(hit / BandScan::kHitQuantum)), 0};
+  s.nearest_hit = {float(hit)};
+  s.farthest_seen = {float(seen)};
+  return s;
+}
+
+// A table's apron seen from 2 m is an obstacle; from 0.5 m the camera sees under it (only the lower
+// part of the band): the online grid, which frees cells nearer than the full band, must not free it.
+TEST(GridBuilder, APartialViewUnderAnApronDoesNotFreeWhatAFullerViewSawOccupied) {
+  GridBuilderOptions o;
+  o.free_needs_full_band = false;
+  const MapExtent extent{-4, 4, -4, 4};
+  const Vec2 apron{2.01, 0.0}, floorBefore{1.71, 0.0};
+  const auto stateAfter = [&](bool keep, const Vec2& p) {
+    GridBuilderOptions k = o;
+    k.partial_view_keeps_occupied = keep;
+    GridBuilder g(extent, k);
+    for (int i = 0; i < 3; ++i) g.insert(rayScan(k, 2.01, 0, 1.0), Pose2{0, 0, 0});  // from 2 m: the apron
+    for (int i = 0; i < 30; ++i) g.insert(rayScan(k, INFINITY, 1.0, 1.0), Pose2{1.5, 0, 0});  // from 0.5 m: under it
+    const OccupancyGrid grid = g.grid();
+    int cx, cy;
+    EXPECT_TRUE(grid.cellOf(p, cx, cy));
+    return grid.state(cx, cy);
+  };
+  EXPECT_EQ(stateAfter(false, apron), CellState::Free);  // what the online grid did
+  EXPECT_EQ(stateAfter(true, apron), CellState::Occupied);
+  // Unknown floor the partial view passes is freed either way: the car may drive there next.
+  EXPECT_EQ(stateAfter(true, floorBefore), CellState::Free);
+}
+
 TEST(BandScan, BadInputIsRefused) {
   GridBuilderOptions o;
   render::RgbdFrame f = wallFrame();

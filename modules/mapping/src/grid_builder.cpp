@@ -46,6 +46,12 @@ struct GridBuilder::Impl {
     map.insertObservation(scan);
   }
 
+  // The cell at p is more likely occupied than free (MRPT's cells hold free-ness).
+  bool holdsOccupiedEvidence(const Vec2& p) const {
+    int cx, cy;
+    return cells.cellOf(p, cx, cy) && map.getCell(cx, cy) < 0.5f;
+  }
+
   void markCell(const Vec2& p, std::uint8_t m) {
     int cx, cy;
     if (!cells.cellOf(p, cx, cy)) return;
@@ -104,6 +110,7 @@ void GridBuilder::insert(const BandScan& scan, const Pose2& base) {
   // Free space along each bin's centre bearing, up to a cell short of its nearest hit (or to the
   // farthest point it saw), from where the view spans the whole band.
   const double start = o.free_needs_full_band ? scan.full_band_distance : 0.0;
+  const double keepOccupiedUntil = o.partial_view_keeps_occupied ? scan.full_band_distance : 0.0;
   const double step = 0.5 * o.resolution;
   for (int b = 0; b < bins; ++b) {
     const bool hit = std::isfinite(scan.nearest_hit[std::size_t(b)]);
@@ -111,7 +118,11 @@ void GridBuilder::insert(const BandScan& scan, const Pose2& base) {
     if (!(end > start)) continue;
     const double a = camYaw - scan.half_span + (b + 0.5) * scan.bin_width;
     const double ux = std::cos(a), uy = std::sin(a);
-    for (double d = start; d <= end; d += step) m.markCell({camX + d * ux, camY + d * uy}, kFreeMark);
+    for (double d = start; d <= end; d += step) {
+      const Vec2 p{camX + d * ux, camY + d * uy};
+      if (d < keepOccupiedUntil && m.holdsOccupiedEvidence(p)) continue;
+      m.markCell(p, kFreeMark);
+    }
   }
 
   // One Bayesian update per touched cell (MRPT's cells hold free-ness: 1 - P(occupied)).

@@ -55,6 +55,7 @@ mapping::GridBuilderOptions ExplorationOptions::onlineGrid(const mapping::GridBu
   mapping::GridBuilderOptions g = mapGrid;
   g.resolution = grid_resolution;
   g.free_needs_full_band = false;
+  g.partial_view_keeps_occupied = true;
   return g;
 }
 

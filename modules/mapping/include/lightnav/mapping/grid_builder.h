@@ -34,6 +34,10 @@ struct GridBuilderOptions {
   double hit_probability = 0.7;   // P(occupied) of one frame's hit in a cell
   double miss_probability = 0.4;  // P(occupied) of one frame's free pass through a cell
   bool free_needs_full_band = true;  // free only where the view spans [z_min, z_max] (see above)
+  // With free_needs_full_band false: nearer than where the view spans the band, a ray frees only
+  // cells that hold no occupied evidence (P(occupied) <= 0.5). Such a ray may pass under a table's
+  // apron, which a view from farther saw: freeing it there let an exploring car into a table.
+  bool partial_view_keeps_occupied = false;
   enum class RayCasting { Own, MrptScan } ray_casting = RayCasting::Own;
   double occupied_thresh = 0.65;  // grid()'s cell states (map_server's thresholds)
   double free_thresh = 0.196;

@@ -35,7 +35,7 @@ struct ExplorationOptions {
   double clearance = 0.35;        // (m) path cells keep this from occupied cells (the safe radius and a margin)
   double speed = 0.35;            // (m/s) forward speed while exploring (at most the car's v_max)
   double turn_rate = 0.5;         // (rad/s) turn-rate limit while driving to a goal (pure pursuit's arcs)
-  double look_around_rate = 1.0;  // (rad/s) turn rate of a look-around on the spot (at most the car's omega_max)
+  double look_around_rate = 0.5;  // (rad/s) turn rate of a look-around on the spot (at most the car's omega_max)
   double replan_period = 2.0;     // (s) the path to the current goal is planned again on the grown grid
   double leg_time = 60;           // (s) a goal not reached in this time is given up
   double revisit_distance = 12;   // (m) driven since the last loop closure: drive back to a place seen before
@@ -50,7 +50,8 @@ struct ExplorationOptions {
   // Reads the explore_* keys of [mapping] (no check for unknown keys: MappingOptions does that).
   static ExplorationOptions readFrom(ConfigSection& section);
   // The online grid's options: the map's, at grid_resolution, with free floor also where the camera
-  // sees only part of the height band (near the car: where it can drive next).
+  // sees only part of the height band (near the car: where it can drive next), except where a fuller
+  // view saw an obstacle (partial_view_keeps_occupied).
   mapping::GridBuilderOptions onlineGrid(const mapping::GridBuilderOptions& mapGrid) const;
 };
 
