@@ -9,6 +9,7 @@
 
 #include "lightnav/common/error.h"
 #include "lightnav/studies/exploration.h"
+#include "error_message.h"
 
 using namespace lightnav;
 
@@ -132,23 +133,17 @@ TEST(Explorer, VisitsTheReachablePlacesFarFromWhereItDroveUntilNoneIsLeft) {
 }
 
 TEST(ExplorationOptions, BadKeysNameThemselves) {
-  const Config c = Config::fromText("[mapping]\nexplore_view_min = 3\nexplore_view_max = 2\n", "room.ini");
-  ConfigSection sec = c.section("mapping");
-  try {
-    studies::ExplorationOptions::readFrom(sec);
-    FAIL() << "accepted view_max < view_min";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("explore_view_max"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("room.ini"), std::string::npos) << e.what();
-  }
-  const Config rate = Config::fromText("[mapping]\nexplore_look_around_rate = 0\n", "room.ini");
-  ConfigSection rateSec = rate.section("mapping");
-  try {
-    studies::ExplorationOptions::readFrom(rateSec);
-    FAIL() << "accepted a look-around rate of 0";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("explore_look_around_rate"), std::string::npos) << e.what();
-  }
+  // The message of reading [mapping] from `text`; "" when it is accepted.
+  const auto readError = [](const char* text) {
+    const Config c = Config::fromText(text, "room.ini");
+    ConfigSection sec = c.section("mapping");
+    return test::errorMessageOf([&] { studies::ExplorationOptions::readFrom(sec); });
+  };
+  const std::string views = readError("[mapping]\nexplore_view_min = 3\nexplore_view_max = 2\n");
+  EXPECT_NE(views.find("explore_view_max"), std::string::npos) << "accepted view_max < view_min: " << views;
+  EXPECT_NE(views.find("room.ini"), std::string::npos) << views;
+  const std::string rate = readError("[mapping]\nexplore_look_around_rate = 0\n");
+  EXPECT_NE(rate.find("explore_look_around_rate"), std::string::npos) << "accepted a look-around rate of 0: " << rate;
   const Config fine = Config::fromText("[mapping]\nexplore_look_around_rate = 0.8\n", "room.ini");
   ConfigSection fineSec = fine.section("mapping");
   EXPECT_DOUBLE_EQ(studies::ExplorationOptions::readFrom(fineSec).look_around_rate, 0.8);

@@ -46,15 +46,12 @@ struct GridBuilder::Impl {
     map.insertObservation(scan);
   }
 
-  // The cell at p is more likely occupied than free (MRPT's cells hold free-ness).
-  bool holdsOccupiedEvidence(const Vec2& p) const {
-    int cx, cy;
-    return cells.cellOf(p, cx, cy) && map.getCell(cx, cy) < 0.5f;
-  }
-
-  void markCell(const Vec2& p, std::uint8_t m) {
+  // Marks the cell at p for this frame's update; a free mark skips a cell more likely occupied
+  // than free when keepOccupied (MRPT's cells hold free-ness).
+  void markCell(const Vec2& p, std::uint8_t m, bool keepOccupied = false) {
     int cx, cy;
     if (!cells.cellOf(p, cx, cy)) return;
+    if (keepOccupied && map.getCell(cx, cy) < 0.5f) return;
     const std::size_t i = cells.index(cx, cy);
     if (mark[i] >= m) return;
     if (mark[i] == kUntouched) touched.push_back(std::uint32_t(i));
@@ -118,11 +115,7 @@ void GridBuilder::insert(const BandScan& scan, const Pose2& base) {
     if (!(end > start)) continue;
     const double a = camYaw - scan.half_span + (b + 0.5) * scan.bin_width;
     const double ux = std::cos(a), uy = std::sin(a);
-    for (double d = start; d <= end; d += step) {
-      const Vec2 p{camX + d * ux, camY + d * uy};
-      if (d < keepOccupiedUntil && m.holdsOccupiedEvidence(p)) continue;
-      m.markCell(p, kFreeMark);
-    }
+    for (double d = start; d <= end; d += step) m.markCell({camX + d * ux, camY + d * uy}, kFreeMark, d < keepOccupiedUntil);
   }
 
   // One Bayesian update per touched cell (MRPT's cells hold free-ness: 1 - P(occupied)).
